@@ -1,0 +1,81 @@
+"""Readers that turn LIGGGHTS output into tidy pandas tables."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+
+def read_dump(path: str | Path) -> pd.DataFrame:
+    """Read a text ``dump custom`` file into one long table.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Dump file with one or more ``ITEM: TIMESTEP`` blocks.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per atom and snapshot: a ``step`` column plus the dump's
+        columns (``c_br[1]`` etc. keep their names), numeric dtypes.
+    """
+    frames: list[pd.DataFrame] = []
+    lines = Path(path).read_text().splitlines()
+    k = 0
+    while k < len(lines):
+        if not lines[k].startswith("ITEM: TIMESTEP"):
+            k += 1
+            continue
+        step = int(lines[k + 1])
+        natoms = int(lines[k + 3])
+        header = lines[k + 8]
+        if not header.startswith("ITEM: ATOMS"):
+            raise ValueError(f"{path}: unexpected dump layout at line {k + 9}: {header!r}")
+        columns = header.split()[2:]
+        rows = lines[k + 9 : k + 9 + natoms]
+        data = np.array([r.split() for r in rows], dtype=float).reshape(natoms, len(columns))
+        frame = pd.DataFrame(data, columns=columns)
+        frame.insert(0, "step", step)
+        frames.append(frame)
+        k += 9 + natoms
+    if not frames:
+        return pd.DataFrame(columns=["step"])
+    table = pd.concat(frames, ignore_index=True)
+    if "id" in table:
+        table["id"] = table["id"].astype(int)
+    return table
+
+
+def read_thermo(log_text: str) -> pd.DataFrame:
+    """Extract the thermo tables of a LIGGGHTS log into one table.
+
+    Parameters
+    ----------
+    log_text : str
+        The log or screen output.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows of every thermo block (columns of the first block).
+    """
+    rows: list[list[float]] = []
+    columns: list[str] | None = None
+    current: list[str] | None = None
+    for line in log_text.splitlines():
+        words = line.split()
+        if words[:1] == ["Step"]:
+            current = words
+            columns = columns or words
+            continue
+        if current and words and len(words) == len(current):
+            try:
+                rows.append([float(w) for w in words])
+            except ValueError:
+                current = None
+        elif current and words[:1] == ["Loop"]:
+            current = None
+    return pd.DataFrame(rows, columns=columns or [])

@@ -1,0 +1,133 @@
+"""Running LIGGGHTS decks through the ``liggghts-agglo`` launcher.
+
+Every run is bounded: LIGGGHTS ignores SIGTERM, so a run that outlives its
+time limit is killed with SIGKILL (``timeout -s KILL``).
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping, Sequence
+
+from .paths import launcher
+
+
+class LiggghtsError(RuntimeError):
+    """A LIGGGHTS run failed; ``log`` holds the tail of its output."""
+
+    def __init__(self, message: str, log: str) -> None:
+        super().__init__(f"{message}\n--- last output ---\n{log}")
+        self.log = log
+
+
+@dataclass
+class RunResult:
+    """Outcome of one LIGGGHTS run.
+
+    Attributes
+    ----------
+    returncode : int
+        Exit status of the launcher (or of ``mpirun``).
+    output : str
+        Everything the run printed (stdout and stderr).
+    workdir : pathlib.Path
+        Folder the run ran in.
+    """
+
+    returncode: int
+    output: str
+    workdir: Path
+
+    def error_message(self) -> str | None:
+        """Return the first ``ERROR`` line LIGGGHTS printed, if any."""
+        for line in self.output.splitlines():
+            if "ERROR" in line:
+                return line.strip()
+        return None
+
+
+def mpirun_prefix(nprocs: int) -> list[str]:
+    """Return the ``mpirun`` words for ``nprocs`` ranks (empty for serial).
+
+    ``--oversubscribe`` lets a 2-rank run go on a machine with fewer free
+    slots; ``--allow-run-as-root`` is added when running as root (CI, docker).
+    """
+    if nprocs <= 1:
+        return []
+    import os
+
+    words = ["mpirun", "-np", str(nprocs), "--oversubscribe"]
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        words.append("--allow-run-as-root")
+    return words
+
+
+def run_deck(
+    deck: str | Path,
+    workdir: str | Path,
+    variables: Mapping[str, object] | None = None,
+    nprocs: int = 1,
+    timeout: float = 300.0,
+    extra_args: Sequence[str] = (),
+    check: bool = True,
+    executable: str | Path | None = None,
+) -> RunResult:
+    """Run a LIGGGHTS input deck.
+
+    Parameters
+    ----------
+    deck : str or pathlib.Path
+        Path of the input deck.
+    workdir : str or pathlib.Path
+        Folder to run in (created if missing); relative output paths of the
+        deck land here.
+    variables : mapping, optional
+        ``-var NAME VALUE`` pairs; floats are written with full precision.
+    nprocs : int
+        MPI ranks; 1 runs without ``mpirun``.
+    timeout : float
+        Wall-clock limit in seconds; the run is killed with SIGKILL after it.
+    extra_args : sequence of str
+        More command-line arguments for the launcher.
+    check : bool
+        Raise :class:`LiggghtsError` if the run fails.
+    executable : str or pathlib.Path, optional
+        Program to run instead of ``liggghts-agglo`` (e.g. ``/usr/bin/liggghts``).
+
+    Returns
+    -------
+    RunResult
+        Exit status and output.
+    """
+    work = Path(workdir)
+    work.mkdir(parents=True, exist_ok=True)
+    exe = str(executable) if executable else str(launcher())
+    cmd: list[str] = ["timeout", "-s", "KILL", str(int(timeout) + 1)]
+    cmd += mpirun_prefix(nprocs)
+    cmd += [exe, "-in", str(Path(deck).resolve()), "-log", "log.liggghts", "-echo", "none"]
+    for name, value in (variables or {}).items():
+        text = repr(float(value)) if isinstance(value, float) else str(value)
+        cmd += ["-var", name, text]
+    cmd += list(extra_args)
+    proc = subprocess.run(
+        cmd,
+        cwd=work,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        errors="replace",
+        stdin=subprocess.DEVNULL,
+    )
+    result = RunResult(proc.returncode, proc.stdout, work)
+    if check and (proc.returncode != 0 or result.error_message()):
+        what = "timed out" if proc.returncode in (124, 137) else f"failed (exit {proc.returncode})"
+        raise LiggghtsError(f"LIGGGHTS run of {deck} {what}", proc.stdout[-4000:])
+    return result
+
+
+def have_mpirun() -> bool:
+    """Return whether ``mpirun`` is on ``PATH``."""
+    return shutil.which("mpirun") is not None

@@ -1,0 +1,399 @@
+/* ----------------------------------------------------------------------
+   agglo: cohesion model richefeu/capillary/viscous for LIGGGHTS 3.8
+
+   Capillary bridge (exponential law of Richefeu et al., rupture distance
+   from the bridge volume, irreversible) plus regularised normal lubrication,
+   acting only between wet particles that share a bridge.  Seeds 001 (erosion)
+   and 003 (impact); see docs/models/richefeu_capillary_viscous.md.
+
+   Pair i, j with surface gap d (negative when overlapping), radii Ri, Rj:
+     R = sqrt(Ri Rj), R' = 2 Ri Rj/(Ri+Rj), r = max(Ri/Rj, Rj/Ri)
+     kappa = 2 pi gamma_s cos(theta)
+     d_rupt = (1 + theta/2) V_b^(1/3),  lambda = c r^(-1/2) (V_b/R')^(1/2)
+     f_c = -kappa R                 (d < 0)
+         = -kappa R exp(-d/lambda)  (0 <= d <= d_rupt), 0 beyond
+     f_v = 1.5 pi R^2 eta v_n / (max(d,0) + delta0),  v_n > 0 closing
+   Both act along the line of centres; positive = repulsive.
+------------------------------------------------------------------------- */
+
+#ifdef COHESION_MODEL
+COHESION_MODEL(COHESION_RICHEFEU_CAPILLARY_VISCOUS,richefeu/capillary/viscous,48)
+#else
+
+#ifndef COHESION_MODEL_RICHEFEU_CAPILLARY_VISCOUS_H_
+#define COHESION_MODEL_RICHEFEU_CAPILLARY_VISCOUS_H_
+
+#include <mpi.h>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "cohesion_model_base.h"
+#include "contact_models.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "fix_property_global.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "agglo_settings.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+static const int COHESION_RICHEFEU_CAPILLARY_VISCOUS = 48;
+
+template <>
+class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelBase {
+ public:
+  enum { FORM_INITIAL = 0, FORM_CONTACT = 1 };
+  enum { LUB_EXPLICIT = 0, LUB_STABLE = 1 };
+  // bridge_state history value
+  enum { STATE_UNSEEN = 0, STATE_BRIDGE = 1, STATE_NONE = 2 };
+
+  CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb)
+      : CohesionModelBase(lmp, hsetup, cmb),
+        is_wall_(cmb->is_wall()),
+        formation_(FORM_INITIAL),
+        lubrication_(LUB_EXPLICIT),
+        state_offset_(-1),
+        gap_offset_(-1),
+        gap_valid_offset_(-1),
+        active_(false),
+        do_cap_(false),
+        do_lub_(false),
+        formed_(false),
+        pass_updates_(false),
+        gamma_(0.), theta_(0.), vb_(0.), eta_(0.), delta0_(0.), cdecay_(0.9),
+        kappa_(0.), drupt_(0.), lam_pref_(0.), lub_pref_(0.), log_delta0_(0.),
+        fix_counts_(0) {
+    if (!is_wall_) {
+      // all three are symmetric in i, j: newton flag "0"
+      state_offset_ = hsetup->add_history_value("bridge_state", "0");
+      gap_offset_ = hsetup->add_history_value("bridge_gap_prev", "0");
+      gap_valid_offset_ = hsetup->add_history_value("bridge_gap_valid", "0");
+    }
+  }
+
+  void registerSettings(Settings &settings) {
+    agglo::EnumOptions formation;
+    formation.push_back(std::make_pair(std::string("initial"), int(FORM_INITIAL)));
+    formation.push_back(std::make_pair(std::string("contact"), int(FORM_CONTACT)));
+    agglo::registerEnum(settings, "bridge_formation", formation_, formation, "initial");
+    agglo::EnumOptions lub;
+    lub.push_back(std::make_pair(std::string("explicit"), int(LUB_EXPLICIT)));
+    lub.push_back(std::make_pair(std::string("stable"), int(LUB_STABLE)));
+    agglo::registerEnum(settings, "lubrication", lubrication_, lub, "explicit");
+  }
+
+  void postSettings(IContactHistorySetup *, ContactModelBase *) {
+    if (is_wall_) return;
+    // per-atom counters [active bridges, bridges lost]; migrate with atoms
+    // and go into restart files ("yes"); read by compute bridges/atom
+    fix_counts_ = static_cast<FixPropertyAtom *>(modify->find_fix_property(
+        "agglo_bridge_counts", "property/atom", "vector", 2, 0, caller(), false));
+    if (!fix_counts_) {
+      const char *fixarg[10] = {"agglo_bridge_counts", "all", "property/atom", "agglo_bridge_counts", "vector",
+                                "yes", "no", "no", "0", "0"};
+      fix_counts_ = modify->add_fix_property_atom(10, const_cast<char **>(fixarg), caller());
+    }
+  }
+
+  void connectToProperties(PropertyRegistry &registry) {
+    if (is_wall_) {
+      if (comm->me == 0)
+        error->warning(FLERR, "cohesion model richefeu/capillary/viscous: walls are dry, a wall/gran with this "
+                              "model gets the plain contact only");
+      return;
+    }
+    gamma_ = scalarProperty("surfaceTension", "gamma_s, liquid-vapour surface tension [N/m]", 0., HUGE_VAL, true,
+                            false, ">= 0");
+    theta_ = scalarProperty("bridgeContactAngle", "theta, contact angle [rad]", 0., 0.5 * M_PI, true, false,
+                            "in [0, pi/2) rad (radians, not degrees)");
+    vb_ = scalarProperty("bridgeVolume", "V_b, liquid volume of one bridge [m^3]", 0., HUGE_VAL, false, false, "> 0");
+    eta_ = scalarProperty("fluidViscosity", "eta, liquid viscosity [Pa s]", 0., HUGE_VAL, true, false, ">= 0");
+    delta0_ = scalarProperty("lubricationRoughness", "delta0, roughness length of the lubrication law [m]", 0.,
+                             HUGE_VAL, false, false, "> 0");
+    cdecay_ = 0.9;
+    if (modify->find_fix_property("capillaryDecayPrefactor", "property/global", "scalar", 0, 0, caller(), false))
+      cdecay_ = scalarProperty("capillaryDecayPrefactor", "c, prefactor of the decay length", 0., HUGE_VAL, false,
+                               false, "> 0");
+    readWetTypes();
+
+    kappa_ = 2. * M_PI * gamma_ * std::cos(theta_);
+    drupt_ = (1. + 0.5 * theta_) * std::cbrt(vb_);
+    lam_pref_ = cdecay_ * std::sqrt(vb_);
+    lub_pref_ = 1.5 * M_PI * eta_;
+    log_delta0_ = std::log(delta0_);
+    do_cap_ = kappa_ > 0.;
+    do_lub_ = eta_ > 0.;
+    bool any_wet = false;
+    for (size_t t = 1; t < wet_.size(); ++t) any_wet = any_wet || wet_[t];
+    active_ = any_wet && (do_cap_ || do_lub_);
+
+    if (active_) {
+      // a bridge outlives touching: surfacesClose must run out to d_rupt
+      // (plus 10 % so that rupture is seen inside the range) for the smallest
+      // wet pair; dry scenes and liquid-free settings do not extend the range
+      const double rmin = minWetRadius();
+      if (rmin > 0.) neighbor->register_contact_dist_factor(1. + 1.1 * drupt_ / (2. * rmin));
+    }
+  }
+
+  void beginPass(SurfacesIntersectData &sidata, ForceData &, ForceData &) {
+    if (is_wall_) return;
+    pass_updates_ = sidata.computeflag && sidata.shearupdate;
+    if (!active_ || !fix_counts_) return;
+    double **counts = fix_counts_->array_atom;
+    const int nlocal = atom->nlocal;
+    for (int k = 0; k < nlocal; ++k) counts[k][0] = 0.;
+  }
+
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {
+    if (!is_wall_ && pass_updates_) formed_ = true;
+  }
+
+  void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+  void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
+    if (is_wall_ || !active_ || !wet_[sidata.itype] || !wet_[sidata.jtype]) return;
+    const bool update = sidata.computeflag && sidata.shearupdate;
+    double *const hist = sidata.contact_history;
+    const double gap = -sidata.deltan;
+    if (!bridgeActive(hist, gap, true, update, sidata.i, sidata.j)) return;
+    if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
+    countActive(sidata.i, sidata.j);
+    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj, sidata.meff, hist, update);
+    addForce(Fn, sidata.en, i_forces, j_forces);
+  }
+
+  void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces) {
+    if (is_wall_ || !active_ || !wet_[scdata.itype] || !wet_[scdata.jtype]) return;
+    const bool update = scdata.computeflag && scdata.shearupdate;
+    double *const hist = scdata.contact_history;
+    const double r = std::sqrt(scdata.rsq);
+    const double gap = r - scdata.radsum;
+    const bool bridged = bridgeActive(hist, gap, false, update, scdata.i, scdata.j);
+    // keep the history of every wet pair that has a state: a bridge must
+    // persist, and under `initial` a pair known to have no bridge must not
+    // look new after a restart
+    if (scdata.contact_flags && stateOf(hist) != STATE_UNSEEN) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+    if (!bridged) return;
+    countActive(scdata.i, scdata.j);
+
+    const int i = scdata.i, j = scdata.j;
+    const double rinv = 1. / r;
+    const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
+    double **v = atom->v;
+    const double vn = (v[i][0] - v[j][0]) * en[0] + (v[i][1] - v[j][1]) * en[1] + (v[i][2] - v[j][2]) * en[2];
+    double mi, mj;
+    if (atom->rmass) {
+      mi = atom->rmass[i];
+      mj = atom->rmass[j];
+    } else {
+      mi = atom->mass[scdata.itype];
+      mj = atom->mass[scdata.jtype];
+    }
+    const double meff = mi * mj / (mi + mj);
+    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, meff, hist, update);
+    scdata.has_force_update = true;
+    addForce(Fn, en, i_forces, j_forces);
+  }
+
+ private:
+  static const char *caller() { return "cohesion model richefeu/capillary/viscous"; }
+
+  int stateOf(double *hist) const { return static_cast<int>(hist[state_offset_] + 0.5); }
+
+  /* Bridge bookkeeping of one wet pair; returns whether it carries a bridge
+   * in this pass.  State transitions are stored only on passes that update
+   * history (not in setup or in a compute pair/gran/local pass). */
+  inline bool bridgeActive(double *hist, double gap, bool touching, bool update, int i, int j) {
+    double &state = hist[state_offset_];
+    const int s = static_cast<int>(state + 0.5);
+    if (s == STATE_BRIDGE) {
+      if (gap <= drupt_) return true;
+      if (update) {
+        state = STATE_NONE;
+        countLost(i, j);
+      }
+      return false;
+    }
+    bool form;
+    if (formation_ == FORM_CONTACT)
+      form = touching;
+    else  // initial: only on the first updating pass of this model
+      form = (s == STATE_UNSEEN) && !formed_ && gap <= drupt_;
+    if (form) {
+      if (update) {
+        state = STATE_BRIDGE;
+        hist[gap_valid_offset_] = 0.;
+      }
+      return true;
+    }
+    if (update && s == STATE_UNSEEN) state = STATE_NONE;
+    return false;
+  }
+
+  /* Potential of the lubrication law: phi' = 1/(max(d,0)+delta0). The impulse
+   * of the force over a displacement d0 -> d1 is c' (phi(d0) - phi(d1)). */
+  inline double phi(double gap) const { return gap > 0. ? std::log(gap + delta0_) : log_delta0_ + gap / delta0_; }
+
+  /* normal force of a bridge (capillary + lubrication), > 0 repulsive */
+  inline double pairForce(double gap, double vclose, double ri, double rj, double meff, double *hist, bool store) {
+    double F = 0.;
+    const double R2 = ri * rj;
+    if (do_cap_) {
+      const double R = std::sqrt(R2);
+      if (gap < 0.) {
+        F -= kappa_ * R;
+      } else {
+        const double Rp = 2. * R2 / (ri + rj);
+        const double ratio = ri > rj ? ri / rj : rj / ri;
+        const double lambda = lam_pref_ / std::sqrt(ratio * Rp);
+        F -= kappa_ * R * std::exp(-gap / lambda);
+      }
+    }
+    if (do_lub_) {
+      const double cprime = lub_pref_ * R2;
+      if (lubrication_ == LUB_EXPLICIT) {
+        F += cprime * vclose / ((gap > 0. ? gap : 0.) + delta0_);
+      } else {
+        const double dt = update->dt;
+        double J;  // impulse over this step, > 0 repulsive
+        if (hist[gap_valid_offset_] > 0.5) {
+          // exact impulse of the law along the displacement of the last step
+          J = cprime * (phi(hist[gap_offset_]) - phi(gap));
+          // a viscous force never drives the relative motion and never
+          // reverses it within one step
+          const double Jmax = meff * std::fabs(vclose);
+          if (J * vclose <= 0.)
+            J = relaxImpulse(cprime, gap, vclose, meff, dt);
+          else if (std::fabs(J) > Jmax)
+            J = J > 0. ? Jmax : -Jmax;
+        } else {
+          J = relaxImpulse(cprime, gap, vclose, meff, dt);
+        }
+        F += J / dt;
+        if (store) {
+          hist[gap_offset_] = gap;
+          hist[gap_valid_offset_] = 1.;
+        }
+      }
+    }
+    return F;
+  }
+
+  /* impulse that relaxes v_n of an isolated pair exactly over dt under
+   * m* dv/dt = -c v with c frozen at the present gap */
+  inline double relaxImpulse(double cprime, double gap, double vclose, double meff, double dt) const {
+    const double c = cprime / ((gap > 0. ? gap : 0.) + delta0_);
+    return meff * vclose * (-std::expm1(-c * dt / meff));
+  }
+
+  inline void addForce(double Fn, const double *en, ForceData &i_forces, ForceData &j_forces) const {
+    const double fx = Fn * en[0], fy = Fn * en[1], fz = Fn * en[2];
+    i_forces.delta_F[0] += fx;
+    i_forces.delta_F[1] += fy;
+    i_forces.delta_F[2] += fz;
+    j_forces.delta_F[0] -= fx;
+    j_forces.delta_F[1] -= fy;
+    j_forces.delta_F[2] -= fz;
+  }
+
+  // newton off: a pair with a ghost j is computed on both ranks, each counts
+  // its own local atom
+  inline void countActive(int i, int j) {
+    double **c = fix_counts_->array_atom;
+    const int nlocal = atom->nlocal;
+    if (i < nlocal) c[i][0] += 1.;
+    if (j < nlocal) c[j][0] += 1.;
+  }
+  inline void countLost(int i, int j) {
+    double **c = fix_counts_->array_atom;
+    const int nlocal = atom->nlocal;
+    if (i < nlocal) c[i][1] += 1.;
+    if (j < nlocal) c[j][1] += 1.;
+  }
+
+  double scalarProperty(const char *name, const char *meaning, double lo, double hi, bool lo_incl, bool hi_incl,
+                        const char *allowed) {
+    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
+        modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller(), false));
+    char msg[512];
+    if (!fix) {
+      snprintf(msg, sizeof msg,
+               "%s needs 'fix ID all property/global %s scalar <value>' (%s, allowed %s); no such fix is defined",
+               caller(), name, meaning, allowed);
+      error->all(FLERR, msg);
+    }
+    const double value = fix->compute_scalar();
+    const bool ok = (lo_incl ? value >= lo : value > lo) && (hi_incl ? value <= hi : value < hi) && value == value;
+    if (!ok) {
+      snprintf(msg, sizeof msg, "%s: property %s = %g is not allowed (%s must be %s)", caller(), name, value,
+               meaning, allowed);
+      error->all(FLERR, msg);
+    }
+    return value;
+  }
+
+  void readWetTypes() {
+    char msg[512];
+    const int ntypes = atom->ntypes;
+    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
+        modify->find_fix_property("wetTypes", "property/global", "peratomtype", 0, 0, caller(), false));
+    if (!fix) {
+      snprintf(msg, sizeof msg,
+               "%s needs 'fix ID all property/global wetTypes peratomtype <w1> ... <w%d>' (one 0/1 flag per atom "
+               "type, 1 = wet); no such fix is defined",
+               caller(), ntypes);
+      error->all(FLERR, msg);
+    }
+    if (fix->size_vector != ntypes) {
+      snprintf(msg, sizeof msg, "%s: property wetTypes has %d values, but there are %d atom types (need one 0/1 flag per type)",
+               caller(), fix->size_vector, ntypes);
+      error->all(FLERR, msg);
+    }
+    wet_.assign(ntypes + 1, 0);
+    for (int t = 1; t <= ntypes; ++t) {
+      const double w = fix->compute_vector(t - 1);
+      if (w != 0. && w != 1.) {
+        snprintf(msg, sizeof msg, "%s: property wetTypes value %g for atom type %d is not allowed (must be 0 = dry or 1 = wet)",
+                 caller(), w, t);
+        error->all(FLERR, msg);
+      }
+      wet_[t] = w == 1.;
+    }
+  }
+
+  double minWetRadius() const {
+    double rmin = HUGE_VAL;
+    const int nlocal = atom->nlocal;
+    for (int k = 0; k < nlocal; ++k)
+      if (wet_[atom->type[k]] && atom->radius[k] < rmin) rmin = atom->radius[k];
+    double all = rmin;
+    MPI_Allreduce(&rmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+    return all < HUGE_VAL ? all : 0.;
+  }
+
+  const bool is_wall_;
+  int formation_;
+  int lubrication_;
+  int state_offset_, gap_offset_, gap_valid_offset_;
+  bool active_, do_cap_, do_lub_;
+  bool formed_;        // the `initial` bridges have been created
+  bool pass_updates_;  // the current pass stores history
+  double gamma_, theta_, vb_, eta_, delta0_, cdecay_;
+  double kappa_, drupt_, lam_pref_, lub_pref_, log_delta0_;
+  std::vector<char> wet_;
+  FixPropertyAtom *fix_counts_;
+};
+
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
+
+#endif  // COHESION_MODEL_RICHEFEU_CAPILLARY_VISCOUS_H_
+#endif  // COHESION_MODEL

@@ -1,0 +1,80 @@
+"""Shared fixtures: the built launcher, deck paths, a two-particle runner."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+import pandas as pd
+import pytest
+
+from agglo.io import read_dump
+from agglo.liggghts import RunResult, have_mpirun, run_deck
+from agglo.paths import launcher, repo_root
+
+ROOT = repo_root()
+DECKS = Path(__file__).resolve().parent / "decks"
+STOCK_LIGGGHTS = Path("/usr/bin/liggghts")
+
+
+@pytest.fixture(scope="session")
+def agglo_launcher() -> Path:
+    exe = launcher()
+    if not exe.exists():
+        pytest.fail(f"{exe} is not built: run ./setup.sh --no-run")
+    return exe
+
+
+@pytest.fixture(scope="session")
+def mpi() -> None:
+    if not have_mpirun():
+        pytest.fail("mpirun not found: apt-get install openmpi-bin")
+
+
+TWO_PARTICLE_DEFAULTS: dict[str, object] = {
+    "gap": 1e-5,
+    "d1": 1e-3,
+    "d2": 1e-3,
+    "type2": 1,
+    "wet2": 1,
+    "cohesion": 1,
+    "formation": "initial",
+    "lubrication": "explicit",
+    "gamma": 0.072,
+    "theta": 0.0,
+    "vb": 1e-12,
+    "eta": 0.0,
+    "delta0": 4e-7,
+    "v1": 0.0,
+    "v2": 0.0,
+    "dt": 1e-7,
+    "nsteps": 0,
+    "every": 1,
+    "skin": 2e-4,
+    "out": "dump.txt",
+}
+
+
+@pytest.fixture
+def two_particles(tmp_path: Path, agglo_launcher: Path) -> Callable[..., pd.DataFrame]:
+    """Run tests/decks/two_particles.in with overrides; return its dump table."""
+    counter = {"n": 0}
+
+    def run(nprocs: int = 1, check: bool = True, **overrides: object) -> pd.DataFrame:
+        counter["n"] += 1
+        work = tmp_path / f"run{counter['n']}"
+        variables = {**TWO_PARTICLE_DEFAULTS, **overrides}
+        result = run_deck(DECKS / "two_particles.in", work, variables, nprocs=nprocs, timeout=120, check=check)
+        run.last = result  # type: ignore[attr-defined]
+        if not check and result.error_message():
+            return pd.DataFrame()
+        return read_dump(work / str(variables["out"]))
+
+    return run
+
+
+def liggghts_error(result: RunResult) -> str:
+    """The ERROR line of a failed run (fails the test if there is none)."""
+    message = result.error_message()
+    assert message, f"expected an ERROR, got:\n{result.output[-2000:]}"
+    return message
