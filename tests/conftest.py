@@ -52,6 +52,13 @@ TWO_PARTICLE_DEFAULTS: dict[str, object] = {
     "every": 1,
     "skin": 2e-4,
     "out": "dump.txt",
+    "frozen": 0,
+    "nsteps2": 0,
+    "v1b": 0.0,
+    "v2b": 0.0,
+    "nsteps3": 0,
+    "v1c": 0.0,
+    "v2c": 0.0,
 }
 
 

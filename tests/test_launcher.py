@@ -146,22 +146,13 @@ def test_stock_example_identical_to_system_liggghts(tmp_path: Path, agglo_launch
     assert outputs["agglo"][1] == outputs["stock"][1]
 
 
-CLEAR_DECK = """
-{block}
-clear
-{block}
-"""
-
-
 def test_project_styles_survive_clear(tmp_path: Path, agglo_launcher: Path) -> None:
     deck_text = (DECKS / "two_particles.in").read_text()
     deck = tmp_path / "in.clear"
     deck.write_text(deck_text + "\nclear\n" + deck_text + "\nprint \"SECOND_PASS_DONE\"\n")
-    variables = {
-        "gap": 1e-5, "d1": 1e-3, "d2": 1e-3, "type2": 1, "wet2": 1, "cohesion": 1, "formation": "initial",
-        "lubrication": "explicit", "gamma": 0.072, "theta": 0.0, "vb": 1e-12, "eta": 0.0, "delta0": 4e-7,
-        "v1": 0.0, "v2": 0.0, "dt": 1e-7, "nsteps": 2, "every": 1, "skin": 2e-4, "out": "dump.txt",
-    }
+    from conftest import TWO_PARTICLE_DEFAULTS
+
+    variables = {**TWO_PARTICLE_DEFAULTS, "nsteps": 2}
     result = run_deck(deck, tmp_path / "run", variables, timeout=120)
     assert "SECOND_PASS_DONE" in result.output
     table = read_dump(tmp_path / "run" / "dump.txt")

@@ -26,6 +26,7 @@ COHESION_MODEL(COHESION_RICHEFEU_CAPILLARY_VISCOUS,richefeu/capillary/viscous,48
 #include <mpi.h>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -90,16 +91,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   }
 
   void postSettings(IContactHistorySetup *, ContactModelBase *) {
-    if (is_wall_) return;
-    // per-atom counters [active bridges, bridges lost]; migrate with atoms
-    // and go into restart files ("yes"); read by compute bridges/atom
-    fix_counts_ = static_cast<FixPropertyAtom *>(modify->find_fix_property(
-        "agglo_bridge_counts", "property/atom", "vector", 2, 0, caller(), false));
-    if (!fix_counts_) {
-      const char *fixarg[10] = {"agglo_bridge_counts", "all", "property/atom", "agglo_bridge_counts", "vector",
-                                "yes", "no", "no", "0", "0"};
-      fix_counts_ = modify->add_fix_property_atom(10, const_cast<char **>(fixarg), caller());
-    }
+    if (!is_wall_) ensureCountsFix();
   }
 
   void connectToProperties(PropertyRegistry &registry) {
@@ -122,6 +114,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       cdecay_ = scalarProperty("capillaryDecayPrefactor", "c, prefactor of the decay length", 0., HUGE_VAL, false,
                                false, "> 0");
     readWetTypes();
+    // after read_restart the pair style is rebuilt without postSettings
+    ensureCountsFix();
 
     kappa_ = 2. * M_PI * gamma_ * std::cos(theta_);
     drupt_ = (1. + 0.5 * theta_) * std::cbrt(vb_);
@@ -160,23 +154,23 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
 
   void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
     if (is_wall_ || !active_ || !wet_[sidata.itype] || !wet_[sidata.jtype]) return;
-    const bool update = sidata.computeflag && sidata.shearupdate;
+    const bool store = sidata.computeflag && sidata.shearupdate;
     double *const hist = sidata.contact_history;
     const double gap = -sidata.deltan;
-    if (!bridgeActive(hist, gap, true, update, sidata.i, sidata.j)) return;
+    if (!bridgeActive(hist, gap, true, store, sidata.i, sidata.j)) return;
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
     countActive(sidata.i, sidata.j);
-    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj, sidata.meff, hist, update);
+    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj, sidata.meff, hist, store);
     addForce(Fn, sidata.en, i_forces, j_forces);
   }
 
   void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces) {
     if (is_wall_ || !active_ || !wet_[scdata.itype] || !wet_[scdata.jtype]) return;
-    const bool update = scdata.computeflag && scdata.shearupdate;
+    const bool store = scdata.computeflag && scdata.shearupdate;
     double *const hist = scdata.contact_history;
     const double r = std::sqrt(scdata.rsq);
     const double gap = r - scdata.radsum;
-    const bool bridged = bridgeActive(hist, gap, false, update, scdata.i, scdata.j);
+    const bool bridged = bridgeActive(hist, gap, false, store, scdata.i, scdata.j);
     // keep the history of every wet pair that has a state: a bridge must
     // persist, and under `initial` a pair known to have no bridge must not
     // look new after a restart
@@ -198,7 +192,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       mj = atom->mass[scdata.jtype];
     }
     const double meff = mi * mj / (mi + mj);
-    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, meff, hist, update);
+    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, meff, hist, store);
     scdata.has_force_update = true;
     addForce(Fn, en, i_forces, j_forces);
   }
@@ -206,17 +200,36 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
  private:
   static const char *caller() { return "cohesion model richefeu/capillary/viscous"; }
 
+  /* per-atom counters [active bridges, bridges lost]; they migrate with the
+   * atoms and go into restart files ("yes"); read by compute bridges/atom.
+   * When the fix is (re)created after read_restart, LIGGGHTS restores its
+   * per-atom values from the restart file. */
+  void ensureCountsFix() {
+    Fix *existing = modify->find_fix_id("agglo_bridge_counts");
+    fix_counts_ = existing && std::strcmp(existing->style, "property/atom") == 0
+                      ? static_cast<FixPropertyAtom *>(existing)
+                      : 0;
+    if (!fix_counts_) {
+      const char *fixarg[10] = {"agglo_bridge_counts", "all", "property/atom", "agglo_bridge_counts", "vector",
+                                "yes", "no", "no", "0", "0"};
+      fix_counts_ = modify->add_fix_property_atom(10, const_cast<char **>(fixarg), caller());
+      // the counters start at 0 anyway; without this the first run's setup
+      // would reset them after the setup force pass has filled them
+      fix_counts_->just_created = 0;
+    }
+  }
+
   int stateOf(double *hist) const { return static_cast<int>(hist[state_offset_] + 0.5); }
 
   /* Bridge bookkeeping of one wet pair; returns whether it carries a bridge
    * in this pass.  State transitions are stored only on passes that update
    * history (not in setup or in a compute pair/gran/local pass). */
-  inline bool bridgeActive(double *hist, double gap, bool touching, bool update, int i, int j) {
+  inline bool bridgeActive(double *hist, double gap, bool touching, bool store, int i, int j) {
     double &state = hist[state_offset_];
     const int s = static_cast<int>(state + 0.5);
     if (s == STATE_BRIDGE) {
       if (gap <= drupt_) return true;
-      if (update) {
+      if (store) {
         state = STATE_NONE;
         countLost(i, j);
       }
@@ -228,13 +241,13 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     else  // initial: only on the first updating pass of this model
       form = (s == STATE_UNSEEN) && !formed_ && gap <= drupt_;
     if (form) {
-      if (update) {
+      if (store) {
         state = STATE_BRIDGE;
         hist[gap_valid_offset_] = 0.;
       }
       return true;
     }
-    if (update && s == STATE_UNSEEN) state = STATE_NONE;
+    if (store && s == STATE_UNSEEN) state = STATE_NONE;
     return false;
   }
 

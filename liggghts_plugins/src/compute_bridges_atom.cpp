@@ -2,11 +2,14 @@
 #include "compute_bridges_atom.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
+
+#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -20,12 +23,12 @@ ComputeBridgesAtom::ComputeBridgesAtom(LAMMPS *lmp, int &iarg, int narg, char **
 ComputeBridgesAtom::~ComputeBridgesAtom() { memory->destroy(values_); }
 
 void ComputeBridgesAtom::init() {
-  fix_counts_ = static_cast<FixPropertyAtom *>(
-      modify->find_fix_property("agglo_bridge_counts", "property/atom", "vector", 2, 0, style, false));
-  if (!fix_counts_)
-    error->all(FLERR,
-               "compute bridges/atom needs a pair_style gran with cohesion richefeu/capillary/viscous defined before "
-               "it (the model keeps the counters)");
+  Fix *fix = modify->find_fix_id("agglo_bridge_counts");
+  fix_counts_ = fix && std::strcmp(fix->style, "property/atom") == 0 ? static_cast<FixPropertyAtom *>(fix) : 0;
+  // without a liquid-bridge model there are no bridges: report zeros
+  if (!fix_counts_ && comm->me == 0)
+    error->warning(FLERR,
+                   "compute bridges/atom: no pair_style gran with cohesion richefeu/capillary/viscous, all counts are 0");
 }
 
 void ComputeBridgesAtom::compute_peratom() {
@@ -36,11 +39,11 @@ void ComputeBridgesAtom::compute_peratom() {
     memory->create(values_, nmax_, 2, "bridges/atom:values");
     array_atom = values_;
   }
-  double **counts = fix_counts_->array_atom;
+  double **counts = fix_counts_ ? fix_counts_->array_atom : 0;
   const int nlocal = atom->nlocal;
   int *mask = atom->mask;
   for (int i = 0; i < nlocal; ++i) {
-    const bool in = mask[i] & groupbit;
+    const bool in = counts && (mask[i] & groupbit);
     values_[i][0] = in ? counts[i][0] : 0.;
     values_[i][1] = in ? counts[i][1] : 0.;
   }

@@ -1,0 +1,380 @@
+"""richefeu/capillary/viscous against closed forms (seed 001 Eqs. 4-11).
+
+Every expected number comes from agglo.capillary, an independent numpy
+implementation of the law, or from an exact solution derived from it.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from agglo import capillary as cap
+from agglo.io import read_dump
+from agglo.liggghts import run_deck
+from conftest import DECKS, liggghts_error
+
+RHO = 2600.0
+
+
+def mass(d: float) -> float:
+    return RHO * math.pi / 6.0 * d**3
+
+
+def atoms(table: pd.DataFrame, step: int | None = None) -> tuple[pd.Series, pd.Series]:
+    snap = table[table["step"] == (table["step"].max() if step is None else step)]
+    return snap[snap["id"] == 1].iloc[0], snap[snap["id"] == 2].iloc[0]
+
+
+def surface_gap(table: pd.DataFrame, d1: float, d2: float) -> pd.Series:
+    wide = table.pivot(index="step", columns="id", values="x")
+    return wide[2] - wide[1] - 0.5 * (d1 + d2)
+
+
+# --------------------------------------------------------------------------
+# force law
+
+
+D1, D2, THETA, VB, GAMMA, C = 1.0e-3, 1.6e-3, 0.3, 2.0e-12, 0.05, 0.9
+DRUPT = cap.rupture_distance(VB, THETA)
+
+
+@pytest.mark.parametrize(
+    "gap",
+    [-2.0e-6, 0.0, 1.0e-7, 3.0e-6, 2.0e-5, 6.0e-5, DRUPT * (1 - 1e-6), DRUPT * (1 + 1e-6)],
+    ids=["overlap", "zero", "1e-7", "3e-6", "2e-5", "6e-5", "below_rupture", "above_rupture"],
+)
+def test_force_versus_gap_matches_closed_form(two_particles, gap: float) -> None:
+    common = dict(gap=gap, d1=D1, d2=D2, theta=THETA, vb=VB, gamma=GAMMA, nsteps=0)
+    wet = two_particles(**common)
+    dry = two_particles(cohesion=0, **common)
+    w1, _ = atoms(wet)
+    d1, _ = atoms(dry)
+    actual_gap = float(surface_gap(wet, D1, D2).iloc[0])
+    expected = -float(cap.capillary_force(actual_gap, D1 / 2, D2 / 2, GAMMA, THETA, VB, C))
+    # atom 1 sits at x = 0, left of atom 2: an attractive bridge pulls it to +x
+    bridge_force = w1["fx"] - d1["fx"]
+    if gap > DRUPT:
+        assert bridge_force == 0.0
+    else:
+        assert expected > 0
+        assert bridge_force == pytest.approx(expected, rel=1e-9)
+
+
+def test_decay_prefactor_property_changes_the_law(two_particles, tmp_path: Path) -> None:
+    """capillaryDecayPrefactor (default 0.9) enters lambda."""
+    deck = tmp_path / "in.c"
+    deck.write_text(
+        (DECKS / "two_particles.in").read_text().replace(
+            "fix c6 all", "fix c7 all property/global capillaryDecayPrefactor scalar 0.6\nfix c6 all"
+        )
+    )
+    from conftest import TWO_PARTICLE_DEFAULTS
+
+    variables = {**TWO_PARTICLE_DEFAULTS, "gap": 2e-5, "d1": D1, "d2": D2, "theta": THETA, "vb": VB, "gamma": GAMMA}
+    run_deck(deck, tmp_path / "run", variables, timeout=60)
+    table = read_dump(tmp_path / "run" / "dump.txt")
+    gap = float(surface_gap(table, D1, D2).iloc[0])
+    expected = -float(cap.capillary_force(gap, D1 / 2, D2 / 2, GAMMA, THETA, VB, 0.6))
+    assert atoms(table)[0]["fx"] == pytest.approx(expected, rel=1e-9)
+
+
+# --------------------------------------------------------------------------
+# bridge life cycle (the spheres move at constant velocity: fix setforce 0)
+
+
+def _cycle(two_particles, formation: str, gap0: float, vrel: float, n1: int, n2: int, n3: int) -> pd.DataFrame:
+    return two_particles(
+        formation=formation, gap=gap0, frozen=1, dt=1e-7, every=1,
+        v1=-vrel / 2, v2=vrel / 2, nsteps=n1,
+        v1b=vrel / 2, v2b=-vrel / 2, nsteps2=n2,
+        v1c=-vrel / 2, v2c=vrel / 2, nsteps3=n3,
+    )
+
+
+def _history(table: pd.DataFrame) -> pd.DataFrame:
+    one = table[table["id"] == 1].drop_duplicates("step", keep="last").set_index("step")
+    out = pd.DataFrame({"active": one["c_br[1]"], "lost": one["c_br[2]"]})
+    out["gap"] = surface_gap(table.drop_duplicates(["step", "id"], keep="last"), 1e-3, 1e-3)
+    return out
+
+
+def test_initial_bridge_breaks_on_first_step_beyond_rupture_and_never_reforms(two_particles) -> None:
+    vb, theta = 1e-12, 0.0
+    drupt = cap.rupture_distance(vb, theta)
+    vrel, dt = 5.0, 1e-7
+    gap0 = drupt - 40.5 * vrel * dt  # passes d_rupt between steps 40 and 41
+    table = _cycle(two_particles, "initial", gap0, vrel, 80, 300, 0)
+    h = _history(table)
+    beyond = h[h["gap"] > drupt]
+    first = int(beyond.index.min())
+    assert first == 41
+    assert (h.loc[: first - 1, "active"] == 1).all()
+    assert (h.loc[first:, "active"] == 0).all(), "a broken bridge must never re-form under `initial`"
+    assert (h.loc[first:, "lost"] == 1).all() and (h.loc[: first - 1, "lost"] == 0).all()
+    assert h["gap"].min() < 0, "the spheres were brought back into contact"
+
+
+def test_contact_bridge_forms_on_touching_and_breaks_beyond_rupture(two_particles) -> None:
+    drupt = cap.rupture_distance(1e-12, 0.0)
+    vrel = 5.0
+    # start apart (no bridge), come into contact, separate again beyond d_rupt
+    table = _cycle(two_particles, "contact", 2.0e-5, -vrel, 100, 400, 0)
+    h = _history(table)
+    touching = h[h["gap"] <= 0]
+    assert not touching.empty
+    first_touch = int(touching.index.min())
+    assert (h.loc[: first_touch - 1, "active"] == 0).all(), "no bridge before the first contact"
+    after = h.loc[first_touch:]
+    assert after["active"].iloc[0] == 1
+    apart = after[after["gap"] > drupt]
+    assert not apart.empty
+    rupture = int(apart.index.min())
+    assert (h.loc[first_touch : rupture - 1, "active"] == 1).all()
+    assert (h.loc[rupture:, "active"] == 0).all() and (h.loc[rupture:, "lost"] == 1).all()
+
+
+def test_contact_bridge_reforms_after_rupture(two_particles) -> None:
+    drupt = cap.rupture_distance(1e-12, 0.0)
+    vrel = 5.0
+    # touching -> apart beyond rupture -> back into contact
+    table = _cycle(two_particles, "contact", -1.2e-6, vrel, 300, 400, 0)
+    h = _history(table)
+    rupture = int(h[h["gap"] > drupt].index.min())
+    back = h.loc[rupture:]
+    retouch = int(back[back["gap"] <= 0].index.min())
+    assert (h.loc[rupture : retouch - 1, "active"] == 0).all()
+    assert h.loc[retouch, "active"] == 1
+    assert h.loc[retouch, "lost"] == 1
+
+
+# --------------------------------------------------------------------------
+# lubrication alone (gamma_s = 0)
+
+D, ETA, DELTA0 = 1.0e-3, 1.0, 1.0e-8
+MEFF = mass(D) / 2
+DT_LIMIT = cap.explicit_lubrication_dt_limit(MEFF, D / 2, D / 2, ETA, DELTA0)
+
+
+def _approach(two_particles, lubrication: str, gap0: float, vrel: float, dt: float, nsteps: int) -> pd.DataFrame:
+    vb = cap.bridge_volume_from_rupture(1.2 * gap0, 0.0)  # the bridge spans the whole approach
+    table = two_particles(
+        gamma=0.0, eta=ETA, delta0=DELTA0, vb=vb, lubrication=lubrication, gap=gap0,
+        v1=vrel / 2, v2=-vrel / 2, dt=dt, nsteps=nsteps, every=1, check=True,
+    )
+    return table
+
+
+def _half_step_velocity(table: pd.DataFrame, dt: float) -> pd.DataFrame:
+    """Closing speed v_{n+1/2} = (gap_n - gap_{n+1})/dt from the positions."""
+    gap = surface_gap(table, D, D)
+    v = (gap.shift(0) - gap.shift(-1)) / dt
+    return pd.DataFrame({"gap": gap, "gap_next": gap.shift(-1), "v": v}).dropna()
+
+
+def test_lubrication_explicit_matches_closed_form_at_small_dt(two_particles) -> None:
+    dt = DT_LIMIT / 100
+    gap0 = 1000 * DELTA0
+    vrel = 2 * 1.5 * math.pi * (D / 2) ** 2 * ETA / MEFF * math.log(1001)  # about half is lost
+    table = _approach(two_particles, "explicit", gap0, vrel, dt, 6000)
+    h = _half_step_velocity(table, dt)
+    h = h[h["gap_next"] > 0]
+    assert len(h) > 1000
+    ref = h.iloc[0]
+    mid = 0.5 * (h["gap"] + h["gap_next"])
+    expected = cap.lubrication_approach_velocity(mid, ref["v"], 0.5 * (ref["gap"] + ref["gap_next"]), D / 2, D / 2,
+                                                  ETA, DELTA0, MEFF)
+    assert h["v"].iloc[-1] < 0.7 * ref["v"], "the lubrication force must have slowed the pair"
+    rel = np.abs(h["v"] - expected) / ref["v"]
+    assert rel.max() < 1e-3
+
+
+def test_lubrication_stable_bounded_far_beyond_explicit_limit(two_particles) -> None:
+    dt = 10 * DT_LIMIT
+    gap0 = 1.0e5 * DELTA0
+    cprime_over_m = 1.5 * math.pi * (D / 2) ** 2 * ETA / MEFF
+    vrel = 2 * cprime_over_m * math.log(1.0e5)
+    nsteps = 700
+    stable = _approach(two_particles, "stable", gap0, vrel, dt, nsteps)
+    h = _half_step_velocity(stable, dt)
+    approach = h[h["gap_next"] > 0].iloc[1:]  # the first step has no previous gap
+    assert len(approach) > 100
+    # the impulse of step n covers the displacement up to gap_n and sets
+    # v_{n+1/2}: compare v_{n+1/2} with the closed form at gap_n
+    ref = approach.iloc[0]
+    expected = cap.lubrication_approach_velocity(approach["gap"], ref["v"], ref["gap"], D / 2, D / 2, ETA,
+                                                  DELTA0, MEFF)
+    assert np.max(np.abs(approach["v"] - expected) / ref["v"]) < 0.01
+    # bounded: dissipative forces only, the kinetic energy never exceeds its start
+    v1 = stable[stable["id"] == 1]["vx"].to_numpy()
+    assert np.all(np.isfinite(v1)) and np.max(np.abs(v1)) <= vrel / 2 * (1 + 1e-9)
+
+    explicit = _approach(two_particles, "explicit", gap0, vrel, dt, nsteps)
+    v1e = explicit[explicit["id"] == 1]["vx"].to_numpy()
+    # the explicit force at the same step overshoots once the gap is small:
+    # the speed grows without bound (or the atoms leave the box)
+    assert (not np.all(np.isfinite(v1e))) or np.max(np.abs(v1e)) > 10 * vrel or len(v1e) < len(v1)
+
+
+# --------------------------------------------------------------------------
+# energy: capillary work from contact to rupture
+
+
+def test_capillary_work_from_contact_to_rupture(two_particles) -> None:
+    gamma, theta, vb = 0.072, 0.25, 1e-12
+    drupt = cap.rupture_distance(vb, theta)
+    gap0 = 1e-12
+    vrel, dt = 0.5, 1e-8
+    nsteps = int(1.3 * drupt / vrel / dt)
+    table = two_particles(gamma=gamma, theta=theta, vb=vb, gap=gap0, v1=-vrel / 2, v2=vrel / 2, dt=dt,
+                          nsteps=nsteps, every=nsteps)
+    a, b = atoms(table)
+    m = mass(1e-3)
+    ke0 = 0.5 * m * 2 * (vrel / 2) ** 2
+    ke1 = 0.5 * m * (a["vx"] ** 2 + b["vx"] ** 2)
+    lam = float(cap.decay_length(5e-4, 5e-4, vb))
+    kappa_r = 2 * math.pi * gamma * math.cos(theta) * 5e-4
+    work = kappa_r * lam * (math.exp(-gap0 / lam) - math.exp(-drupt / lam))
+    assert work == pytest.approx(cap.capillary_work(5e-4, 5e-4, gamma, theta, vb), rel=1e-6)
+    assert float(surface_gap(table, 1e-3, 1e-3).iloc[-1]) > drupt
+    assert ke0 - ke1 == pytest.approx(work, rel=1e-4)
+    # momentum is conserved by the pair force
+    assert abs(a["vx"] + b["vx"]) < 1e-12 * vrel
+
+
+# --------------------------------------------------------------------------
+# wet / dry
+
+
+def test_dry_wet_pair_is_exactly_the_plain_contact(two_particles) -> None:
+    common = dict(gap=2e-6, v1=0.05, v2=-0.05, nsteps=600, every=10, eta=0.5)
+    wet_dry = two_particles(type2=2, wet2=0, **common)
+    plain = two_particles(type2=2, wet2=0, cohesion=0, **common)
+    assert (wet_dry["fx"].abs() > 0).any(), "the spheres collide"
+    cols = ["x", "vx", "fx"]
+    pd.testing.assert_frame_equal(wet_dry[cols], plain[cols], check_exact=True)
+    assert (wet_dry["c_br[1]"] == 0).all()
+
+
+def test_bridges_only_between_wet_types(two_particles) -> None:
+    table = two_particles(type2=2, wet2=1, gap=1e-5, nsteps=3)
+    assert (table[table["step"] > 0]["c_br[1]"] == 1).all()
+    table = two_particles(type2=2, wet2=0, gap=1e-5, nsteps=3)
+    assert (table["c_br[1]"] == 0).all() and (table["fx"] == 0).all()
+
+
+# --------------------------------------------------------------------------
+# MPI and restart
+
+
+CLUSTER = {"eta": 0.01, "lubrication": "stable", "formation": "initial", "write_restart": 0}
+
+
+def _last(path: Path) -> pd.DataFrame:
+    table = read_dump(path)
+    return table[table["step"] == table["step"].max()].set_index("id").sort_index()
+
+
+def _bridge_series(output: str) -> list[tuple[int, ...]]:
+    rows = []
+    for line in output.splitlines():
+        words = line.split()
+        if len(words) == 4 and all(w.replace(".", "").isdigit() for w in words):
+            rows.append(tuple(int(float(w)) for w in words))
+    return rows
+
+
+def test_mpi_two_ranks_equal_serial(tmp_path: Path, agglo_launcher: Path, mpi: None) -> None:
+    results = {}
+    for n in (1, 2):
+        out = run_deck(DECKS / "wet_cluster.in", tmp_path / f"np{n}",
+                       {**CLUSTER, "nsteps": 3000, "dumpevery": 3000, "out": "d.txt"}, nprocs=n, timeout=120)
+        results[n] = (_bridge_series(out.output), _last(tmp_path / f"np{n}" / "d.txt"))
+    series1, series2 = results[1][0], results[2][0]
+    assert series1 == series2
+    assert series1[-1][3] > 0, "some bridges ruptured in the run"
+    a, b = results[1][1], results[2][1]
+    for col in ("x", "y", "z"):
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-13)
+    for col in ("vx", "vy", "vz"):
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-9)
+    assert (a["c_br[2]"] == b["c_br[2]"]).all()
+
+
+def test_restart_continues_with_the_same_bridges(tmp_path: Path, agglo_launcher: Path) -> None:
+    full = run_deck(DECKS / "wet_cluster.in", tmp_path / "full",
+                    {**CLUSTER, "nsteps": 3000, "dumpevery": 1000, "out": "d.txt"}, timeout=120)
+    first = run_deck(DECKS / "wet_cluster.in", tmp_path / "part",
+                     {**CLUSTER, "nsteps": 2000, "dumpevery": 1000, "out": "d.txt", "write_restart": 1}, timeout=120)
+    second = run_deck(DECKS / "wet_cluster_restart.in", tmp_path / "part",
+                      {**CLUSTER, "restart_in": "cluster.restart", "nsteps": 1000, "dumpevery": 1000, "out": "e.txt"},
+                      timeout=120)
+    s_full = [r for r in _bridge_series(full.output) if r[0] > 2000]
+    s_rest = [r for r in _bridge_series(second.output) if r[0] > 2000]
+    assert s_full and s_full == s_rest, "same bridges, same rupture steps after the restart"
+    lost_before = [r for r in _bridge_series(first.output) if r[0] == 2000][-1][3]
+    assert s_full[-1][3] > lost_before, "ruptures happen after the restart point"
+    a, b = _last(tmp_path / "full" / "d.txt"), _last(tmp_path / "part" / "e.txt")
+    assert (a["c_br[2]"] == b["c_br[2]"]).all() and (a["c_br[1]"] == b["c_br[1]"]).all()
+    # stock LIGGGHTS restores frictional contact history only to ~1e-5 (see
+    # docs/models/richefeu_capillary_viscous.md); positions stay within 1e-9 m
+    for col in ("x", "y", "z"):
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-9)
+
+
+# --------------------------------------------------------------------------
+# bad parameters
+
+
+@pytest.mark.parametrize(
+    "override, words",
+    [
+        ({"gamma": -0.1}, ["surfaceTension", "-0.1", ">= 0"]),
+        ({"theta": 1.6}, ["bridgeContactAngle", "1.6", "[0, pi/2)"]),
+        ({"theta": -0.1}, ["bridgeContactAngle", "-0.1"]),
+        ({"theta": 30}, ["bridgeContactAngle", "30", "radians, not degrees"]),
+        ({"vb": 0.0}, ["bridgeVolume", "0", "> 0"]),
+        ({"vb": -1e-12}, ["bridgeVolume", "-1e-12"]),
+        ({"eta": -1.0}, ["fluidViscosity", "-1", ">= 0"]),
+        ({"delta0": 0.0}, ["lubricationRoughness", "0", "> 0"]),
+        ({"wet2": 2}, ["wetTypes", "2", "type 2", "0 = dry or 1 = wet"]),
+    ],
+)
+def test_bad_parameter_is_reported(two_particles, override: dict, words: list[str]) -> None:
+    two_particles(check=False, **override)
+    message = liggghts_error(two_particles.last)
+    for word in words:
+        assert word in message, message
+
+
+def _deck_error(tmp_path: Path, old: str, new: str) -> str:
+    from conftest import TWO_PARTICLE_DEFAULTS
+
+    text = (DECKS / "two_particles.in").read_text()
+    assert old in text
+    deck = tmp_path / "in.bad"
+    deck.write_text(text.replace(old, new))
+    return liggghts_error(run_deck(deck, tmp_path / "run", TWO_PARTICLE_DEFAULTS, check=False, timeout=60))
+
+
+def test_bad_decay_prefactor(tmp_path: Path, agglo_launcher: Path) -> None:
+    message = _deck_error(tmp_path, "fix c6 all", "fix c7 all property/global capillaryDecayPrefactor scalar 0\nfix c6 all")
+    assert "capillaryDecayPrefactor" in message and "= 0" in message and "> 0" in message
+
+
+def test_wet_types_of_wrong_length(tmp_path: Path, agglo_launcher: Path) -> None:
+    message = _deck_error(tmp_path, "wetTypes peratomtype 1 ${wet2}", "wetTypes peratomtype 1")
+    assert "wetTypes" in message and "1 values" in message and "2 atom types" in message
+
+
+@pytest.mark.parametrize("prop", ["surfaceTension", "bridgeContactAngle", "bridgeVolume", "fluidViscosity",
+                                  "lubricationRoughness", "wetTypes"])
+def test_missing_property(tmp_path: Path, agglo_launcher: Path, prop: str) -> None:
+    text = (DECKS / "two_particles.in").read_text()
+    line = next(l for l in text.splitlines() if f"property/global {prop} " in l)
+    message = _deck_error(tmp_path, line, "")
+    assert prop in message and "no such fix is defined" in message
