@@ -378,3 +378,28 @@ def test_missing_property(tmp_path: Path, agglo_launcher: Path, prop: str) -> No
     line = next(l for l in text.splitlines() if f"property/global {prop} " in l)
     message = _deck_error(tmp_path, line, "")
     assert prop in message and "no such fix is defined" in message
+
+
+def test_pair_gran_local_reports_bridge_force_and_branch_vector(tmp_path: Path, agglo_launcher: Path) -> None:
+    """Per-pair output for seed 003 Eq. 11: a bridge beyond touching is listed."""
+    from conftest import TWO_PARTICLE_DEFAULTS
+
+    text = (DECKS / "two_particles.in").read_text().replace(
+        "run             ${nsteps}\n",
+        "compute pgl all pair/gran/local pos id force\n"
+        "dump pl all local 1 pairs.txt c_pgl[1] c_pgl[4] c_pgl[7] c_pgl[8] c_pgl[10]\n"
+        'dump_modify pl format "%.17g %.17g %g %g %.17g"\n'
+        "run             ${nsteps}\n",
+        1,
+    )
+    deck = tmp_path / "in.pgl"
+    deck.write_text(text)
+    variables = {**TWO_PARTICLE_DEFAULTS, "gap": 3e-5, "d1": D1, "d2": D2, "theta": THETA, "vb": VB, "gamma": GAMMA}
+    run_deck(deck, tmp_path / "run", variables, timeout=60)
+    lines = (tmp_path / "run" / "pairs.txt").read_text().splitlines()
+    entry = lines[lines.index(next(l for l in lines if l.startswith("ITEM: ENTRIES"))) + 1].split()
+    x1, x2, fx = float(entry[0]), float(entry[1]), float(entry[4])
+    gap = x2 - x1 - 0.5 * (D1 + D2)
+    assert gap == pytest.approx(3e-5, rel=1e-9)
+    expected = -float(cap.capillary_force(gap, D1 / 2, D2 / 2, GAMMA, THETA, VB))
+    assert fx == pytest.approx(expected, rel=1e-9)

@@ -52,8 +52,9 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
  public:
   enum { FORM_INITIAL = 0, FORM_CONTACT = 1 };
   enum { LUB_EXPLICIT = 0, LUB_STABLE = 1 };
-  // bridge_state history value
-  enum { STATE_UNSEEN = 0, STATE_BRIDGE = 1, STATE_NONE = 2 };
+  // bridge_state history value; STATE_BRIDGE_GAP: a bridge whose
+  // bridge_gap_prev holds the gap of the previous step (stable lubrication)
+  enum { STATE_UNSEEN = 0, STATE_BRIDGE = 1, STATE_NONE = 2, STATE_BRIDGE_GAP = 3 };
 
   CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb)
       : CohesionModelBase(lmp, hsetup, cmb),
@@ -62,7 +63,6 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         lubrication_(LUB_EXPLICIT),
         state_offset_(-1),
         gap_offset_(-1),
-        gap_valid_offset_(-1),
         active_(false),
         do_cap_(false),
         do_lub_(false),
@@ -72,10 +72,9 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         kappa_(0.), drupt_(0.), lam_pref_(0.), lub_pref_(0.), log_delta0_(0.),
         fix_counts_(0) {
     if (!is_wall_) {
-      // all three are symmetric in i, j: newton flag "0"
+      // both are symmetric in i, j: newton flag "0"
       state_offset_ = hsetup->add_history_value("bridge_state", "0");
       gap_offset_ = hsetup->add_history_value("bridge_gap_prev", "0");
-      gap_valid_offset_ = hsetup->add_history_value("bridge_gap_valid", "0");
     }
   }
 
@@ -227,7 +226,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   inline bool bridgeActive(double *hist, double gap, bool touching, bool store, int i, int j) {
     double &state = hist[state_offset_];
     const int s = static_cast<int>(state + 0.5);
-    if (s == STATE_BRIDGE) {
+    if (s == STATE_BRIDGE || s == STATE_BRIDGE_GAP) {
       if (gap <= drupt_) return true;
       if (store) {
         state = STATE_NONE;
@@ -241,10 +240,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     else  // initial: only on the first updating pass of this model
       form = (s == STATE_UNSEEN) && !formed_ && gap <= drupt_;
     if (form) {
-      if (store) {
-        state = STATE_BRIDGE;
-        hist[gap_valid_offset_] = 0.;
-      }
+      if (store) state = STATE_BRIDGE;
       return true;
     }
     if (store && s == STATE_UNSEEN) state = STATE_NONE;
@@ -277,7 +273,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       } else {
         const double dt = update->dt;
         double J;  // impulse over this step, > 0 repulsive
-        if (hist[gap_valid_offset_] > 0.5) {
+        if (stateOf(hist) == STATE_BRIDGE_GAP) {
           // exact impulse of the law along the displacement of the last step
           J = cprime * (phi(hist[gap_offset_]) - phi(gap));
           // a viscous force never drives the relative motion and never
@@ -293,7 +289,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         F += J / dt;
         if (store) {
           hist[gap_offset_] = gap;
-          hist[gap_valid_offset_] = 1.;
+          hist[state_offset_] = STATE_BRIDGE_GAP;
         }
       }
     }
@@ -395,7 +391,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   const bool is_wall_;
   int formation_;
   int lubrication_;
-  int state_offset_, gap_offset_, gap_valid_offset_;
+  int state_offset_, gap_offset_;
   bool active_, do_cap_, do_lub_;
   bool formed_;        // the `initial` bridges have been created
   bool pass_updates_;  // the current pass stores history

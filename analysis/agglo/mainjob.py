@@ -1,0 +1,45 @@
+"""The README's main job."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from .paths import repo_root
+
+
+def main_job(out: str = "results/main-job", cores: int | None = None) -> int:
+    """Run the default Snakemake sweep (``workflows/config/default.yaml``).
+
+    It generates the wet agglomerates, runs the default impact sweep through
+    ``liggghts-agglo``, analyses the runs and ends in the master-curve figures
+    and the HTML report under ``results/``.
+
+    Parameters
+    ----------
+    out : str
+        Folder for the report (relative to the repository root).
+    cores : int, optional
+        Cores for Snakemake (default: all).
+
+    Returns
+    -------
+    int
+        Exit status of Snakemake.
+    """
+    root = repo_root()
+    snakemake = shutil.which("snakemake") or str(Path(sys.executable).with_name("snakemake"))
+    cores_arg = str(cores) if cores else "all"
+    cmd = [snakemake, "--snakefile", str(root / "Snakefile"), "--directory", str(root), "--cores", cores_arg,
+           "--configfile", str(root / "workflows" / "config" / "default.yaml")]
+    status = subprocess.call(cmd, cwd=root)
+    if status != 0:
+        return status
+    report = root / out / "report.html"
+    report.parent.mkdir(parents=True, exist_ok=True)
+    status = subprocess.call(cmd + ["--report", str(report)], cwd=root)
+    if status == 0:
+        print(f"\nmain job done: figures in {root / 'results' / 'figures'}, report {report}")
+    return status
