@@ -1,0 +1,26 @@
+# agglo: parameter sweeps of the agglomerate scenes, their analysis and the
+# master curves.  Main job:  snakemake --cores all
+#   (config: workflows/config/default.yaml; another: --configfile FILE)
+# Report:                    snakemake --report results/report.html
+# Cluster:                   see docs/workflow.md (profiles in workflows/profiles/slurm)
+
+from snakemake.utils import min_version
+
+min_version("7.21")
+
+
+# the default sweep unless a config is given (--configfile), which replaces
+# it rather than being merged into it
+if not config:
+
+    configfile: "workflows/config/default.yaml"
+
+
+include: "workflows/rules/common.smk"
+include: "workflows/rules/impact.smk"
+
+
+rule all:
+    input:
+        scene_targets(),
+    default_target: True

@@ -1,0 +1,148 @@
+"""Observables of the impact scene (seed 003).
+
+Inputs are the tables the impact deck writes, read with :func:`read_timeseries`
+and :func:`read_pairs`, or any DataFrames with the same columns.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .dimensionless import capillary_number, capillary_stokes_number, cohesive_stress, stokes_number
+
+TIMESERIES_COLUMNS = ["t", "vz_cm", "z_cm", "z_low", "z_top", "bonds", "lost", "v_mean"]
+PAIR_COLUMNS = ["z_i", "z_j", "id_i", "id_j", "fz"]
+
+
+def read_timeseries(path: str | Path) -> pd.DataFrame:
+    """Time series of the impact deck (``fix print`` file ``timeseries.txt``)."""
+    table = pd.read_csv(path, sep=r"\s+", comment="#", names=TIMESERIES_COLUMNS, skiprows=1)
+    return table.astype(float)
+
+
+def read_pairs(path: str | Path) -> pd.DataFrame:
+    """Pair table of the impact deck (``dump local`` of ``compute pair/gran/local``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``step z_i z_j id_i id_j fz``: ``fz`` is the z force on i
+        from j; a pair listed twice (ghost pairs under MPI) is kept once.
+    """
+    rows = []
+    lines = Path(path).read_text().splitlines()
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            step = int(lines[k + 1])
+            n = int(lines[k + 3])
+            for line in lines[k + 9 : k + 9 + n]:
+                w = line.split()
+                rows.append((step, float(w[0]), float(w[1]), int(float(w[2])), int(float(w[3])), float(w[4])))
+            k += 9 + n
+        else:
+            k += 1
+    table = pd.DataFrame(rows, columns=["step", *PAIR_COLUMNS])
+    key_lo = np.minimum(table["id_i"], table["id_j"])
+    key_hi = np.maximum(table["id_i"], table["id_j"])
+    return table.loc[~pd.DataFrame({"s": table["step"], "a": key_lo, "b": key_hi}).duplicated()].reset_index(drop=True)
+
+
+def sigma_zz(pairs: pd.DataFrame, volume: float) -> pd.DataFrame:
+    """Vertical stress of the pair network (seed 003 Eq. 11).
+
+    ``sigma_zz = (1/V_a) sum_k f_z^k l_z^k`` with ``l_z = z_i - z_j`` the
+    branch vector from j to i and ``f_z`` the force on i; positive in
+    compression.
+
+    Parameters
+    ----------
+    pairs : pandas.DataFrame
+        Columns ``step z_i z_j fz`` (one row per interacting pair and step).
+    volume : float
+        Agglomerate volume V_a [m^3].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``step sigma_zz n_pairs``.
+    """
+    if volume <= 0:
+        raise ValueError(f"volume = {volume!r} m^3 is not allowed: it must be > 0")
+    work = pairs.assign(fl=pairs["fz"] * (pairs["z_i"] - pairs["z_j"]))
+    grouped = work.groupby("step")
+    return pd.DataFrame({"sigma_zz": grouped["fl"].sum() / volume, "n_pairs": grouped.size()}).reset_index()
+
+
+def peak_strength(stress: pd.DataFrame, npoints: int = 5) -> tuple[float, float]:
+    """Peak strength: mean and standard deviation of the ``npoints`` largest sigma_zz."""
+    top = np.sort(stress["sigma_zz"].to_numpy())[-npoints:]
+    return float(top.mean()), float(top.std(ddof=1)) if len(top) > 1 else 0.0
+
+
+def impact_velocity(series: pd.DataFrame, g: float, rtol: float = 1e-6) -> tuple[float, float]:
+    """Speed and time of impact.
+
+    Before contact the centre of mass falls freely, ``v_z(t) = v_z(0) - g t``
+    exactly; the first sample that departs from it (by more than ``rtol``)
+    follows the first contact with the plane.  The last free sample is
+    carried to contact with the exact free-fall relation:
+    ``v_i = sqrt(v^2 + 2 g z_low)``.
+
+    Returns
+    -------
+    v_i : float
+        Impact speed [m/s] (positive).
+    t_i : float
+        Impact time [s].
+    """
+    t = series["t"].to_numpy()
+    vz = series["vz_cm"].to_numpy()
+    free = vz[0] - g * (t - t[0])
+    departed = np.abs(vz - free) > rtol * np.maximum(np.abs(free), 1e-12)
+    if not departed.any() or departed[0]:
+        raise ValueError("the time series has no free-fall sample before the agglomerate touches the plane")
+    last = series.iloc[int(np.argmax(departed)) - 1]
+    v = abs(last["vz_cm"])
+    v_i = float(np.sqrt(v**2 + 2.0 * g * last["z_low"]))
+    t_i = float(last["t"] + (v_i - v) / g)
+    return v_i, t_i
+
+
+def summarize(
+    series: pd.DataFrame,
+    pairs: pd.DataFrame,
+    *,
+    volume: float,
+    n_particles: int,
+    d_mean: float,
+    rho: float,
+    gamma: float,
+    eta: float,
+    g: float,
+) -> pd.DataFrame:
+    """One-row summary of an impact run.
+
+    Columns: ``v_i t_i D0 D_stop_over_D0 Z_lost sigma_p sigma_p_std sigma_c
+    sigma_p_over_sigma_c gdot Ca St I_CS``.  ``Z_lost`` counts the bridges
+    lost since the drop started, per particle (each lost bridge counts for
+    both particles, as a lost coordination); ``gdot = v_i / D0``.
+    """
+    v_i, t_i = impact_velocity(series, g)
+    d0 = float(series["z_top"].iloc[0] - series["z_low"].iloc[0])
+    d_stop = float(series["z_top"].iloc[-1] - series["z_low"].iloc[-1])
+    z_lost = float((series["lost"].iloc[-1] - series["lost"].iloc[0]) / n_particles)
+    stress = sigma_zz(pairs, volume)
+    s_p, s_p_std = peak_strength(stress)
+    s_c = float(cohesive_stress(gamma, d_mean))
+    gdot = v_i / d0
+    ca = float(capillary_number(eta, gdot, d_mean, gamma))
+    st = float(stokes_number(rho, gdot, d_mean, eta))
+    return pd.DataFrame([{
+        "v_i": v_i, "t_i": t_i, "D0": d0, "D_stop_over_D0": d_stop / d0, "Z_lost": z_lost,
+        "sigma_p": s_p, "sigma_p_std": s_p_std, "sigma_c": s_c, "sigma_p_over_sigma_c": s_p / s_c,
+        "gdot": gdot, "Ca": ca, "St": st, "I_CS": float(capillary_stokes_number(ca, st)),
+    }])

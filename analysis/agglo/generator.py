@@ -1,0 +1,396 @@
+"""Dense wet agglomerates the way seeds 001 and 003 build them.
+
+1. diameters in ``[d_min, 2 d_min]`` in three size classes of equal total
+   volume (:func:`size_classes`);
+2. a loose random packing in a periodic cube (:func:`loose_packing`);
+3. isotropic compaction with LIGGGHTS (``workflows/decks/compact.in``,
+   :func:`compact`);
+4. a spherical probe grown from a centre until it holds exactly N particles
+   (:func:`probe`); those become the agglomerate, written as a LIGGGHTS data
+   file (:func:`write_data`) whose bridges are activated by the scene deck
+   (``bridge_formation initial``), which relaxes it again.
+
+All lengths in metres.  Functions take and return numpy arrays or pandas
+DataFrames with columns ``x y z d``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+CLASS_EDGES = (1.0, 4.0 / 3.0, 5.0 / 3.0, 2.0)  # in units of d_min
+
+
+def size_classes(d_min: float, n_total: int) -> pd.DataFrame:
+    """Diameters of three size classes of equal total volume.
+
+    Class k spans ``[e_k, e_{k+1}] d_min`` with edges 1, 4/3, 5/3, 2; inside a
+    class the diameters are evenly spread, and the class counts are chosen so
+    that the three class volumes are equal (to within one particle).
+
+    Parameters
+    ----------
+    d_min : float
+        Smallest diameter [m], > 0.
+    n_total : int
+        Approximate total number of particles, >= 30.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``d`` (diameter) and ``size_class`` (0, 1, 2), one row per
+        particle, shuffled deterministically.
+    """
+    if d_min <= 0:
+        raise ValueError(f"d_min = {d_min!r} m is not allowed: it must be > 0")
+    if n_total < 30:
+        raise ValueError(f"n_total = {n_total!r} is not allowed: need >= 30 particles for three classes")
+    mean_volume = []
+    for lo, hi in zip(CLASS_EDGES[:-1], CLASS_EDGES[1:]):
+        # mean of d^3 for d uniform in [lo, hi]
+        mean_volume.append((hi**4 - lo**4) / (4.0 * (hi - lo)))
+    weights = np.array([1.0 / v for v in mean_volume])
+    counts = np.maximum(np.rint(n_total * weights / weights.sum()).astype(int), 1)
+    rows = []
+    for k, (lo, hi) in enumerate(zip(CLASS_EDGES[:-1], CLASS_EDGES[1:])):
+        n = counts[k]
+        d = d_min * (lo + (hi - lo) * (np.arange(n) + 0.5) / n)
+        rows.append(pd.DataFrame({"d": d, "size_class": k}))
+    table = pd.concat(rows, ignore_index=True)
+    return table.sample(frac=1.0, random_state=12345).reset_index(drop=True)
+
+
+def class_volumes(table: pd.DataFrame) -> pd.Series:
+    """Total particle volume per size class (index: class)."""
+    return (np.pi / 6.0 * table["d"] ** 3).groupby(table["size_class"]).sum()
+
+
+def loose_packing(diameters: np.ndarray, phi: float, seed: int = 1, max_tries: int = 2000) -> tuple[np.ndarray, float]:
+    """Random sequential placement without overlap in a periodic cube.
+
+    Parameters
+    ----------
+    diameters : numpy.ndarray
+        Particle diameters [m] (largest first is placed first).
+    phi : float
+        Target solid fraction, in (0, 0.35] (random sequential addition jams
+        near 0.38).
+    seed : int
+        Random seed.
+    max_tries : int
+        Attempts per particle before giving up.
+
+    Returns
+    -------
+    positions : numpy.ndarray
+        (N, 3) centres, in the order of ``diameters``.
+    box : float
+        Edge of the periodic cube [m].
+    """
+    if not 0.0 < phi <= 0.35:
+        raise ValueError(f"phi = {phi!r} is not allowed: random placement needs 0 < phi <= 0.35")
+    d = np.asarray(diameters, dtype=float)
+    box = (np.sum(np.pi / 6.0 * d**3) / phi) ** (1.0 / 3.0)
+    rng = np.random.default_rng(seed)
+    order = np.argsort(-d)
+    pos = np.zeros((len(d), 3))
+    placed: list[int] = []
+    for idx in order:
+        for _ in range(max_tries):
+            trial = rng.uniform(0.0, box, 3)
+            if placed:
+                delta = pos[placed] - trial
+                delta -= box * np.rint(delta / box)
+                dist = np.sqrt((delta**2).sum(axis=1))
+                if np.any(dist < 0.5 * (d[placed] + d[idx])):
+                    continue
+            pos[idx] = trial
+            placed.append(idx)
+            break
+        else:
+            raise RuntimeError(f"could not place particle {idx} at phi = {phi}: lower phi")
+    return pos, box
+
+
+@dataclass
+class Agglomerate:
+    """A probe-selected agglomerate.
+
+    Attributes
+    ----------
+    particles : pandas.DataFrame
+        Columns ``x y z d size_class``, centred on the probe centre.
+    probe_radius : float
+        Radius of the smallest probe sphere that holds all N particles [m].
+    """
+
+    particles: pd.DataFrame
+    probe_radius: float
+
+    def packing_fraction(self) -> float:
+        """Solid fraction of the core, away from the probe's surface layer.
+
+        Particles whose centres lie within ``R_probe - d_max`` of the centre,
+        over that sphere's volume (the outer layer is depleted by the
+        fully-inside rule of the probe).
+        """
+        d = self.particles["d"].to_numpy()
+        r = np.sqrt((self.particles[["x", "y", "z"]].to_numpy() ** 2).sum(axis=1))
+        core = self.probe_radius - d.max()
+        if core <= 0:
+            return float("nan")
+        inside = r < core
+        return float(np.sum(np.pi / 6.0 * d[inside] ** 3) / (4.0 / 3.0 * np.pi * core**3))
+
+    def volume(self) -> float:
+        """Agglomerate volume: solid volume over the core packing fraction [m^3]."""
+        return float(np.sum(np.pi / 6.0 * self.particles["d"] ** 3) / self.packing_fraction())
+
+    def coordination(self, tolerance: float) -> float:
+        """Mean number of neighbours whose surface gap is below ``tolerance``."""
+        xyz = self.particles[["x", "y", "z"]].to_numpy()
+        d = self.particles["d"].to_numpy()
+        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (d[:, None] + d[None, :])
+        np.fill_diagonal(gap, np.inf)
+        return float((gap < tolerance).sum() / len(d))
+
+    def max_overlap(self) -> float:
+        """Largest overlap between two particles, relative to d_min."""
+        xyz = self.particles[["x", "y", "z"]].to_numpy()
+        d = self.particles["d"].to_numpy()
+        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (d[:, None] + d[None, :])
+        np.fill_diagonal(gap, np.inf)
+        return float(max(0.0, -gap.min()) / d.min())
+
+    def report(self, bond_gap: float) -> dict[str, float]:
+        """Packing fraction, coordination (gap < bond_gap), counts per class."""
+        out: dict[str, float] = {
+            "n": float(len(self.particles)),
+            "probe_radius": self.probe_radius,
+            "packing_fraction": self.packing_fraction(),
+            "volume": self.volume(),
+            "coordination": self.coordination(bond_gap),
+            "max_overlap_over_dmin": self.max_overlap(),
+        }
+        vols = class_volumes(self.particles)
+        for k in range(3):
+            out[f"count_class{k}"] = float((self.particles["size_class"] == k).sum())
+            out[f"volume_fraction_class{k}"] = float(vols.get(k, 0.0) / vols.sum())
+        return out
+
+
+def probe(packing: pd.DataFrame, box: float, n: int, centre: np.ndarray | None = None) -> Agglomerate:
+    """Grow a spherical probe from ``centre`` until it holds exactly ``n`` particles.
+
+    A particle is inside when its whole sphere is (distance + radius below the
+    probe radius); periodic images are taken into account.
+
+    Parameters
+    ----------
+    packing : pandas.DataFrame
+        Columns ``x y z d`` (and ``size_class``) of a periodic packing.
+    box : float
+        Edge of the periodic cube [m].
+    n : int
+        Number of particles wanted.
+    centre : numpy.ndarray, optional
+        Probe centre (default: the middle of the box).
+
+    Returns
+    -------
+    Agglomerate
+        The n particles, centred on the probe centre.
+    """
+    if n < 1 or n > len(packing):
+        raise ValueError(f"n = {n!r} is not allowed: the packing holds {len(packing)} particles")
+    c = np.full(3, 0.5 * box) if centre is None else np.asarray(centre, dtype=float)
+    delta = packing[["x", "y", "z"]].to_numpy() - c
+    delta -= box * np.rint(delta / box)
+    reach = np.sqrt((delta**2).sum(axis=1)) + 0.5 * packing["d"].to_numpy()
+    order = np.argsort(reach, kind="stable")[:n]
+    radius = float(reach[order[-1]])
+    if radius > 0.5 * box:
+        raise ValueError(f"the probe (radius {radius:.3g}) outgrows the periodic box ({box:.3g}): use a larger packing")
+    chosen = packing.iloc[order].copy()
+    chosen[["x", "y", "z"]] = delta[order]
+    return Agglomerate(chosen.reset_index(drop=True), radius)
+
+
+def write_data(path: str | Path, particles: pd.DataFrame, box: tuple[float, float, float, float, float, float],
+               density: float, atom_type: int = 1, ntypes: int = 1) -> None:
+    """Write particles as a LIGGGHTS ``read_data`` file (atom_style granular).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Output file.
+    particles : pandas.DataFrame
+        Columns ``x y z d``.
+    box : tuple of float
+        ``(xlo, xhi, ylo, yhi, zlo, zhi)``.
+    density : float
+        Particle density [kg/m^3].
+    atom_type : int
+        Type of every particle.
+    ntypes : int
+        Number of atom types of the simulation.
+    """
+    lines = [
+        "LIGGGHTS data file written by agglo.generator",
+        "",
+        f"{len(particles)} atoms",
+        f"{ntypes} atom types",
+        "",
+        f"{box[0]:.17g} {box[1]:.17g} xlo xhi",
+        f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
+        f"{box[4]:.17g} {box[5]:.17g} zlo zhi",
+        "",
+        "Atoms",
+        "",
+    ]
+    for k, row in enumerate(particles.itertuples(index=False), start=1):
+        lines.append(f"{k} {atom_type} {row.d:.17g} {density:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}")
+    Path(path).write_text("\n".join(lines) + "\n")
+
+
+def read_positions(dump: str | Path, diameters: pd.DataFrame) -> pd.DataFrame:
+    """Final positions of a compaction dump, joined with the size classes."""
+    from .io import read_dump
+
+    table = read_dump(dump)
+    last = table[table["step"] == table["step"].max()].sort_values("id")
+    out = diameters.copy().reset_index(drop=True)
+    out[["x", "y", "z"]] = last[["x", "y", "z"]].to_numpy()
+    out["d"] = 2.0 * last["radius"].to_numpy()
+    return out
+
+
+def compaction_box(box: float, phi_loose: float, phi_target: float) -> float:
+    """Edge of the cube after isotropic compaction from phi_loose to phi_target."""
+    return box * (phi_loose / phi_target) ** (1.0 / 3.0)
+
+
+def dmin_from(table: pd.DataFrame) -> float:
+    """Smallest diameter of a table."""
+    return float(table["d"].min())
+
+
+def sphere_volume(d: float) -> float:
+    """Volume of a sphere of diameter d."""
+    return math.pi / 6.0 * d**3
+
+
+def compact(
+    packing: pd.DataFrame,
+    box: float,
+    phi_target: float,
+    workdir: str | Path,
+    density: float = 2600.0,
+    nsteps: int = 20000,
+    nrelax: int = 5000,
+    timeout: float = 1800.0,
+) -> tuple[pd.DataFrame, float]:
+    """Compact a loose periodic packing isotropically with LIGGGHTS.
+
+    Frictionless soft Hertz spheres with viscous damping; the cube shrinks
+    (``fix deform ... final``) to ``phi_target``, then the packing relaxes.
+
+    Parameters
+    ----------
+    packing : pandas.DataFrame
+        Columns ``x y z d size_class`` in ``[0, box)^3``.
+    box : float
+        Edge of the periodic cube [m].
+    phi_target : float
+        Solid fraction after compaction, in (0, 0.66).
+    workdir : str or pathlib.Path
+        Folder for the LIGGGHTS files.
+    density : float
+        Particle density [kg/m^3].
+    nsteps, nrelax : int
+        Steps of compaction and of relaxation.
+    timeout : float
+        Limit of the LIGGGHTS run [s].
+
+    Returns
+    -------
+    packing : pandas.DataFrame
+        The compacted packing (same rows).
+    box : float
+        The new cube edge [m].
+    """
+    from .liggghts import run_deck
+    from .paths import repo_root
+
+    if not 0.0 < phi_target < 0.66:
+        raise ValueError(f"phi_target = {phi_target!r} is not allowed: it must be in (0, 0.66)")
+    work = Path(workdir)
+    work.mkdir(parents=True, exist_ok=True)
+    write_data(work / "loose.data", packing, (0.0, box, 0.0, box, 0.0, box), density)
+    phi_loose = float(np.sum(np.pi / 6.0 * packing["d"] ** 3)) / box**3
+    new_box = compaction_box(box, phi_loose, phi_target)
+    d_min = dmin_from(packing)
+    mass_min = density * sphere_volume(d_min)
+    # Rayleigh time of the soft spheres (E = 1e7 Pa, nu = 0.3): dt = 5 % of it
+    shear = 1e7 / 2.6
+    t_rayleigh = math.pi * 0.5 * d_min * math.sqrt(density / shear) / (0.1631 * 0.3 + 0.8766)
+    dt = 0.05 * t_rayleigh
+    damp = 0.5 * mass_min / (200 * dt)  # relaxation over ~200 steps of the smallest sphere
+    run_deck(
+        repo_root() / "workflows" / "decks" / "compact.in",
+        work,
+        {"data": "loose.data", "L1": new_box, "dt": dt, "nsteps": nsteps, "nrelax": nrelax, "out": "compact.dump",
+         "skin": 0.2 * d_min, "damp": damp},
+        timeout=timeout,
+    )
+    table = read_positions(work / "compact.dump", packing)
+    table[["x", "y", "z"]] = np.mod(table[["x", "y", "z"]].to_numpy(), new_box)
+    return table, new_box
+
+
+def make_agglomerate(
+    n: int,
+    d_min: float,
+    workdir: str | Path,
+    density: float = 2600.0,
+    phi_target: float = 0.62,
+    seed: int = 1,
+    nsteps: int = 20000,
+    nrelax: int = 5000,
+) -> Agglomerate:
+    """The whole generator: classes, loose packing, compaction, probe.
+
+    Parameters
+    ----------
+    n : int
+        Particles of the agglomerate (exactly).
+    d_min : float
+        Smallest diameter [m]; diameters span [d_min, 2 d_min].
+    workdir : str or pathlib.Path
+        Folder for the compaction run.
+    density : float
+        Particle density [kg/m^3].
+    phi_target : float
+        Solid fraction of the compacted packing.
+    seed : int
+        Seed of the loose packing.
+    nsteps, nrelax : int
+        Compaction and relaxation steps.
+
+    Returns
+    -------
+    Agglomerate
+        The n particles around the centre of the compacted packing.
+    """
+    # the probe must fit into half the periodic cube with room to spare
+    classes = size_classes(d_min, max(30, int(math.ceil(4.0 * n))))
+    positions, box = loose_packing(classes["d"].to_numpy(), 0.3, seed=seed)
+    loose = classes.copy()
+    loose[["x", "y", "z"]] = positions
+    dense, new_box = compact(loose, box, phi_target, workdir, density, nsteps, nrelax)
+    return probe(dense, new_box, n)

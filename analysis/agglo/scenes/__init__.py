@@ -1,0 +1,1 @@
+"""Scene drivers: the glue between the Snakemake rules, the decks and the analysis."""

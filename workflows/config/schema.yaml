@@ -1,0 +1,109 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: agglo sweep configuration (validated by the Snakefile)
+type: object
+additionalProperties: false
+required: [scenes]
+properties:
+  results:
+    type: string
+    default: results
+    description: folder for all outputs (relative to the repository)
+  engine:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      liggghts:
+        type: string
+        default: build/liggghts-agglo
+        description: LIGGGHTS launcher
+      mpi_ranks:
+        type: integer
+        minimum: 1
+        default: 1
+        description: MPI ranks per LIGGGHTS run (mpirun -np)
+      timeout_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 1800
+        description: wall-clock limit of one run; longer runs are killed and fail
+  scenes:
+    type: object
+    additionalProperties: false
+    minProperties: 1
+    properties:
+      impact:
+        $ref: "#/definitions/impact"
+definitions:
+  axis:
+    description: "a sweep axis: a list of values, or {log: [lo, hi, n]} / {lin: [lo, hi, n]}"
+    oneOf:
+      - type: array
+        minItems: 1
+        items: {type: number}
+      - type: object
+        additionalProperties: false
+        required: [log]
+        properties:
+          log:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: number, exclusiveMinimum: 0}
+      - type: object
+        additionalProperties: false
+        required: [lin]
+        properties:
+          lin:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: number}
+  impact:
+    type: object
+    additionalProperties: false
+    required: [agglomerate, fixed, sweep]
+    properties:
+      enabled: {type: boolean, default: true}
+      agglomerate:
+        type: object
+        additionalProperties: false
+        required: [n, d_min]
+        properties:
+          n: {type: integer, minimum: 30, description: particles of the agglomerate}
+          d_min: {type: number, exclusiveMinimum: 0, description: "smallest diameter [m]; d in [d_min, 2 d_min]"}
+          density: {type: number, exclusiveMinimum: 0, default: 2600.0}
+          phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.66, default: 0.62}
+          seed: {type: integer, minimum: 1, default: 1}
+          compaction_steps: {type: integer, minimum: 100, default: 20000}
+          compaction_relax_steps: {type: integer, minimum: 0, default: 5000}
+      fixed:
+        type: object
+        additionalProperties: false
+        description: parameters of every run (a swept parameter overrides its value here)
+        properties:
+          gamma: {type: number, minimum: 0, description: "surface tension [N/m]"}
+          eta: {type: number, minimum: 0, description: "viscosity [Pa s]"}
+          v0: {type: number, minimum: 0, description: "initial speed toward the plane [m/s]"}
+          drupt_over_dmin: {type: number, exclusiveMinimum: 0, description: "liquid content as d_rupt/d_min"}
+          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.0005}
+          kn: {type: number, exclusiveMinimum: 0, default: 1.0e+6}
+          kt: {type: number, exclusiveMinimum: 0, default: 8.0e+5}
+          gn: {type: number, minimum: 0, default: 0.5}
+          gt: {type: number, minimum: 0, default: 0.5}
+          mu: {type: number, minimum: 0, default: 0.5}
+          g: {type: number, minimum: 0, default: 9.81}
+          dt: {type: number, exclusiveMinimum: 0, default: 2.0e-7}
+          relax_steps: {type: integer, minimum: 0, default: 5000}
+          impact_time: {type: number, exclusiveMinimum: 0, description: "time after release [s]"}
+          every: {type: integer, minimum: 1, default: 20}
+          pair_every: {type: integer, minimum: 1, default: 200}
+      sweep:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        properties:
+          gamma: {$ref: "#/definitions/axis"}
+          eta: {$ref: "#/definitions/axis"}
+          v0: {$ref: "#/definitions/axis"}
+          drupt_over_dmin: {$ref: "#/definitions/axis"}

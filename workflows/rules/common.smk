@@ -1,0 +1,34 @@
+# Shared set-up of every scene: config validation, result folder, sweeps.
+
+import sys
+from pathlib import Path
+
+from snakemake.utils import Paramspace, validate
+
+sys.path.insert(0, str(Path(workflow.basedir) / "analysis"))
+from agglo.workflow import sweep_table  # noqa: E402
+
+validate(config, "../config/schema.yaml")
+
+RESULTS = config.get("results", "results")
+ENGINE = config.get("engine", {})
+SCENES = config["scenes"]
+
+
+def scene_enabled(name):
+    return name in SCENES and SCENES[name].get("enabled", True)
+
+
+def paramspace(name):
+    """One readable directory per parameter point: gamma~1.0/eta~0.01/..."""
+    return Paramspace(sweep_table(SCENES[name]["sweep"]), filename_params="*", param_sep="~")
+
+
+def scene_targets():
+    targets = []
+    if scene_enabled("impact"):
+        targets += [f"{RESULTS}/figures/impact_master_curves.png", f"{RESULTS}/impact/fit.csv"]
+    return targets
+
+
+report: "../report/workflow.rst"

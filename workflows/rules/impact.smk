@@ -1,0 +1,67 @@
+# Seed 003: wet agglomerate impacting a plane; the I_CS master curves.
+
+if scene_enabled("impact"):
+    IMPACT = SCENES["impact"]
+    IMPACT_SPACE = paramspace("impact")
+
+    rule impact_agglomerate:
+        output:
+            data=f"{RESULTS}/impact/agglomerate/agglomerate.data",
+            info=f"{RESULTS}/impact/agglomerate/generator.json",
+        log:
+            f"{RESULTS}/logs/impact_agglomerate.log",
+        params:
+            agglomerate=IMPACT["agglomerate"],
+            engine=ENGINE,
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/impact_agglomerate.py"
+
+    rule impact_run:
+        input:
+            data=rules.impact_agglomerate.output.data,
+            info=rules.impact_agglomerate.output.info,
+        output:
+            summary=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/summary.csv",
+            series=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/timeseries.csv",
+            stress=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/sigma_zz.csv",
+            params=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/params.json",
+        log:
+            f"{RESULTS}/logs/impact_run/{IMPACT_SPACE.wildcard_pattern}.log",
+        params:
+            point=lambda wildcards: IMPACT_SPACE.instance(wildcards),
+            fixed=IMPACT["fixed"],
+            engine=ENGINE,
+        threads: ENGINE.get("mpi_ranks", 1)
+        resources:
+            runtime=lambda wildcards: int(ENGINE.get("timeout_s", 1800) / 60) + 1,
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/impact_run.py"
+
+    rule impact_collect:
+        input:
+            expand(f"{RESULTS}/impact/runs/{{params}}/summary.csv", params=IMPACT_SPACE.instance_patterns),
+        output:
+            f"{RESULTS}/impact/summary.csv",
+        log:
+            f"{RESULTS}/logs/impact_collect.log",
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/collect.py"
+
+    rule impact_master_curve:
+        input:
+            rules.impact_collect.output,
+        output:
+            figure=report(f"{RESULTS}/figures/impact_master_curves.png", category="impact (seed 003)"),
+            fit=f"{RESULTS}/impact/fit.csv",
+        log:
+            f"{RESULTS}/logs/impact_master_curve.log",
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/impact_master_curve.py"
