@@ -123,7 +123,9 @@ def run_deck(
     )
     result = RunResult(proc.returncode, proc.stdout, work)
     if check and (proc.returncode != 0 or result.error_message()):
-        what = "timed out" if proc.returncode in (124, 137) else f"failed (exit {proc.returncode})"
+        # timeout -s KILL: 137, or -9 when the signal reaches timeout itself
+        killed = proc.returncode in (124, 137, -9)
+        what = f"timed out (limit {timeout:g} s)" if killed else f"failed (exit {proc.returncode})"
         raise LiggghtsError(f"LIGGGHTS run of {deck} {what}", proc.stdout[-4000:])
     return result
 

@@ -87,8 +87,8 @@ def impact_velocity(series: pd.DataFrame, g: float, rtol: float = 1e-6) -> tuple
     """Speed and time of impact.
 
     Before contact the centre of mass falls freely, ``v_z(t) = v_z(0) - g t``
-    exactly; the first sample that departs from it (by more than ``rtol``)
-    follows the first contact with the plane.  The last free sample is
+    exactly; the first sample that departs from it (by more than ``rtol``),
+    or whose lowest point touches the plane, follows the first contact.  The last free sample is
     carried to contact with the exact free-fall relation:
     ``v_i = sqrt(v^2 + 2 g z_low)``.
 
@@ -102,7 +102,8 @@ def impact_velocity(series: pd.DataFrame, g: float, rtol: float = 1e-6) -> tuple
     t = series["t"].to_numpy()
     vz = series["vz_cm"].to_numpy()
     free = vz[0] - g * (t - t[0])
-    departed = np.abs(vz - free) > rtol * np.maximum(np.abs(free), 1e-12)
+    # touching (z_low <= 0) or decelerated: the contact has begun
+    departed = (np.abs(vz - free) > rtol * np.maximum(np.abs(free), 1e-12)) | (series["z_low"].to_numpy() <= 0)
     if not departed.any() or departed[0]:
         raise ValueError("the time series has no free-fall sample before the agglomerate touches the plane")
     last = series.iloc[int(np.argmax(departed)) - 1]

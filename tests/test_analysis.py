@@ -1,0 +1,126 @@
+"""Analysis package: fits recover published parameters, observables by hand."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from agglo.analysis import dimensionless as dl
+from agglo.analysis import fitting
+from agglo.analysis.impact import impact_velocity, peak_strength, sigma_zz
+from agglo.workflow import expand_axis, sweep_table
+
+RNG = np.random.default_rng(2026)
+
+
+def within(fit: pd.DataFrame, truth: dict[str, float], nsigma: float = 3.0) -> None:
+    for _, row in fit.iterrows():
+        true = truth[row["parameter"]]
+        assert np.isfinite(row["stderr"]) and row["stderr"] > 0
+        assert abs(row["value"] - true) <= nsigma * row["stderr"], (row["parameter"], row["value"], true, row["stderr"])
+
+
+def test_im_collapse_recovers_seed001_parameters() -> None:
+    pub = fitting.PUBLISHED["erosion"]
+    n = 160
+    inertial = 10 ** RNG.uniform(-3, -0.5, n)
+    stokes = 10 ** RNG.uniform(-4, -1, n)
+    xi = RNG.uniform(0.3, 1.2, n)
+    truth = {"beta": pub["beta"], "a": pub["a"], "x0": pub["x0"], "alpha": pub["alpha"]}
+    clean = fitting.im_collapse_model(np.vstack([inertial, stokes, xi]), *truth.values())
+    keep = clean > 0.02 * clean.max()
+    sigma = 0.03 * clean[keep]
+    noisy = clean[keep] + RNG.normal(0, sigma)
+    fit = fitting.fit_im_collapse(inertial[keep], stokes[keep], xi[keep], noisy, sigma=sigma)
+    assert list(fit["parameter"]) == ["beta", "a", "x0", "alpha"]
+    within(fit, truth)
+    assert fit["reduced_chi2"].iloc[0] == pytest.approx(1.0, abs=0.4)
+
+
+def test_ics_strength_and_deposit_fits_recover_seed003() -> None:
+    x = np.geomspace(0.02, 1.0, 60)
+    s = fitting.PUBLISHED["impact_strength"]
+    y = fitting.quadratic(x, s["a"], s["b"], s["c"])
+    sigma = 0.03 * y
+    within(fitting.fit_quadratic(x, y + RNG.normal(0, sigma), sigma), {"a": s["a"], "b": s["b"], "c": s["c"]})
+    d = fitting.PUBLISHED["impact_deposit"]
+    y = fitting.inverse_power(x, d["d"], d["n"])
+    sigma = 0.01 * y
+    within(fitting.fit_inverse_power(x, y + RNG.normal(0, sigma), sigma), {"d": d["d"], "n": d["n"]})
+
+
+def test_exponential_tail_and_power_law() -> None:
+    n = np.arange(1, 80, dtype=float)
+    p = fitting.exponential_tail(n, 0.3, 12.5)
+    sigma = 0.02 * p
+    within(fitting.fit_exponential_tail(n, p + RNG.normal(0, sigma), sigma), {"a": 0.3, "xc": 12.5})
+    gdot = np.geomspace(0.01, 1, 20)
+    nc = 4.0 * gdot ** -0.68
+    sigma = 0.02 * nc
+    within(fitting.fit_power_law(gdot, nc + RNG.normal(0, sigma), sigma), {"a": 4.0, "alpha": -0.68})
+
+
+def test_fit_needs_enough_points() -> None:
+    with pytest.raises(ValueError, match="need more than 3 finite points"):
+        fitting.fit_quadratic([0.1, 0.2, 0.3], [1.0, 2.0, 3.0])
+
+
+def test_dimensionless_numbers() -> None:
+    # hand values: gdot = 10 1/s, d = 1 mm, rho = 2600, sigma_p = 1 kPa
+    assert dl.inertial_number(10, 1e-3, 2600, 1e3) == pytest.approx(10 * 1e-3 * np.sqrt(2.6))
+    assert dl.stokes_number(2600, 10, 1e-3, 1e-3) == pytest.approx(26.0)
+    assert dl.capillary_number(1e-3, 10, 1e-3, 0.072) == pytest.approx(1e-5 / 0.072)
+    assert dl.cohesion_index(0.072, 0.0, 1e3, 1e-3) == pytest.approx(np.pi * 0.072)
+    ca, st = 0.2, 5.0
+    assert dl.capillary_stokes_number(ca, st) == pytest.approx(1.0)
+    # I_CS does not depend on eta: Ca St = rho d^3 gdot^2 / gamma
+    ics = dl.capillary_stokes_number(dl.capillary_number(3.0, 10, 1e-3, 1.0), dl.stokes_number(2600, 10, 1e-3, 3.0))
+    assert ics == pytest.approx(np.sqrt(2600 * 1e-9 * 100 / 1.0))
+    assert dl.fragmentation_number(1e-3, 1e-6, 100.0, 1e-9) == pytest.approx(6 * np.pi * 1e-3 * 1e-12 * 100 / 1e-9)
+    assert dl.modified_inertial_number(0.0625, 1.0, 2.0, 1.0) == pytest.approx(0.5 / (2 * 2))
+
+
+def test_sigma_zz_of_two_bonds_by_hand() -> None:
+    pairs = pd.DataFrame({
+        "step": [5, 5],
+        "z_i": [1.0e-3, 0.5e-3], "z_j": [0.0, 1.5e-3],
+        "id_i": [1, 3], "id_j": [2, 4],
+        "fz": [2.0, -1.0],  # compressive: i pushed away from j in both bonds
+    })
+    out = sigma_zz(pairs, volume=2.0e-9)
+    # (2.0 * 1e-3 + (-1.0) * (-1e-3)) / 2e-9 = 1.5e6 Pa
+    assert out["sigma_zz"].iloc[0] == pytest.approx(1.5e6)
+    assert out["n_pairs"].iloc[0] == 2
+    with pytest.raises(ValueError, match="volume"):
+        sigma_zz(pairs, volume=0.0)
+
+
+def test_peak_strength_uses_five_largest_points() -> None:
+    s = pd.DataFrame({"sigma_zz": [0, 1, 9, 10, 11, 12, 13, 2, 0]})
+    mean, std = peak_strength(s)
+    assert mean == pytest.approx(11.0) and std == pytest.approx(np.std([9, 10, 11, 12, 13], ddof=1))
+
+
+def test_impact_velocity_from_free_fall_series() -> None:
+    g, v0, h, dt = 9.81, 2.0, 1.0e-3, 1e-5
+    t = np.arange(0, 60) * dt
+    z = h - v0 * t - 0.5 * g * t**2
+    vz = -v0 - g * t
+    hit = np.argmax(z <= 0)
+    vz[hit:] *= 0.3  # the plane stops it
+    z[hit:] = 0.0
+    series = pd.DataFrame({"t": t, "vz_cm": vz, "z_low": z})
+    v_i, t_i = impact_velocity(series, g)
+    assert v_i == pytest.approx(np.sqrt(v0**2 + 2 * g * h), rel=1e-12)
+    assert t_i == pytest.approx((v_i - v0) / g, rel=1e-9)
+
+
+def test_sweep_axes() -> None:
+    assert expand_axis([1, 2]) == [1.0, 2.0]
+    assert expand_axis({"log": [0.001, 1.0, 4]}) == [0.001, 0.01, 0.1, 1.0]
+    assert expand_axis({"lin": [1.0, 2.0, 3]}) == [1.0, 1.5, 2.0]
+    table = sweep_table({"gamma": [1.0, 2.0], "eta": {"log": [0.01, 1.0, 3]}})
+    assert list(table.columns) == ["gamma", "eta"] and len(table) == 6
+    with pytest.raises(ValueError, match="sweep axis"):
+        expand_axis({"geom": [1, 2, 3]})

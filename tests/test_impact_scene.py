@@ -1,0 +1,120 @@
+"""Generator and impact deck (seed 003)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agglo import generator as gen
+from agglo.analysis import impact as obs
+from agglo.liggghts import run_deck
+from agglo.scenes.impact import deck_variables, generate_agglomerate
+
+D_MIN = 6.0e-4
+
+
+def test_size_classes_have_equal_volumes() -> None:
+    table = gen.size_classes(D_MIN, 400)
+    vols = gen.class_volumes(table)
+    assert len(vols) == 3
+    assert (vols.max() - vols.min()) / vols.mean() < 0.05
+    assert table["d"].min() >= D_MIN and table["d"].max() <= 2 * D_MIN
+    with pytest.raises(ValueError, match="d_min"):
+        gen.size_classes(-1.0, 400)
+
+
+def test_probe_holds_exactly_n_and_everything_is_inside() -> None:
+    table = gen.size_classes(D_MIN, 300)
+    pos, box = gen.loose_packing(table["d"].to_numpy(), 0.25, seed=3)
+    table[["x", "y", "z"]] = pos
+    agg = gen.probe(table, box, 57)
+    assert len(agg.particles) == 57
+    reach = np.sqrt((agg.particles[["x", "y", "z"]] ** 2).sum(axis=1)) + 0.5 * agg.particles["d"]
+    assert reach.max() == pytest.approx(agg.probe_radius)
+    # no overlap in a random sequential packing
+    assert agg.max_overlap() == 0.0
+
+
+@pytest.fixture(scope="module")
+def agglomerate(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    folder = tmp_path_factory.mktemp("agg")
+    info = generate_agglomerate({"n": 80, "d_min": D_MIN, "compaction_steps": 4000, "compaction_relax_steps": 2000},
+                                folder / "agg.data", folder / "agg.json")
+    return folder, info
+
+
+def test_generator_returns_exactly_n_dense_and_without_large_overlaps(agglomerate: tuple[Path, dict]) -> None:
+    folder, info = agglomerate
+    assert info["n"] == 80
+    assert json.loads((folder / "agg.json").read_text())["n"] == 80
+    lines = (folder / "agg.data").read_text().splitlines()
+    assert "80 atoms" in lines
+    # compacted to phi = 0.62 with soft frictionless spheres: overlaps stay below 1 % of d_min
+    assert info["max_overlap_over_dmin"] < 0.01
+    assert info["coordination"] > 3.0
+    assert 0.45 < info["packing_fraction"] < 0.70
+    assert info["count_class0"] + info["count_class1"] + info["count_class2"] == 80
+    atoms = [l.split() for l in lines[lines.index("Atoms") + 2 :] if l.strip()]
+    z_low = min(float(a[6]) - 0.5 * float(a[2]) for a in atoms)
+    assert z_low == pytest.approx(0.5 * info["radius"], rel=1e-12)
+
+
+def _impact_params(**overrides: float) -> dict[str, float]:
+    params = {"gamma": 4.0, "eta": 0.1, "v0": 1.5, "drupt_over_dmin": 0.1, "delta0_over_dmin": 5e-4, "kn": 1e6,
+              "kt": 8e5, "gn": 0.5, "gt": 0.5, "mu": 0.5, "g": 9.81, "dt": 2e-7, "relax_steps": 3000,
+              "impact_time": 1.5e-3, "every": 5, "pair_every": 1000}
+    params.update(overrides)
+    return params
+
+
+DECK = Path(__file__).resolve().parents[1] / "workflows" / "decks" / "impact.in"
+
+
+def test_momentum_changes_only_by_gravity_before_contact(agglomerate: tuple[Path, dict], tmp_path: Path,
+                                                         agglo_launcher: Path) -> None:
+    folder, info = agglomerate
+    params = _impact_params()
+    variables = deck_variables(params, info, str(folder / "agg.data"))
+    run_deck(DECK, tmp_path, variables, timeout=300)
+    series = obs.read_timeseries(tmp_path / "timeseries.txt")
+    g, v0, h = params["g"], params["v0"], variables["hdrop"]
+    t0 = series["t"].iloc[0]  # the first sample follows the release by `every` steps
+    # the lowest point starts at h (it also moves inside the agglomerate: 1e-5)
+    assert series["z_low"].iloc[0] == pytest.approx(h - v0 * t0 - 0.5 * g * t0**2, rel=1e-5)
+    expected = -v0 - g * series["t"]
+    free = series["t"] < 0.8 * (math.sqrt(v0**2 + 2 * g * h) - v0) / g
+    assert free.sum() > 10
+    # internal forces cancel: the centre of mass falls freely, to round-off
+    assert np.allclose(series.loc[free, "vz_cm"], expected[free], rtol=1e-10, atol=0)
+    assert series["bonds"].iloc[0] > 2 * info["n"], "the wet agglomerate is held by its bridges"
+    # after contact the plane decelerates the agglomerate
+    assert series["vz_cm"].iloc[-1] > expected.iloc[-1] + 0.5
+
+
+def test_impact_velocity_is_the_free_fall_velocity(agglomerate: tuple[Path, dict], tmp_path: Path,
+                                                    agglo_launcher: Path) -> None:
+    """A rigid (dry, non-touching) agglomerate hits the plane at sqrt(v0^2 + 2 g h).
+
+    A wet agglomerate is not rigid: its lowest particle moves by ~1e-6 m
+    relative to the centre of mass during the fall (see docs/scenes/impact.md).
+    """
+    folder, info = agglomerate
+    lines = (folder / "agg.data").read_text().splitlines()
+    start = lines.index("Atoms") + 2
+    atoms = np.array([l.split() for l in lines[start:] if l.strip()], dtype=float)
+    centre = atoms[:, 4:7].mean(axis=0)
+    atoms[:, 4:7] = centre + 1.05 * (atoms[:, 4:7] - centre)  # nobody touches
+    body = [f"{int(a[0])} {int(a[1])} {a[2]:.17g} {a[3]:.17g} {a[4]:.17g} {a[5]:.17g} {a[6]:.17g}" for a in atoms]
+    (tmp_path / "rigid.data").write_text("\n".join(lines[:start] + body) + "\n")
+    params = _impact_params(gamma=0.0, eta=0.0, v0=1.5)
+    variables = deck_variables(params, info, str(tmp_path / "rigid.data"))
+    run_deck(DECK, tmp_path / "run", variables, timeout=300)
+    series = obs.read_timeseries(tmp_path / "run" / "timeseries.txt")
+    v_i, t_i = obs.impact_velocity(series, params["g"])
+    h = variables["hdrop"]
+    assert v_i == pytest.approx(math.sqrt(params["v0"] ** 2 + 2 * params["g"] * h), rel=1e-6)
+    assert t_i == pytest.approx((v_i - params["v0"]) / params["g"], rel=1e-6)

@@ -1,0 +1,140 @@
+"""The Snakemake spine: config validation, atomic outputs and resuming, lint."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import ROOT
+
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+
+def tiny_config(results: Path, **engine: object) -> dict:
+    return {
+        "results": str(results),
+        "engine": {"mpi_ranks": 1, "timeout_s": 300, **engine},
+        "scenes": {
+            "impact": {
+                "agglomerate": {"n": 40, "d_min": 6.0e-4, "compaction_steps": 2000, "compaction_relax_steps": 500},
+                "fixed": {"gamma": 4.0, "eta": 0.1, "v0": 2.0, "drupt_over_dmin": 0.1, "relax_steps": 500,
+                          "impact_time": 0.0015, "every": 20, "pair_every": 100},
+                "sweep": {"gamma": [1.0, 14.4], "v0": [1.0, 4.0]},
+            }
+        },
+    }
+
+
+def snakemake(config: dict | None, tmp: Path, *args: str, configfile: Path | None = None) -> subprocess.CompletedProcess:
+    if configfile is None:
+        configfile = tmp / "config.yaml"
+        configfile.write_text(yaml.safe_dump(config))
+    return subprocess.run(
+        [*SNAKEMAKE, "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT), "--configfile",
+         str(configfile), *args],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=900,
+    )
+
+
+def planned_jobs(output: str) -> dict[str, int]:
+    """Rule -> count from the job table of a dry run."""
+    jobs: dict[str, int] = {}
+    table = output.split("Job stats:")[-1] if "Job stats:" in output else ""
+    for line in table.splitlines():
+        m = re.match(r"^\s*([A-Za-z_]\w*)\s+(\d+)\s*$", line)
+        if m and m.group(1) != "total":
+            jobs[m.group(1)] = int(m.group(2))
+    return jobs
+
+
+@pytest.mark.parametrize(
+    "change, key",
+    [
+        (lambda c: c["scenes"]["impact"]["agglomerate"].update(d_min=-1.0), "d_min"),
+        (lambda c: c["scenes"]["impact"]["sweep"].update(gama=[1.0]), "gama"),
+        (lambda c: c["scenes"]["impact"]["agglomerate"].pop("n"), "'n' is a required property"),
+        (lambda c: c["engine"].update(mpi_ranks=0), "mpi_ranks"),
+        (lambda c: c["scenes"]["impact"]["sweep"].update(eta={"log": [0.1, 1.0]}), "eta"),
+    ],
+)
+def test_schema_rejects_bad_config_naming_the_key(tmp_path: Path, change, key: str) -> None:
+    config = tiny_config(tmp_path / "results")
+    change(config)
+    proc = snakemake(config, tmp_path, "-n")
+    assert proc.returncode != 0
+    assert "Error validating config" in proc.stdout
+    assert key in proc.stdout, proc.stdout[-3000:]
+
+
+def test_shipped_configs_are_valid(tmp_path: Path) -> None:
+    for name in ("default.yaml", "paper_impact.yaml"):
+        proc = snakemake(None, tmp_path, "-n", "--quiet", configfile=ROOT / "workflows" / "config" / name)
+        assert proc.returncode == 0, proc.stdout[-3000:]
+
+
+def test_lint_is_clean(tmp_path: Path) -> None:
+    proc = snakemake(tiny_config(tmp_path / "results"), tmp_path, "--lint")
+    assert proc.returncode == 0, proc.stdout[-3000:]
+
+
+@pytest.fixture(scope="module")
+def finished_sweep(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    tmp = tmp_path_factory.mktemp("sweep")
+    config = tiny_config(tmp / "results")
+    proc = snakemake(config, tmp, "--cores", "2")
+    assert proc.returncode == 0, proc.stdout[-4000:]
+    return tmp, config
+
+
+def test_sweep_ends_in_figure_fit_and_tidy_tables(finished_sweep: tuple[Path, dict]) -> None:
+    tmp, config = finished_sweep
+    results = Path(config["results"])
+    assert (results / "figures" / "impact_master_curves.png").stat().st_size > 10_000
+    table = pd.read_csv(results / "impact" / "summary.csv")
+    assert len(table) == 4 and {"gamma", "v0", "I_CS", "sigma_p_over_sigma_c", "D_stop_over_D0"} <= set(table)
+    fit = pd.read_csv(results / "impact" / "fit.csv")
+    assert {"quantity", "parameter", "value", "stderr", "published"} <= set(fit)
+    run = results / "impact" / "runs" / "gamma~14.4_v0~4.0"
+    assert {p.name for p in run.iterdir()} >= {"summary.csv", "timeseries.csv", "sigma_zz.csv", "params.json"}
+    log = (results / "logs" / "impact_run" / "gamma~14.4_v0~4.0.log").read_text()
+    assert re.search(r"impact run gamma=14.4, v0=4: done in [0-9.]+ s", log)
+    # a finished sweep has nothing left to do
+    proc = snakemake(config, tmp, "-n")
+    assert proc.returncode == 0 and "Nothing to be done" in proc.stdout
+
+
+def test_rerun_resumes_only_what_is_missing(finished_sweep: tuple[Path, dict]) -> None:
+    tmp, config = finished_sweep
+    results = Path(config["results"])
+    # the state of a sweep interrupted while one run was going: that run's
+    # outputs and the downstream tables and figure are missing
+    for path in ("impact/runs/gamma~1.0_v0~4.0/summary.csv", "impact/summary.csv", "impact/fit.csv",
+                 "figures/impact_master_curves.png"):
+        (results / path).unlink()
+    jobs = planned_jobs(snakemake(config, tmp, "-n").stdout)
+    assert jobs == {"impact_run": 1, "impact_collect": 1, "impact_master_curve": 1, "all": 1}
+
+
+def test_killed_run_leaves_no_complete_output(tmp_path: Path, finished_sweep: tuple[Path, dict]) -> None:
+    """A run killed at its time limit leaves nothing that looks complete; a rerun resumes it."""
+    _, done = finished_sweep
+    results = tmp_path / "results"
+    shutil.copytree(Path(done["results"]) / "impact" / "agglomerate", results / "impact" / "agglomerate")
+    killed = tiny_config(results, timeout_s=0.5)
+    killed["scenes"]["impact"]["fixed"]["impact_time"] = 0.5  # far longer than the limit
+    proc = snakemake(killed, tmp_path, "--cores", "2", "--keep-going")
+    assert proc.returncode != 0
+    logs = list((results / "logs" / "impact_run").glob("*.log"))
+    assert len(logs) == 4 and all("timed out" in log.read_text() for log in logs)
+    for run in (results / "impact" / "runs").iterdir():
+        assert not any(run.glob("*.csv")), f"complete-looking output left in {run}"
+        assert not (run / "params.json").exists() or not (run / "summary.csv").exists()
+    jobs = planned_jobs(snakemake(tiny_config(results), tmp_path, "-n").stdout)
+    assert jobs.get("impact_run") == 4 and "impact_agglomerate" not in jobs
