@@ -124,3 +124,14 @@ def test_sweep_axes() -> None:
     assert list(table.columns) == ["gamma", "eta"] and len(table) == 6
     with pytest.raises(ValueError, match="sweep axis"):
         expand_axis({"geom": [1, 2, 3]})
+
+
+def test_deposit_height_ignores_detached_fragments() -> None:
+    from agglo.analysis.impact import deposit_height
+
+    snap = pd.DataFrame({"id": [1, 2, 3, 4, 5], "z": [1.0, 3.0, 5.0, 20.0, 22.0], "radius": [1.0] * 5,
+                         "c_br[1]": [1, 2, 1, 1, 1]})
+    pairs = pd.DataFrame({"id_i": [1, 2, 4], "id_j": [2, 3, 5]})
+    # cluster {1,2,3} from z = 0 to 6; the rebounding pair {4,5} does not count
+    assert deposit_height(snap, pairs) == pytest.approx(6.0)
+    assert deposit_height(snap) == pytest.approx(23.0 - 0.0)

@@ -403,3 +403,26 @@ def test_pair_gran_local_reports_bridge_force_and_branch_vector(tmp_path: Path, 
     assert gap == pytest.approx(3e-5, rel=1e-9)
     expected = -float(cap.capillary_force(gap, D1 / 2, D2 / 2, GAMMA, THETA, VB))
     assert fx == pytest.approx(expected, rel=1e-9)
+
+
+def test_stiff_lubrication_in_a_packing_stable_bounded_explicit_not(tmp_path: Path, agglo_launcher: Path) -> None:
+    """Stress test: eta = 500 Pa s, delta0 = 4e-7 m, dt = 2e-7 s in a bridged cluster.
+
+    At the lattice gaps (2e-5 m) ``2 m*/c = 5e-8 s < dt``: the explicit force is unstable; the
+    stable scheme (impulses bounded with the bridge counts) keeps every
+    particle's speed below its start.
+    """
+    speeds = {}
+    for scheme in ("stable", "explicit"):
+        out = run_deck(DECKS / "wet_cluster.in", tmp_path / scheme,
+                       {**CLUSTER, "eta": 500.0, "lubrication": scheme, "nsteps": 1500, "dumpevery": 100,
+                        "out": "d.txt"}, timeout=120, check=False)
+        table = read_dump(tmp_path / scheme / "d.txt")
+        speed = np.sqrt(table["vx"] ** 2 + table["vy"] ** 2 + table["vz"] ** 2)
+        start = speed[table["step"] == 0].max()
+        speeds[scheme] = (start, speed.max(), out)
+    start, top, out = speeds["stable"]
+    assert out.returncode == 0 and "Lost atoms" not in out.output
+    assert np.isfinite(top) and top <= 1.01 * start
+    start, top, out = speeds["explicit"]
+    assert (not np.isfinite(top)) or top > 10 * start or out.returncode != 0

@@ -142,7 +142,11 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (!active_ || !fix_counts_) return;
     double **counts = fix_counts_->array_atom;
     const int nlocal = atom->nlocal;
-    for (int k = 0; k < nlocal; ++k) counts[k][0] = 0.;
+    for (int k = 0; k < nlocal; ++k) {
+      counts[k][2] = counts[k][0];
+      counts[k][0] = 0.;
+    }
+    if (do_lub_ && lubrication_ == LUB_STABLE) fix_counts_->do_forward_comm();
   }
 
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {
@@ -159,7 +163,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (!bridgeActive(hist, gap, true, store, sidata.i, sidata.j)) return;
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
     countActive(sidata.i, sidata.j);
-    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj, sidata.meff, hist, store);
+    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj,
+                                lubricationMass(sidata.i, sidata.j, sidata.mi, sidata.mj), hist, store);
     addForce(Fn, sidata.en, i_forces, j_forces);
   }
 
@@ -190,8 +195,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       mi = atom->mass[scdata.itype];
       mj = atom->mass[scdata.jtype];
     }
-    const double meff = mi * mj / (mi + mj);
-    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, meff, hist, store);
+    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, lubricationMass(i, j, mi, mj), hist, store);
     scdata.has_force_update = true;
     addForce(Fn, en, i_forces, j_forces);
   }
@@ -209,9 +213,11 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
                       ? static_cast<FixPropertyAtom *>(existing)
                       : 0;
     if (!fix_counts_) {
-      const char *fixarg[10] = {"agglo_bridge_counts", "all", "property/atom", "agglo_bridge_counts", "vector",
-                                "yes", "no", "no", "0", "0"};
-      fix_counts_ = modify->add_fix_property_atom(10, const_cast<char **>(fixarg), caller());
+      // [0] bridges now, [1] lost since start, [2] bridges at the previous
+      // step (for the stable lubrication; communicated to ghosts)
+      const char *fixarg[11] = {"agglo_bridge_counts", "all", "property/atom", "agglo_bridge_counts", "vector",
+                                "yes", "yes", "no", "0", "0", "0"};
+      fix_counts_ = modify->add_fix_property_atom(11, const_cast<char **>(fixarg), caller());
       // the counters start at 0 anyway; without this the first run's setup
       // would reset them after the setup force pass has filled them
       fix_counts_->just_created = 0;
@@ -294,6 +300,19 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       }
     }
     return F;
+  }
+
+  /* Mass that bounds the stable lubrication impulse of a pair:
+   * mu = 1 / (n_i/m_i + n_j/m_j), n = bridges of the particle at the previous
+   * step (>= 1).  For an isolated pair it is the reduced mass m*; with n
+   * bridges per particle the impulses of all its bridges together cannot
+   * reverse its motion (row sums of the damping matrix stay below 2/dt). */
+  inline double lubricationMass(int i, int j, double mi, double mj) const {
+    if (!(do_lub_ && lubrication_ == LUB_STABLE)) return mi * mj / (mi + mj);
+    double **c = fix_counts_->array_atom;
+    const double ni = c[i][2] > 1. ? c[i][2] : 1.;
+    const double nj = c[j][2] > 1. ? c[j][2] : 1.;
+    return 1. / (ni / mi + nj / mj);
   }
 
   /* impulse that relaxes v_n of an isolated pair exactly over dt under

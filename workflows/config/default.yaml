@@ -1,5 +1,5 @@
 # Default sweep: the README's main job (a few minutes on 2 cores).
-# Scaled down from seed 003: 300 particles instead of 31,470, a 10x larger
+# Scaled down from seed 003: 600 particles instead of 31,470, a 10x larger
 # time step (2e-7 s, ~25 steps per contact period), short runs; see
 # docs/scenes/impact.md.
 results: results
@@ -9,7 +9,7 @@ engine:
 scenes:
   impact:
     agglomerate:
-      n: 300
+      n: 600
       d_min: 6.0e-4
       density: 2600.0
       phi: 0.62
@@ -23,10 +23,10 @@ scenes:
       drupt_over_dmin: 0.1
       dt: 2.0e-7
       relax_steps: 5000
-      impact_time: 0.006
+      impact_time: 0.01
       every: 20
       pair_every: 100
     sweep:
-      gamma: [1.0, 14.4]
+      gamma: [1.0, 4.0, 14.4]
       eta: [0.01, 1.0]
-      v0: [1.0, 4.0]
+      v0: [1.0, 2.5, 4.0]

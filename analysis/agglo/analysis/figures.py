@@ -61,10 +61,14 @@ def master_curve_panel(
             ax.plot(grid, published(grid), "k--", lw=1.2, label=published_label)
         if fit is not None:
             ax.plot(grid, fit(grid), "C3-", lw=1.5, label=fit_label)
+    from matplotlib.ticker import NullFormatter
+
     if logx:
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())
     if logy:
         ax.set_yscale("log")
+        ax.yaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel(xlabel or x)
     ax.set_ylabel(ylabel or y)
     ax.legend()

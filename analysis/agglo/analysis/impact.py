@@ -77,6 +77,55 @@ def sigma_zz(pairs: pd.DataFrame, volume: float) -> pd.DataFrame:
     return pd.DataFrame({"sigma_zz": grouped["fl"].sum() / volume, "n_pairs": grouped.size()}).reset_index()
 
 
+def largest_cluster(ids: np.ndarray, pairs: pd.DataFrame) -> np.ndarray:
+    """Atom ids of the largest connected cluster of a pair network.
+
+    Parameters
+    ----------
+    ids : numpy.ndarray
+        All atom ids.
+    pairs : pandas.DataFrame
+        Columns ``id_i id_j`` of the interacting pairs (contacts and bridges).
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    index = {int(a): k for k, a in enumerate(ids)}
+    edges = [(index[int(a)], index[int(b)]) for a, b in zip(pairs["id_i"], pairs["id_j"])
+             if int(a) in index and int(b) in index]
+    rows = np.array([e[0] for e in edges], dtype=int)
+    cols = np.array([e[1] for e in edges], dtype=int)
+    graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(ids), len(ids)))
+    _, labels = connected_components(graph, directed=False)
+    biggest = np.bincount(labels).argmax()
+    return np.asarray(ids)[labels == biggest]
+
+
+def deposit_height(snapshot: pd.DataFrame, pairs: pd.DataFrame | None = None) -> float:
+    """Height D of the agglomerate in a per-atom snapshot.
+
+    From the lowest particle bottom to the highest particle top, over the
+    largest cluster of the pair network (``pairs`` of the same step) or,
+    without pairs, over the particles that still hold a bridge: detached,
+    eroded or rebounding particles and fragments do not count.
+
+    Parameters
+    ----------
+    snapshot : pandas.DataFrame
+        Columns ``id z radius`` and ``c_br[1]`` (active bridges).
+    pairs : pandas.DataFrame, optional
+        Columns ``id_i id_j`` of the interacting pairs at the snapshot's step.
+    """
+    if pairs is not None and len(pairs):
+        members = largest_cluster(snapshot["id"].to_numpy(), pairs)
+        held = snapshot[snapshot["id"].isin(members)]
+    else:
+        held = snapshot[snapshot["c_br[1]"] >= 1]
+    if held.empty:
+        return float("nan")
+    return float((held["z"] + held["radius"]).max() - (held["z"] - held["radius"]).min())
+
+
 def peak_strength(stress: pd.DataFrame, npoints: int = 5) -> tuple[float, float]:
     """Peak strength: mean and standard deviation of the ``npoints`` largest sigma_zz."""
     top = np.sort(stress["sigma_zz"].to_numpy())[-npoints:]
@@ -116,6 +165,8 @@ def impact_velocity(series: pd.DataFrame, g: float, rtol: float = 1e-6) -> tuple
 def summarize(
     series: pd.DataFrame,
     pairs: pd.DataFrame,
+    release: pd.DataFrame,
+    final: pd.DataFrame,
     *,
     volume: float,
     n_particles: int,

@@ -15,6 +15,7 @@ from .. import capillary as cap
 from .. import generator as gen
 from ..analysis import fitting
 from ..analysis import impact as obs
+from ..io import read_dump
 from ..liggghts import run_deck
 from ..paths import repo_root
 from ..workflow import atomic_write_csv, atomic_write_json
@@ -145,7 +146,9 @@ def run_point(
              timeout=float(engine.get("timeout_s", 1800)), executable=exe_path)
     series = obs.read_timeseries(work / "timeseries.txt")
     pairs = obs.read_pairs(work / "pairs.dump")
-    summary = obs.summarize(series, pairs, volume=float(agg["volume"]), n_particles=int(agg["n"]),
+    release = read_dump(work / "release.dump")
+    final = read_dump(work / "final.dump")
+    summary = obs.summarize(series, pairs, release, final, volume=float(agg["volume"]), n_particles=int(agg["n"]),
                             d_mean=float(agg["d_mean"]), rho=float(agg["density"]), gamma=params["gamma"],
                             eta=params["eta"], g=params["g"])
     for key, value in point.items():
