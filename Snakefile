@@ -18,6 +18,7 @@ if not config:
 
 include: "workflows/rules/common.smk"
 include: "workflows/rules/impact.smk"
+include: "workflows/rules/erosion.smk"
 
 
 rule all:

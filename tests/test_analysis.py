@@ -135,3 +135,35 @@ def test_deposit_height_ignores_detached_fragments() -> None:
     # cluster {1,2,3} from z = 0 to 6; the rebounding pair {4,5} does not count
     assert deposit_height(snap, pairs) == pytest.approx(6.0)
     assert deposit_height(snap) == pytest.approx(23.0 - 0.0)
+
+
+def test_erosion_rate_and_cumulative_erosion() -> None:
+    from agglo.analysis.erosion import cumulative_erosion, erosion_rate
+
+    t = np.linspace(0.0, 1.0, 101)
+    c_e = np.where(t < 0.3, 0.0, 0.5 * (t - 0.3))
+    k, err = erosion_rate(t, c_e, t_start=0.3)
+    assert k == pytest.approx(0.5, rel=1e-12) and err < 1e-12
+    snaps = pd.DataFrame({
+        "step": [0, 0, 0, 0, 5, 5, 5, 5],
+        "type": [2, 2, 3, 1, 2, 2, 3, 1],
+        "c_br[1]": [2, 1, 1, 0, 0, 1, 0, 0],
+        "c_br[2]": [0, 0, 0, 0, 2, 1, 1, 0],
+    })
+    out = cumulative_erosion(snaps, {"A": 2, "B": 3}).set_index("step")
+    assert out.loc[0, "C_e_A"] == 0.0 and out.loc[5, "C_e_A"] == 0.5 and out.loc[5, "C_e_B"] == 1.0
+
+
+def test_im_collapse_with_fixed_beta() -> None:
+    pub = fitting.PUBLISHED["erosion"]
+    n = 60
+    inertial = 10 ** RNG.uniform(-3, -0.5, n)
+    stokes = np.full(n, 100.0)  # St >> beta: beta has no effect
+    xi = RNG.uniform(0.3, 1.2, n)
+    clean = fitting.im_collapse_model(np.vstack([inertial, stokes, xi]), pub["beta"], pub["a"], pub["x0"], pub["alpha"])
+    keep = clean > 0.02 * clean.max()
+    sigma = 0.03 * clean[keep]
+    fit = fitting.fit_im_collapse(inertial[keep], stokes[keep], xi[keep], clean[keep] + RNG.normal(0, sigma),
+                                  sigma=sigma, beta=pub["beta"])
+    assert list(fit["parameter"]) == ["beta", "a", "x0", "alpha"] and np.isnan(fit["stderr"].iloc[0])
+    within(fit.iloc[1:], {"a": pub["a"], "x0": pub["x0"], "alpha": pub["alpha"]})

@@ -426,3 +426,26 @@ def test_stiff_lubrication_in_a_packing_stable_bounded_explicit_not(tmp_path: Pa
     assert np.isfinite(top) and top <= 1.01 * start
     start, top, out = speeds["explicit"]
     assert (not np.isfinite(top)) or top > 10 * start or out.returncode != 0
+
+
+def test_erosion_counter_counts_the_last_bridge_only(tmp_path: Path, agglo_launcher: Path) -> None:
+    """A wet particle is eroded once it has lost its last bridge, and only then."""
+    from agglo.analysis.erosion import eroded
+
+    run_deck(DECKS / "three_particles.in", tmp_path, {"v": 5.0, "nsteps1": 400, "nsteps2": 400, "out": "d.txt"},
+             timeout=60)
+    table = read_dump(tmp_path / "d.txt")
+    flags = table.pivot(index="step", columns="id", values="v_er")
+    # the Python definition (analysis) agrees with the deck's (erosion.in) everywhere
+    assert (eroded(table["c_br[1]"], table["c_br[2]"]).astype(float) == table["v_er"]).all()
+    start = flags.loc[0]
+    assert (start == 0).all()
+    phase1 = flags.loc[10:400]
+    broken3 = phase1[phase1[3] == 1].index.min()
+    assert broken3 is not None and broken3 < 400, "3 loses its only bridge"
+    assert (phase1[[1, 2]] == 0).all().all(), "2 still holds its bridge to 1, so neither 1 nor 2 is eroded"
+    phase2 = flags.loc[410:]
+    both = phase2[(phase2[1] == 1) & (phase2[2] == 1)].index.min()
+    assert both is not None
+    assert (flags.loc[410 : both - 10, [1, 2]] == 0).all().all()
+    assert (flags.loc[both:, [1, 2, 3]] == 1).all().all()

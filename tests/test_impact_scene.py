@@ -118,3 +118,21 @@ def test_impact_velocity_is_the_free_fall_velocity(agglomerate: tuple[Path, dict
     h = variables["hdrop"]
     assert v_i == pytest.approx(math.sqrt(params["v0"] ** 2 + 2 * params["g"] * h), rel=1e-6)
     assert t_i == pytest.approx((v_i - params["v0"]) / params["g"], rel=1e-6)
+
+
+def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path) -> None:
+    """Seed 001 bed: exactly n_wet particles per agglomerate; the bottom wall carries sigma_p."""
+    from agglo.scenes.erosion import build_bed, run_point
+
+    info = build_bed({"d_min": 8e-4, "cell_over_dmin": 9.0, "height_over_dmin": 20.0, "n_wet": 25,
+                      "prepare_steps": 15000, "sigma_p": 100.0}, tmp_path / "bed.data", tmp_path / "bed.json")
+    assert info["n_wet"] == {"A": 25, "B": 25}
+    out = {k: str(tmp_path / "run" / f"{k}.csv") for k in ("summary", "series", "erosion")}
+    out["params"] = str(tmp_path / "run" / "params.json")
+    summary = run_point({"shear_velocity": 0.05}, {"gamma": 0.072, "eta": 0.001, "drupt_over_dmin": 0.125,
+                        "shear_time": 0.1, "kn": 1e3, "gn": 0.05, "dt": 5e-6, "relax_steps": 2000, "every": 100,
+                        "snap_every": 2000}, {"timeout_s": 300}, tmp_path / "bed.data", tmp_path / "bed.json", out)
+    row = summary.iloc[0]
+    assert row["sigma_zz"] == pytest.approx(100.0, rel=0.1)
+    assert 0 <= row["C_e_final_A"] <= 1 and 0 <= row["C_e_final_B"] <= 1
+    assert row["gdot"] > 0 and row["I"] > 0

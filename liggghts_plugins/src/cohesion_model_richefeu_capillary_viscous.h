@@ -63,6 +63,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         lubrication_(LUB_EXPLICIT),
         state_offset_(-1),
         gap_offset_(-1),
+        lubforce_offset_(-1),
         active_(false),
         do_cap_(false),
         do_lub_(false),
@@ -75,6 +76,9 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       // both are symmetric in i, j: newton flag "0"
       state_offset_ = hsetup->add_history_value("bridge_state", "0");
       gap_offset_ = hsetup->add_history_value("bridge_gap_prev", "0");
+      // the stable lubrication force of the last updating pass, reported by
+      // passes that do not update history (compute pair/gran/local)
+      lubforce_offset_ = hsetup->add_history_value("bridge_lub_force", "0");
     }
   }
 
@@ -278,6 +282,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         F += cprime * vclose / ((gap > 0. ? gap : 0.) + delta0_);
       } else {
         const double dt = update->dt;
+        if (!store && stateOf(hist) == STATE_BRIDGE_GAP) return F + hist[lubforce_offset_];
         double J;  // impulse over this step, > 0 repulsive
         if (stateOf(hist) == STATE_BRIDGE_GAP) {
           // exact impulse of the law along the displacement of the last step
@@ -295,6 +300,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         F += J / dt;
         if (store) {
           hist[gap_offset_] = gap;
+          hist[lubforce_offset_] = J / dt;
           hist[state_offset_] = STATE_BRIDGE_GAP;
         }
       }
@@ -410,7 +416,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   const bool is_wall_;
   int formation_;
   int lubrication_;
-  int state_offset_, gap_offset_;
+  int state_offset_, gap_offset_, lubforce_offset_;
   bool active_, do_cap_, do_lub_;
   bool formed_;        // the `initial` bridges have been created
   bool pass_updates_;  // the current pass stores history

@@ -30,3 +30,32 @@ scenes:
       gamma: [1.0, 4.0, 14.4]
       eta: [0.01, 1.0]
       v0: [1.0, 2.5, 4.0]
+  erosion:
+    # Scaled down from seed 001: ~600 bed particles instead of 20,000,
+    # agglomerates of 60 instead of 300, soft contacts (k_n = 1e3 N/m, still
+    # k_n/(sigma_p d) = 1e4) and a 0.4 s shear; see docs/scenes/erosion.md.
+    bed:
+      d_min: 8.0e-4
+      cell_over_dmin: 11.0
+      height_over_dmin: 26.0
+      sigma_p: 100.0
+      kn: 1000.0
+      gn: 0.05
+      prepare_steps: 20000
+      heights: [0.3, 0.7]
+      n_wet: 60
+    fixed:
+      gamma: 0.072
+      eta: 0.001
+      shear_velocity: 0.3
+      drupt_over_dmin: 0.125
+      kn: 1000.0
+      gn: 0.05
+      dt: 5.0e-6
+      relax_steps: 5000
+      shear_time: 0.4
+      every: 200
+      snap_every: 2000
+    sweep:
+      gamma: [0.036, 0.072, 0.144, 0.288]
+      shear_velocity: [0.1, 0.3, 0.6]

@@ -28,6 +28,8 @@ def scene_targets():
     targets = []
     if scene_enabled("impact"):
         targets += [f"{RESULTS}/figures/impact_master_curves.png", f"{RESULTS}/impact/fit.csv"]
+    if scene_enabled("erosion"):
+        targets += [f"{RESULTS}/figures/erosion_master_curve.png", f"{RESULTS}/erosion/fit.csv"]
     return targets
 
 

@@ -143,6 +143,7 @@ def fit_im_collapse(
     rate: ArrayLike,
     sigma: ArrayLike | None = None,
     p0: Sequence[float] = (0.003, 0.05, 0.05, 1.5),
+    beta: float | None = None,
 ) -> pd.DataFrame:
     """Seed 001 collapse: find ``beta`` in I_m together with ``A``, ``I_0``, ``alpha_e``.
 
@@ -156,6 +157,9 @@ def fit_im_collapse(
         Standard deviations of ``rate``.
     p0 : sequence of float
         Start values of ``beta, A, I_0, alpha_e``.
+    beta : float, optional
+        Keep beta fixed at this value (it is not identifiable when every run
+        has ``St >> beta``); its row then has ``stderr`` NaN.
 
     Returns
     -------
@@ -163,5 +167,15 @@ def fit_im_collapse(
         Rows ``beta``, ``a``, ``x0`` (I_0), ``alpha``.
     """
     data = np.vstack([np.asarray(inertial, float), np.asarray(stokes, float), np.asarray(xi, float)])
-    return _fit(im_collapse_model, ["beta", "a", "x0", "alpha"], data, rate, p0, sigma,
-                bounds=([0, 0, 0, 0.05], [np.inf, np.inf, np.inf, 10]))
+    if beta is None:
+        return _fit(im_collapse_model, ["beta", "a", "x0", "alpha"], data, rate, p0, sigma,
+                    bounds=([0, 0, 0, 0.05], [np.inf, np.inf, np.inf, 10]))
+
+    def fixed(d: np.ndarray, a: float, x0: float, alpha: float) -> np.ndarray:
+        return im_collapse_model(d, beta, a, x0, alpha)
+
+    res = _fit(fixed, ["a", "x0", "alpha"], data, rate, p0[1:], sigma,
+               bounds=([0, 0, 0.05], [np.inf, np.inf, 10]))
+    head = pd.DataFrame({"parameter": ["beta"], "value": [beta], "stderr": [np.nan],
+                         "reduced_chi2": [res["reduced_chi2"].iloc[0]]})
+    return pd.concat([head, res], ignore_index=True)

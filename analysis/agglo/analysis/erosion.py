@@ -1,0 +1,158 @@
+"""Observables of the erosion scene (seed 001)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .dimensionless import cohesion_index, inertial_number, stokes_number
+
+TIMESERIES_COLUMNS = ["t", "eroded_A", "eroded_B", "fx_bottom", "fz_bottom", "z_top", "v_top"]
+
+
+def read_timeseries(path: str | Path) -> pd.DataFrame:
+    """Time series of the erosion deck (``fix print`` file ``timeseries.txt``)."""
+    return pd.read_csv(path, sep=r"\s+", names=TIMESERIES_COLUMNS, skiprows=1).astype(float)
+
+
+def eroded(active: np.ndarray | pd.Series, lost: np.ndarray | pd.Series) -> np.ndarray:
+    """Whether each wet particle is eroded: it had bridges and has lost every one.
+
+    Parameters
+    ----------
+    active : array_like
+        Bridges each particle has now (``compute bridges/atom`` column 1).
+    lost : array_like
+        Bridges each particle has lost (column 2).
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        True once the last bridge is gone; a particle that still holds one
+        bridge, or never had any, is not eroded.
+    """
+    return (np.asarray(active) == 0) & (np.asarray(lost) > 0)
+
+
+def cumulative_erosion(snapshots: pd.DataFrame, wet_types: dict[str, int]) -> pd.DataFrame:
+    """C_e(t) = N_eroded / N_w per agglomerate (seed 001 Eq. 14) from snapshots.
+
+    Parameters
+    ----------
+    snapshots : pandas.DataFrame
+        Columns ``step type c_br[1] c_br[2]`` (one row per atom and step).
+    wet_types : dict
+        Agglomerate name -> atom type.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``step`` and ``C_e_<name>`` for each agglomerate.
+    """
+    out = {}
+    for name, atom_type in wet_types.items():
+        part = snapshots[snapshots["type"] == atom_type]
+        flags = part.assign(e=eroded(part["c_br[1]"], part["c_br[2]"]))
+        grouped = flags.groupby("step")
+        out[f"C_e_{name}"] = grouped["e"].sum() / grouped.size()
+    return pd.DataFrame(out).reset_index()
+
+
+def erosion_rate(t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start: float,
+                 c_max: float = 1.0) -> tuple[float, float]:
+    """Erosion rate K_e = dC_e/dt (seed 001 Eq. 15): slope of a line fitted after ``t_start``.
+
+    Only samples with ``C_e <= c_max`` count, so that an agglomerate that is
+    nearly used up does not flatten the slope.
+
+    Returns
+    -------
+    k_e, stderr : float
+        Slope [1/s] and its standard error.
+    """
+    t = np.asarray(t, dtype=float)
+    c = np.asarray(c_e, dtype=float)
+    use = (t >= t_start) & (c <= c_max)
+    if use.sum() < 3:
+        raise ValueError(f"need at least 3 samples after t_start = {t_start:g} s to fit the erosion rate")
+    coef, cov = np.polyfit(t[use], c[use], 1, cov=True) if use.sum() > 3 else (np.polyfit(t[use], c[use], 1), None)
+    err = float(np.sqrt(cov[0, 0])) if cov is not None else float("nan")
+    return float(coef[0]), err
+
+
+def shear_rate(snapshot: pd.DataFrame, z_bottom: float, z_top: float, bed_types: tuple[int, ...] = (1, 2, 3),
+               margin: float = 0.2) -> float:
+    """Measured shear rate: slope of v_x(z) of the bed, away from the walls.
+
+    Parameters
+    ----------
+    snapshot : pandas.DataFrame
+        Columns ``type z vx`` of one step.
+    z_bottom, z_top : float
+        Inner faces of the walls [m].
+    bed_types : tuple of int
+        Types of the bed particles.
+    margin : float
+        Fraction of the gap left out next to each wall.
+    """
+    h = z_top - z_bottom
+    bed = snapshot[snapshot["type"].isin(bed_types)]
+    mid = bed[(bed["z"] > z_bottom + margin * h) & (bed["z"] < z_top - margin * h)]
+    if len(mid) < 5:
+        return float("nan")
+    return float(np.polyfit(mid["z"], mid["vx"], 1)[0])
+
+
+def summarize(
+    series: pd.DataFrame,
+    snapshots: pd.DataFrame,
+    *,
+    n_wet: dict[str, int],
+    area: float,
+    sigma_p: float,
+    d_mean: float,
+    rho: float,
+    gamma: float,
+    eta: float,
+    z_bottom: float,
+    wall_diameter: float,
+    steady_fraction: float = 0.3,
+) -> pd.DataFrame:
+    """One-row summary of an erosion run.
+
+    Columns: ``K_e`` (mean over the agglomerates) and ``K_e_<name>``,
+    ``C_e_final``, ``gdot`` (measured), ``gdot_nominal`` (v/h), ``I``,
+    ``St``, ``xi``, ``sigma_zz``, ``sigma_xz`` (on the bottom wall, time
+    averaged over the steady part), ``mu_eff``.  The steady flow is taken as
+    the part after ``steady_fraction`` of the run; the erosion rate uses it
+    up to ``C_e = 0.6`` (before the agglomerate is used up).
+    """
+    t = series["t"].to_numpy()
+    t_start = t[0] + steady_fraction * (t[-1] - t[0])
+    steady = series[series["t"] >= t_start]
+    row: dict[str, float] = {}
+    rates = []
+    for name, n in n_wet.items():
+        k, err = erosion_rate(series["t"], series[f"eroded_{name}"] / n, t_start, c_max=0.6)
+        row[f"K_e_{name}"] = k
+        row[f"K_e_{name}_err"] = err
+        rates.append(k)
+        row[f"C_e_final_{name}"] = float(series[f"eroded_{name}"].iloc[-1] / n)
+    row["K_e"] = float(np.mean(rates))
+    last = snapshots[snapshots["step"] == snapshots["step"].max()]
+    # z_top is the centre of mass of the plate's two layers (0.71 d_w apart)
+    z_top_face = float(series["z_top"].iloc[-1]) - 0.355 * wall_diameter - 0.5 * wall_diameter
+    z_bot_face = z_bottom + 0.5 * wall_diameter
+    row["gdot"] = shear_rate(last, z_bot_face, z_top_face)
+    row["gdot_nominal"] = float(series["v_top"].iloc[-1]) / (z_top_face - z_bot_face)
+    row["sigma_zz"] = float(-steady["fz_bottom"].mean() / area)
+    row["sigma_xz"] = float(steady["fx_bottom"].mean() / area)
+    row["mu_eff"] = row["sigma_xz"] / row["sigma_zz"] if row["sigma_zz"] else float("nan")
+    gdot = row["gdot"] if np.isfinite(row["gdot"]) and row["gdot"] > 0 else row["gdot_nominal"]
+    row["I"] = float(inertial_number(gdot, d_mean, rho, sigma_p))
+    row["St"] = float(stokes_number(rho, gdot, d_mean, eta)) if eta > 0 else float("inf")
+    row["xi"] = float(cohesion_index(gamma, 0.0, sigma_p, d_mean))
+    row["K_e_over_gdot"] = row["K_e"] / gdot
+    return pd.DataFrame([row])

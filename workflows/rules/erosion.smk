@@ -1,0 +1,66 @@
+# Seed 001: wet agglomerates eroded in a sheared dry bed; the I_m master curve.
+
+if scene_enabled("erosion"):
+    EROSION = SCENES["erosion"]
+    EROSION_SPACE = paramspace("erosion")
+
+    rule erosion_bed:
+        output:
+            data=f"{RESULTS}/erosion/bed/bed.data",
+            info=f"{RESULTS}/erosion/bed/bed.json",
+        log:
+            f"{RESULTS}/logs/erosion_bed.log",
+        params:
+            bed=EROSION["bed"],
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/erosion_bed.py"
+
+    rule erosion_run:
+        input:
+            data=rules.erosion_bed.output.data,
+            info=rules.erosion_bed.output.info,
+        output:
+            summary=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/summary.csv",
+            series=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/timeseries.csv",
+            erosion=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/cumulative_erosion.csv",
+            params=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/params.json",
+        log:
+            f"{RESULTS}/logs/erosion_run/{EROSION_SPACE.wildcard_pattern}.log",
+        params:
+            point=lambda wildcards: EROSION_SPACE.instance(wildcards),
+            fixed=EROSION["fixed"],
+            engine=ENGINE,
+        threads: ENGINE.get("mpi_ranks", 1)
+        resources:
+            runtime=lambda wildcards: int(ENGINE.get("timeout_s", 1800) / 60) + 1,
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/erosion_run.py"
+
+    rule erosion_collect:
+        input:
+            expand(f"{RESULTS}/erosion/runs/{{params}}/summary.csv", params=EROSION_SPACE.instance_patterns),
+        output:
+            f"{RESULTS}/erosion/summary.csv",
+        log:
+            f"{RESULTS}/logs/erosion_collect.log",
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/collect.py"
+
+    rule erosion_master_curve:
+        input:
+            rules.erosion_collect.output,
+        output:
+            figure=report(f"{RESULTS}/figures/erosion_master_curve.png", category="erosion (seed 001)"),
+            fit=f"{RESULTS}/erosion/fit.csv",
+        log:
+            f"{RESULTS}/logs/erosion_master_curve.log",
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/erosion_master_curve.py"
