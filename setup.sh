@@ -13,7 +13,10 @@ RUN_MAIN=1
 [[ "${1:-}" == "--no-run" ]] && RUN_MAIN=0
 
 APT_PACKAGES=(liggghts libliggghts-dev liggghts-doc libopenmpi-dev openmpi-bin yade python3-yade
-              cmake g++ make python3-venv python3-pip)
+              cmake g++ make python3-venv python3-pip
+              # Debian's Snakemake 7.21 and the libraries the workflow needs with it
+              # (the .venv has Snakemake 9 from PyPI; both are supported and tested)
+              snakemake python3-pandas python3-scipy python3-matplotlib python3-tqdm python3-yaml)
 
 say() { printf '\n== agglo setup: %s\n' "$*"; }
 

@@ -74,7 +74,7 @@ def test_schema_rejects_bad_config_naming_the_key(tmp_path: Path, change, key: s
 
 
 def test_shipped_configs_are_valid(tmp_path: Path) -> None:
-    for name in ("default.yaml", "paper_impact.yaml"):
+    for name in ("default.yaml", "paper_impact.yaml", "paper_erosion.yaml"):
         proc = snakemake(None, tmp_path, "-n", "--quiet", configfile=ROOT / "workflows" / "config" / name)
         assert proc.returncode == 0, proc.stdout[-3000:]
 
@@ -138,3 +138,26 @@ def test_killed_run_leaves_no_complete_output(tmp_path: Path, finished_sweep: tu
         assert not (run / "params.json").exists() or not (run / "summary.csv").exists()
     jobs = planned_jobs(snakemake(tiny_config(results), tmp_path, "-n").stdout)
     assert jobs.get("impact_run") == 4 and "impact_agglomerate" not in jobs
+
+
+DEBIAN_SNAKEMAKE = Path("/usr/bin/snakemake")
+
+
+def test_debian_snakemake_7_runs_the_sweep(tmp_path: Path) -> None:
+    """The workflow also runs on Debian's Snakemake 7.21 (installed by ./setup.sh)."""
+    assert DEBIAN_SNAKEMAKE.exists(), "Debian's snakemake missing: ./setup.sh installs it"
+    version = subprocess.run([str(DEBIAN_SNAKEMAKE), "--version"], stdout=subprocess.PIPE, text=True).stdout
+    assert version.startswith("7."), version
+    config = tiny_config(tmp_path / "results")
+    config["scenes"]["impact"]["sweep"] = {"gamma": [1.0, 14.4]}
+    configfile = tmp_path / "config.yaml"
+    configfile.write_text(yaml.safe_dump(config))
+    base = [str(DEBIAN_SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT),
+            "--configfile", str(configfile)]
+    lint = subprocess.run([*base, "--lint"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+    assert lint.returncode == 0, lint.stdout[-3000:]
+    run = subprocess.run([*base, "--cores", "2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         timeout=600)
+    assert run.returncode == 0, run.stdout[-3000:]
+    assert len(pd.read_csv(tmp_path / "results" / "impact" / "summary.csv")) == 2
+    assert (tmp_path / "results" / "figures" / "impact_master_curves.png").exists()

@@ -53,6 +53,24 @@ def _apt(package: str) -> str:
     return f"sudo apt-get install -y {package}"
 
 
+def _yade_check() -> Check:
+    """Run yade_scripts/free_fall_check.py headless."""
+    import tempfile
+
+    if not shutil.which("yade"):
+        return Check("YADE headless run", False, "yade not on PATH", _apt("yade python3-yade"))
+    try:
+        from .yade import run_script
+
+        with tempfile.TemporaryDirectory() as tmp:
+            text = run_script(repo_root() / "yade_scripts" / "free_fall_check.py", tmp, [10], timeout=120).output
+    except Exception as exc:  # noqa: BLE001 - report whatever went wrong
+        return Check("YADE headless run", False, f"failed: {str(exc).splitlines()[0]}", _apt("python3-yade"))
+    if "AGGLO_FREE_FALL" not in text:
+        return Check("YADE headless run", False, "ran, but the check script printed nothing", _apt("python3-yade"))
+    return Check("YADE headless run", True, "yade -n -x works")
+
+
 def checks() -> list[Check]:
     """Run every check.
 
@@ -71,6 +89,7 @@ def checks() -> list[Check]:
     ]:
         version = _deb_version(package)
         out.append(Check(what, version is not None, version or "not installed", "" if version else _apt(package)))
+    out.append(_yade_check())
     mpirun = shutil.which("mpirun")
     if mpirun:
         _, text = _run([mpirun, "--version"])

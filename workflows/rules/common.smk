@@ -1,11 +1,15 @@
 # Shared set-up of every scene: config validation, result folder, sweeps.
 
+import os
 import sys
 from pathlib import Path
 
 from snakemake.utils import Paramspace, validate
 
-sys.path.insert(0, str(Path(workflow.basedir) / "analysis"))
+# the agglo package, for this file and for the rules' scripts (subprocesses)
+AGGLO_ANALYSIS = str(Path(workflow.basedir) / "analysis")
+sys.path.insert(0, AGGLO_ANALYSIS)
+os.environ.update(PYTHONPATH=os.pathsep.join(p for p in (AGGLO_ANALYSIS, os.getenv("PYTHONPATH")) if p))
 from agglo.workflow import sweep_table  # noqa: E402
 
 validate(config, "../config/schema.yaml")

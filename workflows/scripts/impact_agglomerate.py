@@ -1,12 +1,8 @@
 """Snakemake script: generate the wet agglomerate of the impact scene."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "analysis"))  # noqa: F821
-
-from agglo.scenes.impact import generate_agglomerate  # noqa: E402
-from agglo.workflow import log_to  # noqa: E402
+# agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
+from agglo.scenes.impact import generate_agglomerate
+from agglo.workflow import log_to
 
 with log_to(snakemake.log[0]):  # noqa: F821
     generate_agglomerate(

@@ -1,12 +1,8 @@
 """Snakemake script: one impact run at one parameter point."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "analysis"))  # noqa: F821
-
-from agglo.scenes.impact import run_point  # noqa: E402
-from agglo.workflow import log_to  # noqa: E402
+# agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
+from agglo.scenes.impact import run_point
+from agglo.workflow import log_to
 
 with log_to(snakemake.log[0]):  # noqa: F821
     run_point(

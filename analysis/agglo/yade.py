@@ -1,0 +1,64 @@
+"""Running YADE scripts headless (``yade -n -x``), bounded in time."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+from typing import Sequence
+
+from .liggghts import RunResult
+
+
+class YadeError(RuntimeError):
+    """A YADE run failed; ``log`` holds the tail of its output."""
+
+    def __init__(self, message: str, log: str) -> None:
+        super().__init__(f"{message}\n--- last output ---\n{log}")
+        self.log = log
+
+
+def yade_executable() -> str:
+    """The ``yade`` program (Debian package ``yade``)."""
+    exe = shutil.which("yade")
+    if not exe:
+        raise FileNotFoundError("yade not found: apt-get install yade python3-yade")
+    return exe
+
+
+def run_script(script: str | Path, workdir: str | Path, args: Sequence[object] = (), timeout: float = 600.0,
+               threads: int = 1, check: bool = True) -> RunResult:
+    """Run a YADE script headless.
+
+    Parameters
+    ----------
+    script : str or pathlib.Path
+        The Python script for YADE.
+    workdir : str or pathlib.Path
+        Folder to run in (created if missing).
+    args : sequence
+        Arguments after the script (``sys.argv[1:]`` inside it).
+    timeout : float
+        Wall-clock limit [s]; the run is killed with SIGKILL after it.
+    threads : int
+        ``-j`` threads of YADE.
+    check : bool
+        Raise :class:`YadeError` on failure.
+
+    Returns
+    -------
+    RunResult
+        Exit status and output.
+    """
+    work = Path(workdir)
+    work.mkdir(parents=True, exist_ok=True)
+    cmd = ["timeout", "-s", "KILL", str(int(timeout) + 1), yade_executable(), "-n", "-j", str(threads), "-x",
+           str(Path(script).resolve()), *[str(a) for a in args]]
+    proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          errors="replace", stdin=subprocess.DEVNULL)
+    result = RunResult(proc.returncode, proc.stdout, work)
+    if check and proc.returncode != 0:
+        killed = proc.returncode in (124, 137, -9)
+        what = f"timed out (limit {timeout:g} s)" if killed else f"failed (exit {proc.returncode})"
+        raise YadeError(f"YADE run of {script} {what}", proc.stdout[-4000:])
+    return result
