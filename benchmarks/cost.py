@@ -23,10 +23,28 @@ DECK = Path(__file__).resolve().parent / "decks" / "cost_block.in"
 CASES = {
     "plain hertz (baseline)": {"cohesion": 0, "wet": 0, "gamma": 0.0, "eta": 0.0, "lubrication": "explicit"},
     "model, all dry": {"cohesion": 1, "wet": 0, "gamma": 0.072, "eta": 0.01, "lubrication": "explicit"},
-    "model, wet, gamma only": {"cohesion": 1, "wet": 1, "gamma": 0.072, "eta": 0.0, "lubrication": "explicit"},
+    "model, wet, gamma only": {
+        "cohesion": 1,
+        "wet": 1,
+        "gamma": 0.072,
+        "eta": 0.0,
+        "lubrication": "explicit",
+    },
     "model, wet, eta only": {"cohesion": 1, "wet": 1, "gamma": 0.0, "eta": 0.01, "lubrication": "explicit"},
-    "model, wet, both, explicit": {"cohesion": 1, "wet": 1, "gamma": 0.072, "eta": 0.01, "lubrication": "explicit"},
-    "model, wet, both, stable": {"cohesion": 1, "wet": 1, "gamma": 0.072, "eta": 0.01, "lubrication": "stable"},
+    "model, wet, both, explicit": {
+        "cohesion": 1,
+        "wet": 1,
+        "gamma": 0.072,
+        "eta": 0.01,
+        "lubrication": "explicit",
+    },
+    "model, wet, both, stable": {
+        "cohesion": 1,
+        "wet": 1,
+        "gamma": 0.072,
+        "eta": 0.01,
+        "lubrication": "stable",
+    },
 }
 
 
@@ -49,8 +67,9 @@ def main() -> None:
         # round robin, so that drifts of the machine hit every case alike
         for k in range(args.repeat):
             for name, variables in CASES.items():
-                out = run_deck(DECK, Path(tmp) / f"r{k}", {**variables, "n": args.n, "nsteps": args.steps},
-                               timeout=1800).output
+                out = run_deck(
+                    DECK, Path(tmp) / f"r{k}", {**variables, "n": args.n, "nsteps": args.steps}, timeout=1800
+                ).output
                 results[name] = min(results[name], loop_time(out))
     base = results["plain hertz (baseline)"]
     print(f"{args.n ** 3} spheres, {args.steps} steps, best of {args.repeat}")

@@ -22,10 +22,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
-from agglo import capillary as cap  # noqa: E402
-from agglo.io import read_dump  # noqa: E402
-from agglo.liggghts import run_deck  # noqa: E402
-from conftest import DECKS, TWO_PARTICLE_DEFAULTS  # noqa: E402
+from agglo import capillary as cap
+from agglo.io import read_dump
+from agglo.liggghts import run_deck
+from conftest import DECKS, TWO_PARTICLE_DEFAULTS
 
 D, ETA, DELTA0, RHO = 1.0e-3, 1.0, 1.0e-8, 2600.0
 MEFF = RHO * math.pi / 6 * D**3 / 2
@@ -39,9 +39,18 @@ def error_and_time(scheme: str, factor: float, work: Path) -> tuple[float, float
     dt = factor * LIMIT
     nsteps = int(1.05 * GAP0 / (0.5 * VREL * dt)) + 2
     variables = {
-        **TWO_PARTICLE_DEFAULTS, "gamma": 0.0, "eta": ETA, "delta0": DELTA0, "lubrication": scheme,
-        "vb": cap.bridge_volume_from_rupture(1.2 * GAP0, 0.0), "gap": GAP0, "v1": VREL / 2, "v2": -VREL / 2,
-        "dt": dt, "nsteps": nsteps, "every": 1,
+        **TWO_PARTICLE_DEFAULTS,
+        "gamma": 0.0,
+        "eta": ETA,
+        "delta0": DELTA0,
+        "lubrication": scheme,
+        "vb": cap.bridge_volume_from_rupture(1.2 * GAP0, 0.0),
+        "gap": GAP0,
+        "v1": VREL / 2,
+        "v2": -VREL / 2,
+        "dt": dt,
+        "nsteps": nsteps,
+        "every": 1,
     }
     result = run_deck(DECKS / "two_particles.in", work, variables, timeout=600, check=False)
     loop = float(re.findall(r"Loop time of ([0-9.eE+-]+)", result.output)[-1])
@@ -63,13 +72,15 @@ def error_and_time(scheme: str, factor: float, work: Path) -> tuple[float, float
 
 def main() -> None:
     print(f"explicit limit 2m*/c = {LIMIT:.3e} s; approach from {GAP0 / DELTA0:.0f} delta0 at {VREL:.1f} m/s")
-    print("| dt / limit | steps | explicit: max rel. error | stable: max rel. error | stable/explicit loop time |")
+    print(
+        "| dt / limit | steps | explicit: max rel. error | stable: max rel. error | stable/explicit loop time |"
+    )
     print("|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for factor in (0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0):
             e_exp, t_exp, n = error_and_time("explicit", factor, Path(tmp) / f"e{factor}")
             e_st, t_st, _ = error_and_time("stable", factor, Path(tmp) / f"s{factor}")
-            fmt = lambda e: "diverges" if not math.isfinite(e) else f"{e:.2e}"  # noqa: E731
+            fmt = lambda e: "diverges" if not math.isfinite(e) else f"{e:.2e}"
             ratio = t_st / t_exp if t_exp > 0 else float("nan")
             print(f"| {factor:g} | {n} | {fmt(e_exp)} | {fmt(e_st)} | {ratio:.2f} |")
 

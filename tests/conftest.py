@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 import pandas as pd
 import pytest
-
 from agglo.io import read_dump
 from agglo.liggghts import RunResult, have_mpirun, run_deck
 from agglo.paths import launcher, repo_root
@@ -71,7 +70,9 @@ def two_particles(tmp_path: Path, agglo_launcher: Path) -> Callable[..., pd.Data
         counter["n"] += 1
         work = tmp_path / f"run{counter['n']}"
         variables = {**TWO_PARTICLE_DEFAULTS, **overrides}
-        result = run_deck(DECKS / "two_particles.in", work, variables, nprocs=nprocs, timeout=120, check=check)
+        result = run_deck(
+            DECKS / "two_particles.in", work, variables, nprocs=nprocs, timeout=120, check=check
+        )
         run.last = result  # type: ignore[attr-defined]
         if not check and result.error_message():
             return pd.DataFrame()

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
-
 from agglo.analysis import dimensionless as dl
 from agglo.analysis import fitting
 from agglo.analysis.impact import impact_velocity, peak_strength, sigma_zz
@@ -18,7 +17,12 @@ def within(fit: pd.DataFrame, truth: dict[str, float], nsigma: float = 3.0) -> N
     for _, row in fit.iterrows():
         true = truth[row["parameter"]]
         assert np.isfinite(row["stderr"]) and row["stderr"] > 0
-        assert abs(row["value"] - true) <= nsigma * row["stderr"], (row["parameter"], row["value"], true, row["stderr"])
+        assert abs(row["value"] - true) <= nsigma * row["stderr"], (
+            row["parameter"],
+            row["value"],
+            true,
+            row["stderr"],
+        )
 
 
 def test_im_collapse_recovers_seed001_parameters() -> None:
@@ -56,7 +60,7 @@ def test_exponential_tail_and_power_law() -> None:
     sigma = 0.02 * p
     within(fitting.fit_exponential_tail(n, p + RNG.normal(0, sigma), sigma), {"a": 0.3, "xc": 12.5})
     gdot = np.geomspace(0.01, 1, 20)
-    nc = 4.0 * gdot ** -0.68
+    nc = 4.0 * gdot**-0.68
     sigma = 0.02 * nc
     within(fitting.fit_power_law(gdot, nc + RNG.normal(0, sigma), sigma), {"a": 4.0, "alpha": -0.68})
 
@@ -75,19 +79,27 @@ def test_dimensionless_numbers() -> None:
     ca, st = 0.2, 5.0
     assert dl.capillary_stokes_number(ca, st) == pytest.approx(1.0)
     # I_CS does not depend on eta: Ca St = rho d^3 gdot^2 / gamma
-    ics = dl.capillary_stokes_number(dl.capillary_number(3.0, 10, 1e-3, 1.0), dl.stokes_number(2600, 10, 1e-3, 3.0))
+    ics = dl.capillary_stokes_number(
+        dl.capillary_number(3.0, 10, 1e-3, 1.0), dl.stokes_number(2600, 10, 1e-3, 3.0)
+    )
     assert ics == pytest.approx(np.sqrt(2600 * 1e-9 * 100 / 1.0))
-    assert dl.fragmentation_number(1e-3, 1e-6, 100.0, 1e-9) == pytest.approx(6 * np.pi * 1e-3 * 1e-12 * 100 / 1e-9)
+    assert dl.fragmentation_number(1e-3, 1e-6, 100.0, 1e-9) == pytest.approx(
+        6 * np.pi * 1e-3 * 1e-12 * 100 / 1e-9
+    )
     assert dl.modified_inertial_number(0.0625, 1.0, 2.0, 1.0) == pytest.approx(0.5 / (2 * 2))
 
 
 def test_sigma_zz_of_two_bonds_by_hand() -> None:
-    pairs = pd.DataFrame({
-        "step": [5, 5],
-        "z_i": [1.0e-3, 0.5e-3], "z_j": [0.0, 1.5e-3],
-        "id_i": [1, 3], "id_j": [2, 4],
-        "fz": [2.0, -1.0],  # compressive: i pushed away from j in both bonds
-    })
+    pairs = pd.DataFrame(
+        {
+            "step": [5, 5],
+            "z_i": [1.0e-3, 0.5e-3],
+            "z_j": [0.0, 1.5e-3],
+            "id_i": [1, 3],
+            "id_j": [2, 4],
+            "fz": [2.0, -1.0],  # compressive: i pushed away from j in both bonds
+        }
+    )
     out = sigma_zz(pairs, volume=2.0e-9)
     # (2.0 * 1e-3 + (-1.0) * (-1e-3)) / 2e-9 = 1.5e6 Pa
     assert out["sigma_zz"].iloc[0] == pytest.approx(1.5e6)
@@ -129,8 +141,14 @@ def test_sweep_axes() -> None:
 def test_deposit_height_ignores_detached_fragments() -> None:
     from agglo.analysis.impact import deposit_height
 
-    snap = pd.DataFrame({"id": [1, 2, 3, 4, 5], "z": [1.0, 3.0, 5.0, 20.0, 22.0], "radius": [1.0] * 5,
-                         "c_br[1]": [1, 2, 1, 1, 1]})
+    snap = pd.DataFrame(
+        {
+            "id": [1, 2, 3, 4, 5],
+            "z": [1.0, 3.0, 5.0, 20.0, 22.0],
+            "radius": [1.0] * 5,
+            "c_br[1]": [1, 2, 1, 1, 1],
+        }
+    )
     pairs = pd.DataFrame({"id_i": [1, 2, 4], "id_j": [2, 3, 5]})
     # cluster {1,2,3} from z = 0 to 6; the rebounding pair {4,5} does not count
     assert deposit_height(snap, pairs) == pytest.approx(6.0)
@@ -144,12 +162,14 @@ def test_erosion_rate_and_cumulative_erosion() -> None:
     c_e = np.where(t < 0.3, 0.0, 0.5 * (t - 0.3))
     k, err = erosion_rate(t, c_e, t_start=0.3)
     assert k == pytest.approx(0.5, rel=1e-12) and err < 1e-12
-    snaps = pd.DataFrame({
-        "step": [0, 0, 0, 0, 5, 5, 5, 5],
-        "type": [2, 2, 3, 1, 2, 2, 3, 1],
-        "c_br[1]": [2, 1, 1, 0, 0, 1, 0, 0],
-        "c_br[2]": [0, 0, 0, 0, 2, 1, 1, 0],
-    })
+    snaps = pd.DataFrame(
+        {
+            "step": [0, 0, 0, 0, 5, 5, 5, 5],
+            "type": [2, 2, 3, 1, 2, 2, 3, 1],
+            "c_br[1]": [2, 1, 1, 0, 0, 1, 0, 0],
+            "c_br[2]": [0, 0, 0, 0, 2, 1, 1, 0],
+        }
+    )
     out = cumulative_erosion(snaps, {"A": 2, "B": 3}).set_index("step")
     assert out.loc[0, "C_e_A"] == 0.0 and out.loc[5, "C_e_A"] == 0.5 and out.loc[5, "C_e_B"] == 1.0
 
@@ -160,10 +180,34 @@ def test_im_collapse_with_fixed_beta() -> None:
     inertial = 10 ** RNG.uniform(-3, -0.5, n)
     stokes = np.full(n, 100.0)  # St >> beta: beta has no effect
     xi = RNG.uniform(0.3, 1.2, n)
-    clean = fitting.im_collapse_model(np.vstack([inertial, stokes, xi]), pub["beta"], pub["a"], pub["x0"], pub["alpha"])
+    clean = fitting.im_collapse_model(
+        np.vstack([inertial, stokes, xi]), pub["beta"], pub["a"], pub["x0"], pub["alpha"]
+    )
     keep = clean > 0.02 * clean.max()
     sigma = 0.03 * clean[keep]
-    fit = fitting.fit_im_collapse(inertial[keep], stokes[keep], xi[keep], clean[keep] + RNG.normal(0, sigma),
-                                  sigma=sigma, beta=pub["beta"])
+    fit = fitting.fit_im_collapse(
+        inertial[keep],
+        stokes[keep],
+        xi[keep],
+        clean[keep] + RNG.normal(0, sigma),
+        sigma=sigma,
+        beta=pub["beta"],
+    )
     assert list(fit["parameter"]) == ["beta", "a", "x0", "alpha"] and np.isnan(fit["stderr"].iloc[0])
     within(fit.iloc[1:], {"a": pub["a"], "x0": pub["x0"], "alpha": pub["alpha"]})
+
+
+def test_python_is_formatted_and_lint_clean() -> None:
+    """black and ruff (settings in pyproject.toml) over the project's Python."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    paths = [str(ROOT / p) for p in ("analysis", "tests", "benchmarks", "workflows/scripts", "yade_scripts")]
+    black = subprocess.run(
+        [sys.executable, "-m", "black", "--check", "-q", *paths], capture_output=True, text=True
+    )
+    assert black.returncode == 0, black.stderr[-2000:]
+    ruff = subprocess.run([sys.executable, "-m", "ruff", "check", *paths], capture_output=True, text=True)
+    assert ruff.returncode == 0, ruff.stdout[-2000:]

@@ -12,7 +12,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-
 from agglo import capillary as cap
 from agglo.io import read_dump
 from agglo.liggghts import run_deck
@@ -69,13 +68,21 @@ def test_decay_prefactor_property_changes_the_law(two_particles, tmp_path: Path)
     """capillaryDecayPrefactor (default 0.9) enters lambda."""
     deck = tmp_path / "in.c"
     deck.write_text(
-        (DECKS / "two_particles.in").read_text().replace(
-            "fix c6 all", "fix c7 all property/global capillaryDecayPrefactor scalar 0.6\nfix c6 all"
-        )
+        (DECKS / "two_particles.in")
+        .read_text()
+        .replace("fix c6 all", "fix c7 all property/global capillaryDecayPrefactor scalar 0.6\nfix c6 all")
     )
     from conftest import TWO_PARTICLE_DEFAULTS
 
-    variables = {**TWO_PARTICLE_DEFAULTS, "gap": 2e-5, "d1": D1, "d2": D2, "theta": THETA, "vb": VB, "gamma": GAMMA}
+    variables = {
+        **TWO_PARTICLE_DEFAULTS,
+        "gap": 2e-5,
+        "d1": D1,
+        "d2": D2,
+        "theta": THETA,
+        "vb": VB,
+        "gamma": GAMMA,
+    }
     run_deck(deck, tmp_path / "run", variables, timeout=60)
     table = read_dump(tmp_path / "run" / "dump.txt")
     gap = float(surface_gap(table, D1, D2).iloc[0])
@@ -87,12 +94,24 @@ def test_decay_prefactor_property_changes_the_law(two_particles, tmp_path: Path)
 # bridge life cycle (the spheres move at constant velocity: fix setforce 0)
 
 
-def _cycle(two_particles, formation: str, gap0: float, vrel: float, n1: int, n2: int, n3: int) -> pd.DataFrame:
+def _cycle(
+    two_particles, formation: str, gap0: float, vrel: float, n1: int, n2: int, n3: int
+) -> pd.DataFrame:
     return two_particles(
-        formation=formation, gap=gap0, frozen=1, dt=1e-7, every=1,
-        v1=-vrel / 2, v2=vrel / 2, nsteps=n1,
-        v1b=vrel / 2, v2b=-vrel / 2, nsteps2=n2,
-        v1c=-vrel / 2, v2c=vrel / 2, nsteps3=n3,
+        formation=formation,
+        gap=gap0,
+        frozen=1,
+        dt=1e-7,
+        every=1,
+        v1=-vrel / 2,
+        v2=vrel / 2,
+        nsteps=n1,
+        v1b=vrel / 2,
+        v2b=-vrel / 2,
+        nsteps2=n2,
+        v1c=-vrel / 2,
+        v2c=vrel / 2,
+        nsteps3=n3,
     )
 
 
@@ -160,11 +179,23 @@ MEFF = mass(D) / 2
 DT_LIMIT = cap.explicit_lubrication_dt_limit(MEFF, D / 2, D / 2, ETA, DELTA0)
 
 
-def _approach(two_particles, lubrication: str, gap0: float, vrel: float, dt: float, nsteps: int) -> pd.DataFrame:
+def _approach(
+    two_particles, lubrication: str, gap0: float, vrel: float, dt: float, nsteps: int
+) -> pd.DataFrame:
     vb = cap.bridge_volume_from_rupture(1.2 * gap0, 0.0)  # the bridge spans the whole approach
     table = two_particles(
-        gamma=0.0, eta=ETA, delta0=DELTA0, vb=vb, lubrication=lubrication, gap=gap0,
-        v1=vrel / 2, v2=-vrel / 2, dt=dt, nsteps=nsteps, every=1, check=True,
+        gamma=0.0,
+        eta=ETA,
+        delta0=DELTA0,
+        vb=vb,
+        lubrication=lubrication,
+        gap=gap0,
+        v1=vrel / 2,
+        v2=-vrel / 2,
+        dt=dt,
+        nsteps=nsteps,
+        every=1,
+        check=True,
     )
     return table
 
@@ -186,8 +217,9 @@ def test_lubrication_explicit_matches_closed_form_at_small_dt(two_particles) -> 
     assert len(h) > 1000
     ref = h.iloc[0]
     mid = 0.5 * (h["gap"] + h["gap_next"])
-    expected = cap.lubrication_approach_velocity(mid, ref["v"], 0.5 * (ref["gap"] + ref["gap_next"]), D / 2, D / 2,
-                                                  ETA, DELTA0, MEFF)
+    expected = cap.lubrication_approach_velocity(
+        mid, ref["v"], 0.5 * (ref["gap"] + ref["gap_next"]), D / 2, D / 2, ETA, DELTA0, MEFF
+    )
     assert h["v"].iloc[-1] < 0.7 * ref["v"], "the lubrication force must have slowed the pair"
     rel = np.abs(h["v"] - expected) / ref["v"]
     assert rel.max() < 1e-3
@@ -206,8 +238,9 @@ def test_lubrication_stable_bounded_far_beyond_explicit_limit(two_particles) -> 
     # the impulse of step n covers the displacement up to gap_n and sets
     # v_{n+1/2}: compare v_{n+1/2} with the closed form at gap_n
     ref = approach.iloc[0]
-    expected = cap.lubrication_approach_velocity(approach["gap"], ref["v"], ref["gap"], D / 2, D / 2, ETA,
-                                                  DELTA0, MEFF)
+    expected = cap.lubrication_approach_velocity(
+        approach["gap"], ref["v"], ref["gap"], D / 2, D / 2, ETA, DELTA0, MEFF
+    )
     assert np.max(np.abs(approach["v"] - expected) / ref["v"]) < 0.01
     # bounded: dissipative forces only, the kinetic energy never exceeds its start
     v1 = stable[stable["id"] == 1]["vx"].to_numpy()
@@ -230,8 +263,17 @@ def test_capillary_work_from_contact_to_rupture(two_particles) -> None:
     gap0 = 1e-12
     vrel, dt = 0.5, 1e-8
     nsteps = int(1.3 * drupt / vrel / dt)
-    table = two_particles(gamma=gamma, theta=theta, vb=vb, gap=gap0, v1=-vrel / 2, v2=vrel / 2, dt=dt,
-                          nsteps=nsteps, every=nsteps)
+    table = two_particles(
+        gamma=gamma,
+        theta=theta,
+        vb=vb,
+        gap=gap0,
+        v1=-vrel / 2,
+        v2=vrel / 2,
+        dt=dt,
+        nsteps=nsteps,
+        every=nsteps,
+    )
     a, b = atoms(table)
     m = mass(1e-3)
     ke0 = 0.5 * m * 2 * (vrel / 2) ** 2
@@ -291,8 +333,13 @@ def _bridge_series(output: str) -> list[tuple[int, ...]]:
 def test_mpi_two_ranks_equal_serial(tmp_path: Path, agglo_launcher: Path, mpi: None) -> None:
     results = {}
     for n in (1, 2):
-        out = run_deck(DECKS / "wet_cluster.in", tmp_path / f"np{n}",
-                       {**CLUSTER, "nsteps": 3000, "dumpevery": 3000, "out": "d.txt"}, nprocs=n, timeout=120)
+        out = run_deck(
+            DECKS / "wet_cluster.in",
+            tmp_path / f"np{n}",
+            {**CLUSTER, "nsteps": 3000, "dumpevery": 3000, "out": "d.txt"},
+            nprocs=n,
+            timeout=120,
+        )
         results[n] = (_bridge_series(out.output), _last(tmp_path / f"np{n}" / "d.txt"))
     series1, series2 = results[1][0], results[2][0]
     assert series1 == series2
@@ -306,13 +353,24 @@ def test_mpi_two_ranks_equal_serial(tmp_path: Path, agglo_launcher: Path, mpi: N
 
 
 def test_restart_continues_with_the_same_bridges(tmp_path: Path, agglo_launcher: Path) -> None:
-    full = run_deck(DECKS / "wet_cluster.in", tmp_path / "full",
-                    {**CLUSTER, "nsteps": 3000, "dumpevery": 1000, "out": "d.txt"}, timeout=120)
-    first = run_deck(DECKS / "wet_cluster.in", tmp_path / "part",
-                     {**CLUSTER, "nsteps": 2000, "dumpevery": 1000, "out": "d.txt", "write_restart": 1}, timeout=120)
-    second = run_deck(DECKS / "wet_cluster_restart.in", tmp_path / "part",
-                      {**CLUSTER, "restart_in": "cluster.restart", "nsteps": 1000, "dumpevery": 1000, "out": "e.txt"},
-                      timeout=120)
+    full = run_deck(
+        DECKS / "wet_cluster.in",
+        tmp_path / "full",
+        {**CLUSTER, "nsteps": 3000, "dumpevery": 1000, "out": "d.txt"},
+        timeout=120,
+    )
+    first = run_deck(
+        DECKS / "wet_cluster.in",
+        tmp_path / "part",
+        {**CLUSTER, "nsteps": 2000, "dumpevery": 1000, "out": "d.txt", "write_restart": 1},
+        timeout=120,
+    )
+    second = run_deck(
+        DECKS / "wet_cluster_restart.in",
+        tmp_path / "part",
+        {**CLUSTER, "restart_in": "cluster.restart", "nsteps": 1000, "dumpevery": 1000, "out": "e.txt"},
+        timeout=120,
+    )
     s_full = [r for r in _bridge_series(full.output) if r[0] > 2000]
     s_rest = [r for r in _bridge_series(second.output) if r[0] > 2000]
     assert s_full and s_full == s_rest, "same bridges, same rupture steps after the restart"
@@ -362,7 +420,9 @@ def _deck_error(tmp_path: Path, old: str, new: str) -> str:
 
 
 def test_bad_decay_prefactor(tmp_path: Path, agglo_launcher: Path) -> None:
-    message = _deck_error(tmp_path, "fix c6 all", "fix c7 all property/global capillaryDecayPrefactor scalar 0\nfix c6 all")
+    message = _deck_error(
+        tmp_path, "fix c6 all", "fix c7 all property/global capillaryDecayPrefactor scalar 0\nfix c6 all"
+    )
     assert "capillaryDecayPrefactor" in message and "= 0" in message and "> 0" in message
 
 
@@ -371,8 +431,17 @@ def test_wet_types_of_wrong_length(tmp_path: Path, agglo_launcher: Path) -> None
     assert "wetTypes" in message and "1 values" in message and "2 atom types" in message
 
 
-@pytest.mark.parametrize("prop", ["surfaceTension", "bridgeContactAngle", "bridgeVolume", "fluidViscosity",
-                                  "lubricationRoughness", "wetTypes"])
+@pytest.mark.parametrize(
+    "prop",
+    [
+        "surfaceTension",
+        "bridgeContactAngle",
+        "bridgeVolume",
+        "fluidViscosity",
+        "lubricationRoughness",
+        "wetTypes",
+    ],
+)
 def test_missing_property(tmp_path: Path, agglo_launcher: Path, prop: str) -> None:
     text = (DECKS / "two_particles.in").read_text()
     line = next(l for l in text.splitlines() if f"property/global {prop} " in l)
@@ -384,17 +453,29 @@ def test_pair_gran_local_reports_bridge_force_and_branch_vector(tmp_path: Path, 
     """Per-pair output for seed 003 Eq. 11: a bridge beyond touching is listed."""
     from conftest import TWO_PARTICLE_DEFAULTS
 
-    text = (DECKS / "two_particles.in").read_text().replace(
-        "run             ${nsteps}\n",
-        "compute pgl all pair/gran/local pos id force\n"
-        "dump pl all local 1 pairs.txt c_pgl[1] c_pgl[4] c_pgl[7] c_pgl[8] c_pgl[10]\n"
-        'dump_modify pl format "%.17g %.17g %g %g %.17g"\n'
-        "run             ${nsteps}\n",
-        1,
+    text = (
+        (DECKS / "two_particles.in")
+        .read_text()
+        .replace(
+            "run             ${nsteps}\n",
+            "compute pgl all pair/gran/local pos id force\n"
+            "dump pl all local 1 pairs.txt c_pgl[1] c_pgl[4] c_pgl[7] c_pgl[8] c_pgl[10]\n"
+            'dump_modify pl format "%.17g %.17g %g %g %.17g"\n'
+            "run             ${nsteps}\n",
+            1,
+        )
     )
     deck = tmp_path / "in.pgl"
     deck.write_text(text)
-    variables = {**TWO_PARTICLE_DEFAULTS, "gap": 3e-5, "d1": D1, "d2": D2, "theta": THETA, "vb": VB, "gamma": GAMMA}
+    variables = {
+        **TWO_PARTICLE_DEFAULTS,
+        "gap": 3e-5,
+        "d1": D1,
+        "d2": D2,
+        "theta": THETA,
+        "vb": VB,
+        "gamma": GAMMA,
+    }
     run_deck(deck, tmp_path / "run", variables, timeout=60)
     lines = (tmp_path / "run" / "pairs.txt").read_text().splitlines()
     entry = lines[lines.index(next(l for l in lines if l.startswith("ITEM: ENTRIES"))) + 1].split()
@@ -405,7 +486,9 @@ def test_pair_gran_local_reports_bridge_force_and_branch_vector(tmp_path: Path, 
     assert fx == pytest.approx(expected, rel=1e-9)
 
 
-def test_stiff_lubrication_in_a_packing_stable_bounded_explicit_not(tmp_path: Path, agglo_launcher: Path) -> None:
+def test_stiff_lubrication_in_a_packing_stable_bounded_explicit_not(
+    tmp_path: Path, agglo_launcher: Path
+) -> None:
     """Stress test: eta = 500 Pa s, delta0 = 4e-7 m, dt = 2e-7 s in a bridged cluster.
 
     At the lattice gaps (2e-5 m) ``2 m*/c = 5e-8 s < dt``: the explicit force is unstable; the
@@ -414,9 +497,20 @@ def test_stiff_lubrication_in_a_packing_stable_bounded_explicit_not(tmp_path: Pa
     """
     speeds = {}
     for scheme in ("stable", "explicit"):
-        out = run_deck(DECKS / "wet_cluster.in", tmp_path / scheme,
-                       {**CLUSTER, "eta": 500.0, "lubrication": scheme, "nsteps": 1500, "dumpevery": 100,
-                        "out": "d.txt"}, timeout=120, check=False)
+        out = run_deck(
+            DECKS / "wet_cluster.in",
+            tmp_path / scheme,
+            {
+                **CLUSTER,
+                "eta": 500.0,
+                "lubrication": scheme,
+                "nsteps": 1500,
+                "dumpevery": 100,
+                "out": "d.txt",
+            },
+            timeout=120,
+            check=False,
+        )
         table = read_dump(tmp_path / scheme / "d.txt")
         speed = np.sqrt(table["vx"] ** 2 + table["vy"] ** 2 + table["vz"] ** 2)
         start = speed[table["step"] == 0].max()
@@ -432,8 +526,12 @@ def test_erosion_counter_counts_the_last_bridge_only(tmp_path: Path, agglo_launc
     """A wet particle is eroded once it has lost its last bridge, and only then."""
     from agglo.analysis.erosion import eroded
 
-    run_deck(DECKS / "three_particles.in", tmp_path, {"v": 5.0, "nsteps1": 400, "nsteps2": 400, "out": "d.txt"},
-             timeout=60)
+    run_deck(
+        DECKS / "three_particles.in",
+        tmp_path,
+        {"v": 5.0, "nsteps1": 400, "nsteps2": 400, "out": "d.txt"},
+        timeout=60,
+    )
     table = read_dump(tmp_path / "d.txt")
     flags = table.pivot(index="step", columns="id", values="v_er")
     # the Python definition (analysis) agrees with the deck's (erosion.in) everywhere

@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from agglo import generator as gen
 from agglo.analysis import impact as obs
 from agglo.liggghts import run_deck
@@ -42,8 +41,11 @@ def test_probe_holds_exactly_n_and_everything_is_inside() -> None:
 @pytest.fixture(scope="module")
 def agglomerate(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
     folder = tmp_path_factory.mktemp("agg")
-    info = generate_agglomerate({"n": 80, "d_min": D_MIN, "compaction_steps": 4000, "compaction_relax_steps": 2000},
-                                folder / "agg.data", folder / "agg.json")
+    info = generate_agglomerate(
+        {"n": 80, "d_min": D_MIN, "compaction_steps": 4000, "compaction_relax_steps": 2000},
+        folder / "agg.data",
+        folder / "agg.json",
+    )
     return folder, info
 
 
@@ -58,15 +60,31 @@ def test_generator_returns_exactly_n_dense_and_without_large_overlaps(agglomerat
     assert info["coordination"] > 3.0
     assert 0.45 < info["packing_fraction"] < 0.70
     assert info["count_class0"] + info["count_class1"] + info["count_class2"] == 80
+    assert sum(info["size_histogram_counts"]) == 80 and len(info["size_histogram_edges_over_dmin"]) == 11
     atoms = [l.split() for l in lines[lines.index("Atoms") + 2 :] if l.strip()]
     z_low = min(float(a[6]) - 0.5 * float(a[2]) for a in atoms)
     assert z_low == pytest.approx(0.5 * info["radius"], rel=1e-12)
 
 
 def _impact_params(**overrides: float) -> dict[str, float]:
-    params = {"gamma": 4.0, "eta": 0.1, "v0": 1.5, "drupt_over_dmin": 0.1, "delta0_over_dmin": 5e-4, "kn": 1e6,
-              "kt": 8e5, "gn": 0.5, "gt": 0.5, "mu": 0.5, "g": 9.81, "dt": 2e-7, "relax_steps": 3000,
-              "impact_time": 1.5e-3, "every": 5, "pair_every": 1000}
+    params = {
+        "gamma": 4.0,
+        "eta": 0.1,
+        "v0": 1.5,
+        "drupt_over_dmin": 0.1,
+        "delta0_over_dmin": 5e-4,
+        "kn": 1e6,
+        "kt": 8e5,
+        "gn": 0.5,
+        "gt": 0.5,
+        "mu": 0.5,
+        "g": 9.81,
+        "dt": 2e-7,
+        "relax_steps": 3000,
+        "impact_time": 1.5e-3,
+        "every": 5,
+        "pair_every": 1000,
+    }
     params.update(overrides)
     return params
 
@@ -74,8 +92,9 @@ def _impact_params(**overrides: float) -> dict[str, float]:
 DECK = Path(__file__).resolve().parents[1] / "workflows" / "decks" / "impact.in"
 
 
-def test_momentum_changes_only_by_gravity_before_contact(agglomerate: tuple[Path, dict], tmp_path: Path,
-                                                         agglo_launcher: Path) -> None:
+def test_momentum_changes_only_by_gravity_before_contact(
+    agglomerate: tuple[Path, dict], tmp_path: Path, agglo_launcher: Path
+) -> None:
     folder, info = agglomerate
     params = _impact_params()
     variables = deck_variables(params, info, str(folder / "agg.data"))
@@ -95,8 +114,9 @@ def test_momentum_changes_only_by_gravity_before_contact(agglomerate: tuple[Path
     assert series["vz_cm"].iloc[-1] > expected.iloc[-1] + 0.5
 
 
-def test_impact_velocity_is_the_free_fall_velocity(agglomerate: tuple[Path, dict], tmp_path: Path,
-                                                    agglo_launcher: Path) -> None:
+def test_impact_velocity_is_the_free_fall_velocity(
+    agglomerate: tuple[Path, dict], tmp_path: Path, agglo_launcher: Path
+) -> None:
     """A rigid (dry, non-touching) agglomerate hits the plane at sqrt(v0^2 + 2 g h).
 
     A wet agglomerate is not rigid: its lowest particle moves by ~1e-6 m
@@ -108,7 +128,9 @@ def test_impact_velocity_is_the_free_fall_velocity(agglomerate: tuple[Path, dict
     atoms = np.array([l.split() for l in lines[start:] if l.strip()], dtype=float)
     centre = atoms[:, 4:7].mean(axis=0)
     atoms[:, 4:7] = centre + 1.05 * (atoms[:, 4:7] - centre)  # nobody touches
-    body = [f"{int(a[0])} {int(a[1])} {a[2]:.17g} {a[3]:.17g} {a[4]:.17g} {a[5]:.17g} {a[6]:.17g}" for a in atoms]
+    body = [
+        f"{int(a[0])} {int(a[1])} {a[2]:.17g} {a[3]:.17g} {a[4]:.17g} {a[5]:.17g} {a[6]:.17g}" for a in atoms
+    ]
     (tmp_path / "rigid.data").write_text("\n".join(lines[:start] + body) + "\n")
     params = _impact_params(gamma=0.0, eta=0.0, v0=1.5)
     variables = deck_variables(params, info, str(tmp_path / "rigid.data"))
@@ -124,14 +146,40 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
     """Seed 001 bed: exactly n_wet particles per agglomerate; the bottom wall carries sigma_p."""
     from agglo.scenes.erosion import build_bed, run_point
 
-    info = build_bed({"d_min": 8e-4, "cell_over_dmin": 9.0, "height_over_dmin": 20.0, "n_wet": 25,
-                      "prepare_steps": 15000, "sigma_p": 100.0}, tmp_path / "bed.data", tmp_path / "bed.json")
+    info = build_bed(
+        {
+            "d_min": 8e-4,
+            "cell_over_dmin": 9.0,
+            "height_over_dmin": 20.0,
+            "n_wet": 25,
+            "prepare_steps": 15000,
+            "sigma_p": 100.0,
+        },
+        tmp_path / "bed.data",
+        tmp_path / "bed.json",
+    )
     assert info["n_wet"] == {"A": 25, "B": 25}
     out = {k: str(tmp_path / "run" / f"{k}.csv") for k in ("summary", "series", "erosion")}
     out["params"] = str(tmp_path / "run" / "params.json")
-    summary = run_point({"shear_velocity": 0.05}, {"gamma": 0.072, "eta": 0.001, "drupt_over_dmin": 0.125,
-                        "shear_time": 0.1, "kn": 1e3, "gn": 0.05, "dt": 5e-6, "relax_steps": 2000, "every": 100,
-                        "snap_every": 2000}, {"timeout_s": 300}, tmp_path / "bed.data", tmp_path / "bed.json", out)
+    summary = run_point(
+        {"shear_velocity": 0.05},
+        {
+            "gamma": 0.072,
+            "eta": 0.001,
+            "drupt_over_dmin": 0.125,
+            "shear_time": 0.1,
+            "kn": 1e3,
+            "gn": 0.05,
+            "dt": 5e-6,
+            "relax_steps": 2000,
+            "every": 100,
+            "snap_every": 2000,
+        },
+        {"timeout_s": 300},
+        tmp_path / "bed.data",
+        tmp_path / "bed.json",
+        out,
+    )
     row = summary.iloc[0]
     assert row["sigma_zz"] == pytest.approx(100.0, rel=0.1)
     assert 0 <= row["C_e_final_A"] <= 1 and 0 <= row["C_e_final_B"] <= 1

@@ -8,7 +8,6 @@ import subprocess
 from pathlib import Path
 
 import pytest
-
 from agglo.io import read_dump
 from agglo.liggghts import run_deck
 from conftest import DECKS, ROOT, STOCK_LIGGGHTS, liggghts_error
@@ -35,7 +34,9 @@ HELP_SECTIONS = {
 
 def help_text(exe: Path | str) -> str:
     """Output of ``exe -h`` (LIGGGHTS exits with status 1 after its help)."""
-    proc = subprocess.run([str(exe), "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
+    proc = subprocess.run(
+        [str(exe), "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60
+    )
     assert proc.returncode == 1, proc.stdout[-2000:]
     return proc.stdout
 
@@ -67,14 +68,36 @@ def header_styles(name: str, macro: str) -> set[str]:
     if macro.endswith("_MODEL"):
         defines = [f"-D{macro}(ID,NAME,CONST)=AGGLO_STYLE:NAME"]
     else:
-        tag = {"AtomStyle": "ATOM_CLASS", "IntegrateStyle": "INTEGRATE_CLASS", "PairStyle": "PAIR_CLASS",
-               "FixStyle": "FIX_CLASS", "ComputeStyle": "COMPUTE_CLASS", "RegionStyle": "REGION_CLASS",
-               "DumpStyle": "DUMP_CLASS", "CommandStyle": "COMMAND_CLASS"}[macro]
+        tag = {
+            "AtomStyle": "ATOM_CLASS",
+            "IntegrateStyle": "INTEGRATE_CLASS",
+            "PairStyle": "PAIR_CLASS",
+            "FixStyle": "FIX_CLASS",
+            "ComputeStyle": "COMPUTE_CLASS",
+            "RegionStyle": "REGION_CLASS",
+            "DumpStyle": "DUMP_CLASS",
+            "CommandStyle": "COMMAND_CLASS",
+        }[macro]
         defines = [f"-D{tag}", f"-D{macro}(KEY,CLASS)=AGGLO_STYLE:KEY"]
     proc = subprocess.run(
         # Debian builds libliggghts with LAMMPS_VTK and LAMMPS_JPEG
-        ["g++", "-E", "-P", "-x", "c++", "-DLAMMPS_VTK", "-DLAMMPS_JPEG", *defines, "-I", "/usr/include/liggghts", str(header)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60,
+        [
+            "g++",
+            "-E",
+            "-P",
+            "-x",
+            "c++",
+            "-DLAMMPS_VTK",
+            "-DLAMMPS_JPEG",
+            *defines,
+            "-I",
+            "/usr/include/liggghts",
+            str(header),
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        timeout=60,
     )
     assert proc.returncode == 0, proc.stderr
     return set(re.findall(r"AGGLO_STYLE:\s*(\S+)", proc.stdout))
@@ -116,10 +139,15 @@ def _stock_example(tmp: Path) -> Path:
     if not STOCK_EXAMPLE.exists():
         pytest.fail(f"{STOCK_EXAMPLE} missing: apt-get install liggghts-doc")
     text = STOCK_EXAMPLE.read_text()
-    text = re.sub(r"^dump\s.*$", "dump dmp all custom 400 dump.cohesion id type x y z vx vy vz fx fy fz omegax", text, flags=re.M)
+    text = re.sub(
+        r"^dump\s.*$",
+        "dump dmp all custom 400 dump.cohesion id type x y z vx vy vz fx fy fz omegax",
+        text,
+        flags=re.MULTILINE,
+    )
     text = text.replace("run\t\t\t10000", "run 1500").replace("run\t\t\t50000 upto", "run 2500 upto")
-    text = re.sub(r"^run\s+10000\s*$", "run 1500", text, flags=re.M)
-    text = re.sub(r"^run\s+50000 upto\s*$", "run 2500 upto", text, flags=re.M)
+    text = re.sub(r"^run\s+10000\s*$", "run 1500", text, flags=re.MULTILINE)
+    text = re.sub(r"^run\s+50000 upto\s*$", "run 2500 upto", text, flags=re.MULTILINE)
     text = text.replace("thermo			1000", "thermo 100")
     deck = tmp / "in.cohesion"
     deck.write_text(text + "\ndump_modify dmp sort id\n" if False else text)
@@ -149,7 +177,7 @@ def test_stock_example_identical_to_system_liggghts(tmp_path: Path, agglo_launch
 def test_project_styles_survive_clear(tmp_path: Path, agglo_launcher: Path) -> None:
     deck_text = (DECKS / "two_particles.in").read_text()
     deck = tmp_path / "in.clear"
-    deck.write_text(deck_text + "\nclear\n" + deck_text + "\nprint \"SECOND_PASS_DONE\"\n")
+    deck.write_text(deck_text + "\nclear\n" + deck_text + '\nprint "SECOND_PASS_DONE"\n')
     from conftest import TWO_PARTICLE_DEFAULTS
 
     variables = {**TWO_PARTICLE_DEFAULTS, "nsteps": 2}
@@ -176,7 +204,9 @@ def _pair_force(tmp_path: Path, label: str, tilt: float, nprocs: int, exe: Path 
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
-def test_triclinic_contact_across_periodic_boundary(tmp_path: Path, agglo_launcher: Path, mpi: None, nprocs: int) -> None:
+def test_triclinic_contact_across_periodic_boundary(
+    tmp_path: Path, agglo_launcher: Path, mpi: None, nprocs: int
+) -> None:
     """Tilted box: the contact across the x boundary has the orthogonal-box force."""
     f_ortho = _pair_force(tmp_path, f"ortho{nprocs}", 0.0, nprocs)
     f_tilted = _pair_force(tmp_path, f"tilt{nprocs}", 0.3, nprocs)
@@ -194,8 +224,11 @@ def test_lees_edwards_deform_serial_equals_np2(tmp_path: Path, agglo_launcher: P
     for n in (1, 2):
         work = tmp_path / f"np{n}"
         result = run_deck(
-            DECKS / "periodic_pair.in", work, {"tilt": 0.3, "deform": 1, "out": "dump.txt", "nsteps": 3000},
-            nprocs=n, timeout=120,
+            DECKS / "periodic_pair.in",
+            work,
+            {"tilt": 0.3, "deform": 1, "out": "dump.txt", "nsteps": 3000},
+            nprocs=n,
+            timeout=120,
         )
         assert "Lost atoms" not in result.output
         tables[n] = read_dump(work / "dump.txt")
@@ -213,8 +246,12 @@ def test_unregistered_combination_lists_registered_ones(two_particles) -> None:
 
 def test_unregistered_rolling_model_fails_with_list(tmp_path: Path, agglo_launcher: Path) -> None:
     deck = tmp_path / "in.bad"
-    text = (DECKS / "two_particles.in").read_text().replace(
-        "cohesion richefeu/capillary/viscous", "cohesion richefeu/capillary/viscous rolling_friction cdt"
+    text = (
+        (DECKS / "two_particles.in")
+        .read_text()
+        .replace(
+            "cohesion richefeu/capillary/viscous", "cohesion richefeu/capillary/viscous rolling_friction cdt"
+        )
     )
     deck.write_text(text)
     from conftest import TWO_PARTICLE_DEFAULTS
@@ -248,16 +285,29 @@ def test_bad_style_names(tmp_path: Path, agglo_launcher: Path) -> None:
 
 
 def test_runs_under_mpirun(tmp_path: Path, agglo_launcher: Path, mpi: None) -> None:
-    result = run_deck(DECKS / "periodic_pair.in", tmp_path, {"tilt": 0.0, "deform": 0, "out": "d.txt", "nsteps": 10},
-                      nprocs=2, timeout=60)
+    result = run_deck(
+        DECKS / "periodic_pair.in",
+        tmp_path,
+        {"tilt": 0.0, "deform": 0, "out": "d.txt", "nsteps": 10},
+        nprocs=2,
+        timeout=60,
+    )
     grid = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid", result.output)
     assert grid and int(grid[1]) * int(grid[2]) * int(grid[3]) == 2
 
 
 def test_doctor_reports_everything() -> None:
     proc = subprocess.run(
-        [str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv").exists() else "python3", "-m", "agglo", "doctor"],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120,
+        [
+            str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv").exists() else "python3",
+            "-m",
+            "agglo",
+            "doctor",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        timeout=120,
     )
     assert proc.returncode == 0, proc.stdout
     for word in ("LIGGGHTS", "YADE", "mpirun", "Snakemake", "liggghts-agglo launcher"):

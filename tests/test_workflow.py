@@ -11,7 +11,6 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-
 from conftest import ROOT
 
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -23,23 +22,49 @@ def tiny_config(results: Path, **engine: object) -> dict:
         "engine": {"mpi_ranks": 1, "timeout_s": 300, **engine},
         "scenes": {
             "impact": {
-                "agglomerate": {"n": 40, "d_min": 6.0e-4, "compaction_steps": 2000, "compaction_relax_steps": 500},
-                "fixed": {"gamma": 4.0, "eta": 0.1, "v0": 2.0, "drupt_over_dmin": 0.1, "relax_steps": 500,
-                          "impact_time": 0.0015, "every": 20, "pair_every": 100},
+                "agglomerate": {
+                    "n": 40,
+                    "d_min": 6.0e-4,
+                    "compaction_steps": 2000,
+                    "compaction_relax_steps": 500,
+                },
+                "fixed": {
+                    "gamma": 4.0,
+                    "eta": 0.1,
+                    "v0": 2.0,
+                    "drupt_over_dmin": 0.1,
+                    "relax_steps": 500,
+                    "impact_time": 0.0015,
+                    "every": 20,
+                    "pair_every": 100,
+                },
                 "sweep": {"gamma": [1.0, 14.4], "v0": [1.0, 4.0]},
             }
         },
     }
 
 
-def snakemake(config: dict | None, tmp: Path, *args: str, configfile: Path | None = None) -> subprocess.CompletedProcess:
+def snakemake(
+    config: dict | None, tmp: Path, *args: str, configfile: Path | None = None
+) -> subprocess.CompletedProcess:
     if configfile is None:
         configfile = tmp / "config.yaml"
         configfile.write_text(yaml.safe_dump(config))
     return subprocess.run(
-        [*SNAKEMAKE, "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT), "--configfile",
-         str(configfile), *args],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=900,
+        [
+            *SNAKEMAKE,
+            "--snakefile",
+            str(ROOT / "Snakefile"),
+            "--directory",
+            str(ROOT),
+            "--configfile",
+            str(configfile),
+            *args,
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        timeout=900,
     )
 
 
@@ -115,8 +140,12 @@ def test_rerun_resumes_only_what_is_missing(finished_sweep: tuple[Path, dict]) -
     results = Path(config["results"])
     # the state of a sweep interrupted while one run was going: that run's
     # outputs and the downstream tables and figure are missing
-    for path in ("impact/runs/gamma~1.0_v0~4.0/summary.csv", "impact/summary.csv", "impact/fit.csv",
-                 "figures/impact_master_curves.png"):
+    for path in (
+        "impact/runs/gamma~1.0_v0~4.0/summary.csv",
+        "impact/summary.csv",
+        "impact/fit.csv",
+        "figures/impact_master_curves.png",
+    ):
         (results / path).unlink()
     jobs = planned_jobs(snakemake(config, tmp, "-n").stdout)
     assert jobs == {"impact_run": 1, "impact_collect": 1, "impact_master_curve": 1, "all": 1}
@@ -152,12 +181,22 @@ def test_debian_snakemake_7_runs_the_sweep(tmp_path: Path) -> None:
     config["scenes"]["impact"]["sweep"] = {"gamma": [1.0, 14.4]}
     configfile = tmp_path / "config.yaml"
     configfile.write_text(yaml.safe_dump(config))
-    base = [str(DEBIAN_SNAKEMAKE), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT),
-            "--configfile", str(configfile)]
-    lint = subprocess.run([*base, "--lint"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+    base = [
+        str(DEBIAN_SNAKEMAKE),
+        "--snakefile",
+        str(ROOT / "Snakefile"),
+        "--directory",
+        str(ROOT),
+        "--configfile",
+        str(configfile),
+    ]
+    lint = subprocess.run(
+        [*base, "--lint"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300
+    )
     assert lint.returncode == 0, lint.stdout[-3000:]
-    run = subprocess.run([*base, "--cores", "2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                         timeout=600)
+    run = subprocess.run(
+        [*base, "--cores", "2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600
+    )
     assert run.returncode == 0, run.stdout[-3000:]
     assert len(pd.read_csv(tmp_path / "results" / "impact" / "summary.csv")) == 2
     assert (tmp_path / "results" / "figures" / "impact_master_curves.png").exists()

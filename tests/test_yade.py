@@ -6,7 +6,6 @@ import re
 from pathlib import Path
 
 import pytest
-
 from agglo.yade import YadeError, run_script
 from conftest import ROOT
 

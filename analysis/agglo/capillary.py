@@ -117,7 +117,9 @@ def lubrication_force(
     return lubrication_prefactor(ri, rj, eta) * np.asarray(vclose) / (np.maximum(gap, 0.0) + delta0)
 
 
-def capillary_work(ri: float, rj: float, gamma: float, theta: float, vb: float, c: float = DEFAULT_DECAY_PREFACTOR) -> float:
+def capillary_work(
+    ri: float, rj: float, gamma: float, theta: float, vb: float, c: float = DEFAULT_DECAY_PREFACTOR
+) -> float:
     """Work to pull a bridge from contact (gap 0) to rupture.
 
     ``W = kappa R lambda (1 - exp(-d_rupt/lambda))``.
@@ -128,7 +130,14 @@ def capillary_work(ri: float, rj: float, gamma: float, theta: float, vb: float, 
 
 
 def lubrication_approach_velocity(
-    gap: ArrayLike, v_start: float, gap_start: float, ri: float, rj: float, eta: float, delta0: float, meff: float
+    gap: ArrayLike,
+    v_start: float,
+    gap_start: float,
+    ri: float,
+    rj: float,
+    eta: float,
+    delta0: float,
+    meff: float,
 ) -> np.ndarray:
     """Closing velocity of a pair under lubrication alone, for gaps > 0.
 

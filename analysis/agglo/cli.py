@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import Sequence
+from collections.abc import Sequence
 
 from . import __version__
 
@@ -25,7 +25,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="agglo", description="agglo: DEM studies of particle agglomerates")
     parser.add_argument("--version", action="version", version=f"agglo {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    sub.add_parser("doctor", help="report LIGGGHTS, YADE, MPI, Snakemake and the plugin; say how to fix what is missing")
+    sub.add_parser(
+        "doctor", help="report LIGGGHTS, YADE, MPI, Snakemake and the plugin; say how to fix what is missing"
+    )
     job = sub.add_parser("main-job", help="the README's main job (demo run through liggghts-agglo)")
     job.add_argument("--out", default="results/main-job", help="output folder (default: %(default)s)")
     args = parser.parse_args(argv)

@@ -35,7 +35,12 @@ class Check:
 def _run(cmd: list[str], timeout: float = 30.0) -> tuple[int, str]:
     try:
         proc = subprocess.run(
-            cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout, stdin=subprocess.DEVNULL
+            cmd,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            timeout=timeout,
+            stdin=subprocess.DEVNULL,
         )
         return proc.returncode, proc.stdout
     except (OSError, subprocess.TimeoutExpired) as exc:
@@ -63,11 +68,15 @@ def _yade_check() -> Check:
         from .yade import run_script
 
         with tempfile.TemporaryDirectory() as tmp:
-            text = run_script(repo_root() / "yade_scripts" / "free_fall_check.py", tmp, [10], timeout=120).output
+            text = run_script(
+                repo_root() / "yade_scripts" / "free_fall_check.py", tmp, [10], timeout=120
+            ).output
     except Exception as exc:  # noqa: BLE001 - report whatever went wrong
         return Check("YADE headless run", False, f"failed: {str(exc).splitlines()[0]}", _apt("python3-yade"))
     if "AGGLO_FREE_FALL" not in text:
-        return Check("YADE headless run", False, "ran, but the check script printed nothing", _apt("python3-yade"))
+        return Check(
+            "YADE headless run", False, "ran, but the check script printed nothing", _apt("python3-yade")
+        )
     return Check("YADE headless run", True, "yade -n -x works")
 
 
@@ -88,7 +97,9 @@ def checks() -> list[Check]:
         ("python3-yade", "YADE Python modules (python3-yade)"),
     ]:
         version = _deb_version(package)
-        out.append(Check(what, version is not None, version or "not installed", "" if version else _apt(package)))
+        out.append(
+            Check(what, version is not None, version or "not installed", "" if version else _apt(package))
+        )
     out.append(_yade_check())
     mpirun = shutil.which("mpirun")
     if mpirun:
@@ -108,15 +119,26 @@ def checks() -> list[Check]:
     try:
         root = repo_root()
         lib = root / "build" / "libagglo_liggghts.so"
-        out.append(Check("agglo plugin library", lib.is_file(), str(lib), "" if lib.is_file() else "./setup.sh --no-run"))
+        out.append(
+            Check(
+                "agglo plugin library",
+                lib.is_file(),
+                str(lib),
+                "" if lib.is_file() else "./setup.sh --no-run",
+            )
+        )
     except FileNotFoundError as exc:
         out.append(Check("agglo repository", False, str(exc), "cd <your agglo checkout>"))
     exe = launcher()
     if exe.exists():
         code, text = _run([str(exe), "-h"], timeout=60)
         loadable = "agglo plugin" in text and "richefeu/capillary/viscous" in text
-        detail = f"{exe}: " + ("loads, project styles registered" if loadable else f"exit {code}, plugin styles missing")
-        out.append(Check("liggghts-agglo launcher", loadable, detail, "" if loadable else "./setup.sh --no-run"))
+        detail = f"{exe}: " + (
+            "loads, project styles registered" if loadable else f"exit {code}, plugin styles missing"
+        )
+        out.append(
+            Check("liggghts-agglo launcher", loadable, detail, "" if loadable else "./setup.sh --no-run")
+        )
     else:
         out.append(Check("liggghts-agglo launcher", False, f"{exe} not built", "./setup.sh --no-run"))
     return out

@@ -70,7 +70,9 @@ def class_volumes(table: pd.DataFrame) -> pd.Series:
     return (np.pi / 6.0 * table["d"] ** 3).groupby(table["size_class"]).sum()
 
 
-def loose_packing(diameters: np.ndarray, phi: float, seed: int = 1, max_tries: int = 2000) -> tuple[np.ndarray, float]:
+def loose_packing(
+    diameters: np.ndarray, phi: float, seed: int = 1, max_tries: int = 2000
+) -> tuple[np.ndarray, float]:
     """Random sequential placement without overlap in a periodic cube.
 
     Parameters
@@ -155,7 +157,9 @@ class Agglomerate:
         """Mean number of neighbours whose surface gap is below ``tolerance``."""
         xyz = self.particles[["x", "y", "z"]].to_numpy()
         d = self.particles["d"].to_numpy()
-        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (d[:, None] + d[None, :])
+        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (
+            d[:, None] + d[None, :]
+        )
         np.fill_diagonal(gap, np.inf)
         return float((gap < tolerance).sum() / len(d))
 
@@ -163,13 +167,15 @@ class Agglomerate:
         """Largest overlap between two particles, relative to d_min."""
         xyz = self.particles[["x", "y", "z"]].to_numpy()
         d = self.particles["d"].to_numpy()
-        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (d[:, None] + d[None, :])
+        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (
+            d[:, None] + d[None, :]
+        )
         np.fill_diagonal(gap, np.inf)
         return float(max(0.0, -gap.min()) / d.min())
 
-    def report(self, bond_gap: float) -> dict[str, float]:
-        """Packing fraction, coordination (gap < bond_gap), counts per class."""
-        out: dict[str, float] = {
+    def report(self, bond_gap: float) -> dict[str, object]:
+        """Packing fraction, coordination (gap < bond_gap), counts per class, size histogram."""
+        out: dict[str, object] = {
             "n": float(len(self.particles)),
             "probe_radius": self.probe_radius,
             "packing_fraction": self.packing_fraction(),
@@ -178,6 +184,11 @@ class Agglomerate:
             "max_overlap_over_dmin": self.max_overlap(),
         }
         vols = class_volumes(self.particles)
+        d_min = float(self.particles["d"].min())
+        edges = np.linspace(1.0, 2.0, 11)
+        counts, _ = np.histogram(self.particles["d"] / d_min, bins=edges)
+        out["size_histogram_edges_over_dmin"] = [float(e) for e in edges]  # type: ignore[assignment]
+        out["size_histogram_counts"] = [int(c) for c in counts]  # type: ignore[assignment]
         for k in range(3):
             out[f"count_class{k}"] = float((self.particles["size_class"] == k).sum())
             out[f"volume_fraction_class{k}"] = float(vols.get(k, 0.0) / vols.sum())
@@ -215,14 +226,22 @@ def probe(packing: pd.DataFrame, box: float, n: int, centre: np.ndarray | None =
     order = np.argsort(reach, kind="stable")[:n]
     radius = float(reach[order[-1]])
     if radius > 0.5 * box:
-        raise ValueError(f"the probe (radius {radius:.3g}) outgrows the periodic box ({box:.3g}): use a larger packing")
+        raise ValueError(
+            f"the probe (radius {radius:.3g}) outgrows the periodic box ({box:.3g}): use a larger packing"
+        )
     chosen = packing.iloc[order].copy()
     chosen[["x", "y", "z"]] = delta[order]
     return Agglomerate(chosen.reset_index(drop=True), radius)
 
 
-def write_data(path: str | Path, particles: pd.DataFrame, box: tuple[float, float, float, float, float, float],
-               density: float, atom_type: int = 1, ntypes: int = 1) -> None:
+def write_data(
+    path: str | Path,
+    particles: pd.DataFrame,
+    box: tuple[float, float, float, float, float, float],
+    density: float,
+    atom_type: int = 1,
+    ntypes: int = 1,
+) -> None:
     """Write particles as a LIGGGHTS ``read_data`` file (atom_style granular).
 
     Parameters
@@ -344,8 +363,16 @@ def compact(
     run_deck(
         repo_root() / "workflows" / "decks" / "compact.in",
         work,
-        {"data": "loose.data", "L1": new_box, "dt": dt, "nsteps": nsteps, "nrelax": nrelax, "out": "compact.dump",
-         "skin": 0.2 * d_min, "damp": damp},
+        {
+            "data": "loose.data",
+            "L1": new_box,
+            "dt": dt,
+            "nsteps": nsteps,
+            "nrelax": nrelax,
+            "out": "compact.dump",
+            "skin": 0.2 * d_min,
+            "damp": damp,
+        },
         timeout=timeout,
     )
     table = read_positions(work / "compact.dump", packing)

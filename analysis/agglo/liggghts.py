@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping, Sequence
 
 from .paths import launcher
 
@@ -40,6 +40,13 @@ class RunResult:
     returncode: int
     output: str
     workdir: Path
+
+    def failure(self, timeout: float) -> str:
+        """'timed out (limit ...)' or 'failed (exit N)', for error messages."""
+        # timeout -s KILL: 137, or -9 when the signal reaches timeout itself
+        if self.returncode in (124, 137, -9):
+            return f"timed out (limit {timeout:g} s)"
+        return f"failed (exit {self.returncode})"
 
     def error_message(self) -> str | None:
         """Return the first ``ERROR`` line LIGGGHTS printed, if any."""
@@ -102,18 +109,29 @@ def run_deck(
     RunResult
         Exit status and output.
     """
-    work = Path(workdir)
-    work.mkdir(parents=True, exist_ok=True)
     exe = str(executable) if executable else str(launcher())
-    cmd: list[str] = ["timeout", "-s", "KILL", str(int(timeout) + 1)]
-    cmd += mpirun_prefix(nprocs)
+    cmd: list[str] = mpirun_prefix(nprocs)
     cmd += [exe, "-in", str(Path(deck).resolve()), "-log", "log.liggghts", "-echo", "none"]
     for name, value in (variables or {}).items():
         text = repr(float(value)) if isinstance(value, float) else str(value)
         cmd += ["-var", name, text]
     cmd += list(extra_args)
+    result = run_bounded(cmd, workdir, timeout)
+    if check and (result.returncode != 0 or result.error_message()):
+        raise LiggghtsError(f"LIGGGHTS run of {deck} {result.failure(timeout)}", result.output[-4000:])
+    return result
+
+
+def run_bounded(cmd: Sequence[str], workdir: str | Path, timeout: float) -> RunResult:
+    """Run a command in ``workdir`` (created if missing), killed with SIGKILL after ``timeout`` s.
+
+    LIGGGHTS ignores SIGTERM, so the limit uses ``timeout -s KILL``; stdout
+    and stderr are captured together.
+    """
+    work = Path(workdir)
+    work.mkdir(parents=True, exist_ok=True)
     proc = subprocess.run(
-        cmd,
+        ["timeout", "-s", "KILL", str(int(timeout) + 1), *cmd],
         cwd=work,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
@@ -121,13 +139,7 @@ def run_deck(
         errors="replace",
         stdin=subprocess.DEVNULL,
     )
-    result = RunResult(proc.returncode, proc.stdout, work)
-    if check and (proc.returncode != 0 or result.error_message()):
-        # timeout -s KILL: 137, or -9 when the signal reaches timeout itself
-        killed = proc.returncode in (124, 137, -9)
-        what = f"timed out (limit {timeout:g} s)" if killed else f"failed (exit {proc.returncode})"
-        raise LiggghtsError(f"LIGGGHTS run of {deck} {what}", proc.stdout[-4000:])
-    return result
+    return RunResult(proc.returncode, proc.stdout, work)
 
 
 def have_mpirun() -> bool:

@@ -32,8 +32,17 @@ def main_job(out: str = "results/main-job", cores: int | None = None) -> int:
     root = repo_root()
     snakemake = shutil.which("snakemake") or str(Path(sys.executable).with_name("snakemake"))
     cores_arg = str(cores) if cores else "all"
-    cmd = [snakemake, "--snakefile", str(root / "Snakefile"), "--directory", str(root), "--cores", cores_arg,
-           "--configfile", str(root / "workflows" / "config" / "default.yaml")]
+    cmd = [
+        snakemake,
+        "--snakefile",
+        str(root / "Snakefile"),
+        "--directory",
+        str(root),
+        "--cores",
+        cores_arg,
+        "--configfile",
+        str(root / "workflows" / "config" / "default.yaml"),
+    ]
     status = subprocess.call(cmd, cwd=root)
     if status != 0:
         return status

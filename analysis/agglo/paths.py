@@ -30,9 +30,7 @@ def repo_root() -> Path:
         for folder in (start, *start.parents):
             if (folder / "liggghts_plugins" / "CMakeLists.txt").is_file():
                 return folder
-    raise FileNotFoundError(
-        "agglo repository root not found; set AGGLO_ROOT to the checkout folder"
-    )
+    raise FileNotFoundError("agglo repository root not found; set AGGLO_ROOT to the checkout folder")
 
 
 def launcher() -> Path:

@@ -6,8 +6,9 @@ import itertools
 import json
 import os
 import tempfile
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -42,7 +43,9 @@ def expand_axis(axis: Any) -> list[float]:
     if isinstance(axis, Mapping) and "lin" in axis:
         lo, hi, n = axis["lin"]
         return [_round(v) for v in np.linspace(lo, hi, int(n))]
-    raise ValueError(f"sweep axis {axis!r} is not allowed: use a list, {{log: [lo, hi, n]}} or {{lin: [lo, hi, n]}}")
+    raise ValueError(
+        f"sweep axis {axis!r} is not allowed: use a list, {{log: [lo, hi, n]}} or {{lin: [lo, hi, n]}}"
+    )
 
 
 def sweep_table(sweep: Mapping[str, Any]) -> pd.DataFrame:
@@ -82,7 +85,7 @@ def atomic_write_json(path: str | Path, data: Any) -> None:
     atomic_write_text(path, json.dumps(data, indent=2, sort_keys=True, default=float) + "\n")
 
 
-class log_to:  # noqa: N801 - used as a context manager, like open()
+class log_to:
     """Send stdout and stderr to a log file (and keep a copy on the terminal).
 
     Used by the Snakemake scripts so that each job has its log; a line per
@@ -92,7 +95,7 @@ class log_to:  # noqa: N801 - used as a context manager, like open()
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
 
-    def __enter__(self) -> "log_to":
+    def __enter__(self) -> log_to:
         import sys
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -144,7 +147,9 @@ def collect_summaries(paths: list[str], output: str | Path) -> pd.DataFrame:
     """
     from tqdm import tqdm
 
-    tables = [pd.read_csv(p) for p in tqdm(paths, desc="collecting runs", unit="run", file=__import__("sys").stderr)]
+    tables = [
+        pd.read_csv(p) for p in tqdm(paths, desc="collecting runs", unit="run", file=__import__("sys").stderr)
+    ]
     table = pd.concat(tables, ignore_index=True) if tables else pd.DataFrame()
     atomic_write_csv(output, table)
     print(f"collected {len(table)} runs into {output}")

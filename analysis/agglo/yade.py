@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import shutil
-import subprocess
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
-from .liggghts import RunResult
+from .liggghts import RunResult, run_bounded
 
 
 class YadeError(RuntimeError):
@@ -26,8 +25,14 @@ def yade_executable() -> str:
     return exe
 
 
-def run_script(script: str | Path, workdir: str | Path, args: Sequence[object] = (), timeout: float = 600.0,
-               threads: int = 1, check: bool = True) -> RunResult:
+def run_script(
+    script: str | Path,
+    workdir: str | Path,
+    args: Sequence[object] = (),
+    timeout: float = 600.0,
+    threads: int = 1,
+    check: bool = True,
+) -> RunResult:
     """Run a YADE script headless.
 
     Parameters
@@ -50,15 +55,16 @@ def run_script(script: str | Path, workdir: str | Path, args: Sequence[object] =
     RunResult
         Exit status and output.
     """
-    work = Path(workdir)
-    work.mkdir(parents=True, exist_ok=True)
-    cmd = ["timeout", "-s", "KILL", str(int(timeout) + 1), yade_executable(), "-n", "-j", str(threads), "-x",
-           str(Path(script).resolve()), *[str(a) for a in args]]
-    proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          errors="replace", stdin=subprocess.DEVNULL)
-    result = RunResult(proc.returncode, proc.stdout, work)
-    if check and proc.returncode != 0:
-        killed = proc.returncode in (124, 137, -9)
-        what = f"timed out (limit {timeout:g} s)" if killed else f"failed (exit {proc.returncode})"
-        raise YadeError(f"YADE run of {script} {what}", proc.stdout[-4000:])
+    cmd = [
+        yade_executable(),
+        "-n",
+        "-j",
+        str(threads),
+        "-x",
+        str(Path(script).resolve()),
+        *[str(a) for a in args],
+    ]
+    result = run_bounded(cmd, workdir, timeout)
+    if check and result.returncode != 0:
+        raise YadeError(f"YADE run of {script} {result.failure(timeout)}", result.output[-4000:])
     return result

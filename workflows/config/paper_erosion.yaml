@@ -4,7 +4,9 @@
 # gamma_t = 0.8 N s/m, dt = 7e-7 s, theta = 0), two agglomerates of 300,
 # xi in [1, 8], eta in [1, 3000] mPa s, d_rupt/d_min in [0.075, 0.175].
 # The paper does not state sigma_p; 1 kPa is assumed (gamma_s = xi sigma_p
-# <d> / pi = 0.35 xi N/m).  Shear velocities span I ~ 0.003-0.3.
+# <d> / pi = 0.35 xi N/m).  Shear velocities span I ~ 0.003-0.3.  The paper
+# varied one parameter at a time (197 runs); this sweep is the full product
+# (432 points): trim the axes to taste.
 results: results-paper
 engine:
   mpi_ranks: 16
@@ -43,3 +45,4 @@ scenes:
       shear_velocity: [0.05, 0.2, 0.8, 3.0]
       eta: [0.001, 0.1, 3.0]
       drupt_over_dmin: [0.075, 0.125, 0.175]
+      density_ratio: [0.5, 1.0, 2.0]

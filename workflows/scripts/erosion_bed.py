@@ -4,5 +4,5 @@
 from agglo.scenes.erosion import build_bed
 from agglo.workflow import log_to
 
-with log_to(snakemake.log[0]):  # noqa: F821
-    build_bed(dict(snakemake.params.bed), data=snakemake.output.data, info=snakemake.output.info)  # noqa: F821
+with log_to(snakemake.log[0]):
+    build_bed(dict(snakemake.params.bed), data=snakemake.output.data, info=snakemake.output.info)

@@ -4,12 +4,12 @@
 from agglo.scenes.erosion import run_point
 from agglo.workflow import log_to
 
-with log_to(snakemake.log[0]):  # noqa: F821
+with log_to(snakemake.log[0]):
     run_point(
-        point=dict(snakemake.params.point),  # noqa: F821
-        fixed=dict(snakemake.params.fixed),  # noqa: F821
-        engine=dict(snakemake.params.engine),  # noqa: F821
-        data=snakemake.input.data,  # noqa: F821
-        info=snakemake.input.info,  # noqa: F821
-        outputs=dict(snakemake.output),  # noqa: F821
+        point=dict(snakemake.params.point),
+        fixed=dict(snakemake.params.fixed),
+        engine=dict(snakemake.params.engine),
+        data=snakemake.input.data,
+        info=snakemake.input.info,
+        outputs=dict(snakemake.output),
     )

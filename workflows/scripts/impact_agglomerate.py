@@ -4,9 +4,9 @@
 from agglo.scenes.impact import generate_agglomerate
 from agglo.workflow import log_to
 
-with log_to(snakemake.log[0]):  # noqa: F821
+with log_to(snakemake.log[0]):
     generate_agglomerate(
-        snakemake.params.agglomerate,  # noqa: F821
-        data=snakemake.output.data,  # noqa: F821
-        info=snakemake.output.info,  # noqa: F821
+        snakemake.params.agglomerate,
+        data=snakemake.output.data,
+        info=snakemake.output.info,
     )

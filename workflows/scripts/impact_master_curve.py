@@ -4,5 +4,5 @@
 from agglo.scenes.impact import master_curves
 from agglo.workflow import log_to
 
-with log_to(snakemake.log[0]):  # noqa: F821
-    master_curves(snakemake.input[0], figure=snakemake.output.figure, fit=snakemake.output.fit)  # noqa: F821
+with log_to(snakemake.log[0]):
+    master_curves(snakemake.input[0], figure=snakemake.output.figure, fit=snakemake.output.fit)

@@ -60,8 +60,9 @@ def cumulative_erosion(snapshots: pd.DataFrame, wet_types: dict[str, int]) -> pd
     return pd.DataFrame(out).reset_index()
 
 
-def erosion_rate(t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start: float,
-                 c_max: float = 1.0) -> tuple[float, float]:
+def erosion_rate(
+    t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start: float, c_max: float = 1.0
+) -> tuple[float, float]:
     """Erosion rate K_e = dC_e/dt (seed 001 Eq. 15): slope of a line fitted after ``t_start``.
 
     Only samples with ``C_e <= c_max`` count, so that an agglomerate that is
@@ -77,13 +78,20 @@ def erosion_rate(t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start
     use = (t >= t_start) & (c <= c_max)
     if use.sum() < 3:
         raise ValueError(f"need at least 3 samples after t_start = {t_start:g} s to fit the erosion rate")
-    coef, cov = np.polyfit(t[use], c[use], 1, cov=True) if use.sum() > 3 else (np.polyfit(t[use], c[use], 1), None)
+    coef, cov = (
+        np.polyfit(t[use], c[use], 1, cov=True) if use.sum() > 3 else (np.polyfit(t[use], c[use], 1), None)
+    )
     err = float(np.sqrt(cov[0, 0])) if cov is not None else float("nan")
     return float(coef[0]), err
 
 
-def shear_rate(snapshot: pd.DataFrame, z_bottom: float, z_top: float, bed_types: tuple[int, ...] = (1, 2, 3),
-               margin: float = 0.2) -> float:
+def shear_rate(
+    snapshot: pd.DataFrame,
+    z_bottom: float,
+    z_top: float,
+    bed_types: tuple[int, ...] = (1, 2, 3),
+    margin: float = 0.2,
+) -> float:
     """Measured shear rate: slope of v_x(z) of the bed, away from the walls.
 
     Parameters

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
 STYLE = {
     "figure.dpi": 120,
@@ -51,8 +51,14 @@ def master_curve_panel(
     """Data (optionally grouped by a column), the fitted and the published curve."""
     groups: Sequence[tuple[object, pd.DataFrame]] = list(data.groupby(group)) if group else [(None, data)]
     for key, part in groups:
-        label = f"{group} = {key:g}" if group and isinstance(key, (int, float)) else (str(key) if group else "runs")
-        ax.errorbar(part[x], part[y], yerr=part[yerr] if yerr else None, fmt="o", ms=4, capsize=2, label=label)
+        label = (
+            f"{group} = {key:g}"
+            if group and isinstance(key, (int, float))
+            else (str(key) if group else "runs")
+        )
+        ax.errorbar(
+            part[x], part[y], yerr=part[yerr] if yerr else None, fmt="o", ms=4, capsize=2, label=label
+        )
     finite = data[x][np.isfinite(data[x]) & (data[x] > 0)] if logx else data[x]
     if len(finite):
         lo, hi = float(finite.min()), float(finite.max())

@@ -10,7 +10,7 @@ published curves.
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import pandas as pd
@@ -71,12 +71,20 @@ def _fit(
     y = np.asarray(y, dtype=float)
     ok = np.isfinite(y) & np.all(np.isfinite(np.atleast_2d(x)), axis=0)
     if np.count_nonzero(ok) <= len(names):
-        raise ValueError(f"need more than {len(names)} finite points to fit {', '.join(names)}; got {np.count_nonzero(ok)}")
+        raise ValueError(
+            f"need more than {len(names)} finite points to fit {', '.join(names)}; got {np.count_nonzero(ok)}"
+        )
     s = None if sigma is None else np.asarray(sigma, dtype=float)[ok]
     xs = x[..., ok]
     popt, pcov = curve_fit(
-        model, xs, y[ok], p0=list(p0), sigma=s, absolute_sigma=sigma is not None,
-        bounds=bounds if bounds is not None else (-np.inf, np.inf), maxfev=20000,
+        model,
+        xs,
+        y[ok],
+        p0=list(p0),
+        sigma=s,
+        absolute_sigma=sigma is not None,
+        bounds=bounds if bounds is not None else (-np.inf, np.inf),
+        maxfev=20000,
     )
     err = np.sqrt(np.diag(pcov))
     resid = y[ok] - model(xs, *popt)
@@ -99,10 +107,13 @@ def fit_power_law(x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None) ->
     return _fit(power_law, ["a", "alpha"], x, y, [np.exp(icpt), slope], sigma)
 
 
-def fit_cutoff_power_law(x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None,
-                         p0: Sequence[float] = (0.05, 0.05, 1.5)) -> pd.DataFrame:
+def fit_cutoff_power_law(
+    x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None, p0: Sequence[float] = (0.05, 0.05, 1.5)
+) -> pd.DataFrame:
     """Fit ``y = A (x^alpha - x0^alpha)`` (parameters ``a``, ``x0``, ``alpha``)."""
-    return _fit(cutoff_power_law, ["a", "x0", "alpha"], x, y, p0, sigma, bounds=([0, 0, 0.05], [np.inf, np.inf, 10]))
+    return _fit(
+        cutoff_power_law, ["a", "x0", "alpha"], x, y, p0, sigma, bounds=([0, 0, 0.05], [np.inf, np.inf, 10])
+    )
 
 
 def fit_quadratic(x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None) -> pd.DataFrame:
@@ -111,8 +122,9 @@ def fit_quadratic(x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None) ->
     return _fit(quadratic, ["a", "b", "c"], x, y, [c2, c1, c0], sigma)
 
 
-def fit_inverse_power(x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None,
-                      p0: Sequence[float] = (50.0, 1.5)) -> pd.DataFrame:
+def fit_inverse_power(
+    x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None, p0: Sequence[float] = (50.0, 1.5)
+) -> pd.DataFrame:
     """Fit ``y = 1/(1 + d x^n)`` (seed 003 deposit height: ``d``, ``n_d``)."""
     return _fit(inverse_power, ["d", "n"], x, y, p0, sigma, bounds=([0, 0.05], [np.inf, 10]))
 
@@ -168,14 +180,28 @@ def fit_im_collapse(
     """
     data = np.vstack([np.asarray(inertial, float), np.asarray(stokes, float), np.asarray(xi, float)])
     if beta is None:
-        return _fit(im_collapse_model, ["beta", "a", "x0", "alpha"], data, rate, p0, sigma,
-                    bounds=([0, 0, 0, 0.05], [np.inf, np.inf, np.inf, 10]))
+        return _fit(
+            im_collapse_model,
+            ["beta", "a", "x0", "alpha"],
+            data,
+            rate,
+            p0,
+            sigma,
+            bounds=([0, 0, 0, 0.05], [np.inf, np.inf, np.inf, 10]),
+        )
 
     def fixed(d: np.ndarray, a: float, x0: float, alpha: float) -> np.ndarray:
         return im_collapse_model(d, beta, a, x0, alpha)
 
-    res = _fit(fixed, ["a", "x0", "alpha"], data, rate, p0[1:], sigma,
-               bounds=([0, 0, 0.05], [np.inf, np.inf, 10]))
-    head = pd.DataFrame({"parameter": ["beta"], "value": [beta], "stderr": [np.nan],
-                         "reduced_chi2": [res["reduced_chi2"].iloc[0]]})
+    res = _fit(
+        fixed, ["a", "x0", "alpha"], data, rate, p0[1:], sigma, bounds=([0, 0, 0.05], [np.inf, np.inf, 10])
+    )
+    head = pd.DataFrame(
+        {
+            "parameter": ["beta"],
+            "value": [beta],
+            "stderr": [np.nan],
+            "reduced_chi2": [res["reduced_chi2"].iloc[0]],
+        }
+    )
     return pd.concat([head, res], ignore_index=True)

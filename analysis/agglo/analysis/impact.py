@@ -48,7 +48,9 @@ def read_pairs(path: str | Path) -> pd.DataFrame:
     table = pd.DataFrame(rows, columns=["step", *PAIR_COLUMNS])
     key_lo = np.minimum(table["id_i"], table["id_j"])
     key_hi = np.maximum(table["id_i"], table["id_j"])
-    return table.loc[~pd.DataFrame({"s": table["step"], "a": key_lo, "b": key_hi}).duplicated()].reset_index(drop=True)
+    return table.loc[~pd.DataFrame({"s": table["step"], "a": key_lo, "b": key_hi}).duplicated()].reset_index(
+        drop=True
+    )
 
 
 def sigma_zz(pairs: pd.DataFrame, volume: float) -> pd.DataFrame:
@@ -91,8 +93,11 @@ def largest_cluster(ids: np.ndarray, pairs: pd.DataFrame) -> np.ndarray:
     from scipy.sparse.csgraph import connected_components
 
     index = {int(a): k for k, a in enumerate(ids)}
-    edges = [(index[int(a)], index[int(b)]) for a, b in zip(pairs["id_i"], pairs["id_j"])
-             if int(a) in index and int(b) in index]
+    edges = [
+        (index[int(a)], index[int(b)])
+        for a, b in zip(pairs["id_i"], pairs["id_j"])
+        if int(a) in index and int(b) in index
+    ]
     rows = np.array([e[0] for e in edges], dtype=int)
     cols = np.array([e[1] for e in edges], dtype=int)
     graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(ids), len(ids)))
@@ -152,7 +157,9 @@ def impact_velocity(series: pd.DataFrame, g: float, rtol: float = 1e-6) -> tuple
     vz = series["vz_cm"].to_numpy()
     free = vz[0] - g * (t - t[0])
     # touching (z_low <= 0) or decelerated: the contact has begun
-    departed = (np.abs(vz - free) > rtol * np.maximum(np.abs(free), 1e-12)) | (series["z_low"].to_numpy() <= 0)
+    departed = (np.abs(vz - free) > rtol * np.maximum(np.abs(free), 1e-12)) | (
+        series["z_low"].to_numpy() <= 0
+    )
     if not departed.any() or departed[0]:
         raise ValueError("the time series has no free-fall sample before the agglomerate touches the plane")
     last = series.iloc[int(np.argmax(departed)) - 1]
@@ -193,8 +200,22 @@ def summarize(
     gdot = v_i / d0
     ca = float(capillary_number(eta, gdot, d_mean, gamma))
     st = float(stokes_number(rho, gdot, d_mean, eta))
-    return pd.DataFrame([{
-        "v_i": v_i, "t_i": t_i, "D0": d0, "D_stop_over_D0": d_stop / d0, "Z_lost": z_lost,
-        "sigma_p": s_p, "sigma_p_std": s_p_std, "sigma_c": s_c, "sigma_p_over_sigma_c": s_p / s_c,
-        "gdot": gdot, "Ca": ca, "St": st, "I_CS": float(capillary_stokes_number(ca, st)),
-    }])
+    return pd.DataFrame(
+        [
+            {
+                "v_i": v_i,
+                "t_i": t_i,
+                "D0": d0,
+                "D_stop_over_D0": d_stop / d0,
+                "Z_lost": z_lost,
+                "sigma_p": s_p,
+                "sigma_p_std": s_p_std,
+                "sigma_c": s_c,
+                "sigma_p_over_sigma_c": s_p / s_c,
+                "gdot": gdot,
+                "Ca": ca,
+                "St": st,
+                "I_CS": float(capillary_stokes_number(ca, st)),
+            }
+        ]
+    )

@@ -6,8 +6,9 @@ import json
 import math
 import shutil
 import time
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -24,12 +25,26 @@ from ..workflow import atomic_write_csv, atomic_write_json
 WALL_RATIO = 2.23  # wall sphere diameter / d_min (seed 001)
 TYPE_DRY, TYPE_A, TYPE_B, TYPE_WALL = 1, 2, 3, 4
 BED_DEFAULTS: dict[str, float] = {
-    "density": 2600.0, "cell_over_dmin": 10.0, "height_over_dmin": 20.0, "seed": 1, "sigma_p": 100.0,
-    "kn": 1.0e3, "gn": 0.05, "prepare_steps": 30000, "heights": [0.33, 0.67], "n_wet": 80,
+    "density": 2600.0,
+    "cell_over_dmin": 10.0,
+    "height_over_dmin": 20.0,
+    "seed": 1,
+    "sigma_p": 100.0,
+    "kn": 1.0e3,
+    "gn": 0.05,
+    "prepare_steps": 30000,
+    "heights": [0.33, 0.67],
+    "n_wet": 80,
 }
 FIXED_DEFAULTS: dict[str, float] = {
-    "delta0_over_dmin": 5e-4, "kt_over_kn": 0.8, "gt_over_gn": 1.0, "mu": 0.3, "relax_steps": 5000,
-    "every": 200, "snap_every": 5000, "density_ratio": 1.0,
+    "delta0_over_dmin": 5e-4,
+    "kt_over_kn": 0.8,
+    "gt_over_gn": 1.0,
+    "mu": 0.3,
+    "relax_steps": 5000,
+    "every": 200,
+    "snap_every": 5000,
+    "density_ratio": 1.0,
 }
 
 
@@ -57,11 +72,23 @@ def _slab_packing(d: np.ndarray, lx: float, zlo: float, zhi: float, seed: int) -
 
 def _write(path: Path, table: pd.DataFrame, box: tuple[float, ...], density: pd.Series | float) -> None:
     dens = np.broadcast_to(np.asarray(density, dtype=float), (len(table),))
-    lines = ["LIGGGHTS data file written by agglo.scenes.erosion", "", f"{len(table)} atoms", "4 atom types", "",
-             f"{box[0]:.17g} {box[1]:.17g} xlo xhi", f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
-             f"{box[4]:.17g} {box[5]:.17g} zlo zhi", "", "Atoms", ""]
+    lines = [
+        "LIGGGHTS data file written by agglo.scenes.erosion",
+        "",
+        f"{len(table)} atoms",
+        "4 atom types",
+        "",
+        f"{box[0]:.17g} {box[1]:.17g} xlo xhi",
+        f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
+        f"{box[4]:.17g} {box[5]:.17g} zlo zhi",
+        "",
+        "Atoms",
+        "",
+    ]
     for k, row in enumerate(table.itertuples(index=False), start=1):
-        lines.append(f"{k} {int(row.type)} {row.d:.17g} {dens[k - 1]:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}")
+        lines.append(
+            f"{k} {int(row.type)} {row.d:.17g} {dens[k - 1]:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}"
+        )
     path.write_text("\n".join(lines) + "\n")
 
 
@@ -99,17 +126,31 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     behind = 0.71 * d_wall  # just touching the facing layer
     walls = []
     for z, back in ((0.0, -behind), (z_top, z_top + behind)):
-        walls.append(pd.concat([
-            pd.DataFrame({"x": gx.ravel(), "y": gy.ravel(), "z": z, "d": d_wall, "type": TYPE_WALL}),
-            pd.DataFrame({"x": np.mod(hx.ravel(), lx), "y": np.mod(hy.ravel(), lx), "z": back, "d": d_wall,
-                          "type": TYPE_WALL}),
-        ], ignore_index=True))
+        walls.append(
+            pd.concat(
+                [
+                    pd.DataFrame({"x": gx.ravel(), "y": gy.ravel(), "z": z, "d": d_wall, "type": TYPE_WALL}),
+                    pd.DataFrame(
+                        {
+                            "x": np.mod(hx.ravel(), lx),
+                            "y": np.mod(hy.ravel(), lx),
+                            "z": back,
+                            "d": d_wall,
+                            "type": TYPE_WALL,
+                        }
+                    ),
+                ],
+                ignore_index=True,
+            )
+        )
     gap_volume = lx * lx * (z_top - d_wall)
     classes = gen.size_classes(d_min, 60)
     mean_v = float(np.mean(np.pi / 6 * classes["d"] ** 3))
     n_bed = int(0.32 * gap_volume / mean_v)
     bed = gen.size_classes(d_min, n_bed)
-    bed[["x", "y", "z"]] = _slab_packing(bed["d"].to_numpy(), lx, 0.5 * d_wall, z_top - 0.5 * d_wall, int(c["seed"]))
+    bed[["x", "y", "z"]] = _slab_packing(
+        bed["d"].to_numpy(), lx, 0.5 * d_wall, z_top - 0.5 * d_wall, int(c["seed"])
+    )
     bed["type"] = TYPE_DRY
     table = pd.concat([walls[0], bed, walls[1]], ignore_index=True)
     data = Path(data)
@@ -123,10 +164,23 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     dt = 0.05 * 2 * math.pi * math.sqrt(mass / kn)
     start = time.time()
     n_top = 2 * n_cell * n_cell
-    run_deck(repo_root() / "workflows" / "decks" / "erosion_prepare.in", work,
-             {"data": "loose.data", "sigmap": float(c["sigma_p"]), "ntop": n_top, "kn": kn, "gn": gn,
-              "dt": dt, "nsteps": int(c["prepare_steps"]), "damp": mass / (200 * dt), "skin": 0.3 * d_min,
-              "out": "dense.dump"}, timeout=3600)
+    run_deck(
+        repo_root() / "workflows" / "decks" / "erosion_prepare.in",
+        work,
+        {
+            "data": "loose.data",
+            "sigmap": float(c["sigma_p"]),
+            "ntop": n_top,
+            "kn": kn,
+            "gn": gn,
+            "dt": dt,
+            "nsteps": int(c["prepare_steps"]),
+            "damp": mass / (200 * dt),
+            "skin": 0.3 * d_min,
+            "out": "dense.dump",
+        },
+        timeout=3600,
+    )
     dense = read_dump(work / "dense.dump").sort_values("id").reset_index(drop=True)
     table = table.reset_index(drop=True)
     table[["x", "y", "z"]] = dense[["x", "y", "z"]].to_numpy()
@@ -146,22 +200,38 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
         pick = candidates.index[np.argsort(reach, kind="stable")[: int(c["n_wet"])]]
         table.loc[pick, "type"] = wet_type
         chosen.update(pick)
-        wet_counts[name] = int(len(pick))
+        wet_counts[name] = len(pick)
     tmp = data.with_name(data.name + ".tmp")
-    _write(tmp, table, (0.0, lx, 0.0, lx, -1.5 * d_wall, float(table["z"].max()) + 2 * d_wall), float(c["density"]))
+    _write(
+        tmp,
+        table,
+        (0.0, lx, 0.0, lx, -1.5 * d_wall, float(table["z"].max()) + 2 * d_wall),
+        float(c["density"]),
+    )
     tmp.replace(data)
     beds = table[table["type"] != TYPE_WALL]
     report = {
-        "d_min": d_min, "d_mean": float(beds["d"].mean()), "density": float(c["density"]), "cell": lx,
-        "area": lx * lx, "wall_diameter": d_wall, "n_top": n_top, "z_bottom": 0.0,
-        "gap": height, "n_bed": int(len(beds)), "n_wet": wet_counts, "sigma_p": float(c["sigma_p"]),
+        "d_min": d_min,
+        "d_mean": float(beds["d"].mean()),
+        "density": float(c["density"]),
+        "cell": lx,
+        "area": lx * lx,
+        "wall_diameter": d_wall,
+        "n_top": n_top,
+        "z_bottom": 0.0,
+        "gap": height,
+        "n_bed": len(beds),
+        "n_wet": wet_counts,
+        "sigma_p": float(c["sigma_p"]),
         "packing_fraction": float(np.sum(np.pi / 6 * beds["d"] ** 3) / (lx * lx * height)),
         "prepare_seconds": time.time() - start,
     }
     atomic_write_json(info, report)
     shutil.rmtree(work, ignore_errors=True)
-    print(f"erosion bed: {report['n_bed']} particles, gap {height / d_min:.1f} d_min, packing fraction "
-          f"{report['packing_fraction']:.3f}, agglomerates {wet_counts}")
+    print(
+        f"erosion bed: {report['n_bed']} particles, gap {height / d_min:.1f} d_min, packing fraction "
+        f"{report['packing_fraction']:.3f}, agglomerates {wet_counts}"
+    )
     return report
 
 
@@ -169,15 +239,25 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, Any], data: s
     """LIGGGHTS variables of erosion.in."""
     d_min = float(info["d_min"])
     return {
-        "data": data, "sigmap": float(info["sigma_p"]), "ntop": int(info["n_top"]),
-        "vshear": float(params["shear_velocity"]), "gamma": float(params["gamma"]), "eta": float(params["eta"]),
+        "data": data,
+        "sigmap": float(info["sigma_p"]),
+        "ntop": int(info["n_top"]),
+        "vshear": float(params["shear_velocity"]),
+        "gamma": float(params["gamma"]),
+        "eta": float(params["eta"]),
         "vb": cap.bridge_volume_from_rupture(float(params["drupt_over_dmin"]) * d_min, 0.0),
         "delta0": float(params["delta0_over_dmin"]) * d_min,
-        "kn": float(params["kn"]), "kt": float(params["kt_over_kn"]) * float(params["kn"]),
-        "gn": float(params["gn"]), "gt": float(params["gt_over_gn"]) * float(params["gn"]),
-        "mu": float(params["mu"]), "dt": float(params["dt"]), "nrelax": int(params["relax_steps"]),
+        "kn": float(params["kn"]),
+        "kt": float(params["kt_over_kn"]) * float(params["kn"]),
+        "gn": float(params["gn"]),
+        "gt": float(params["gt_over_gn"]) * float(params["gn"]),
+        "mu": float(params["mu"]),
+        "dt": float(params["dt"]),
+        "nrelax": int(params["relax_steps"]),
         "nsteps": int(round(float(params["shear_time"]) / float(params["dt"]))),
-        "every": int(params["every"]), "snapevery": int(params["snap_every"]), "skin": 0.3 * d_min,
+        "every": int(params["every"]),
+        "snapevery": int(params["snap_every"]),
+        "skin": 0.3 * d_min,
     }
 
 
@@ -194,12 +274,21 @@ def _with_density_ratio(data: Path, ratio: float, out: Path) -> None:
     out.write_text("\n".join(lines[:start] + body) + "\n")
 
 
-def run_point(point: Mapping[str, float], fixed: Mapping[str, float], engine: Mapping[str, Any], data: str | Path,
-              info: str | Path, outputs: Mapping[str, str]) -> pd.DataFrame:
+def run_point(
+    point: Mapping[str, float],
+    fixed: Mapping[str, float],
+    engine: Mapping[str, Any],
+    data: str | Path,
+    info: str | Path,
+    outputs: Mapping[str, str],
+) -> pd.DataFrame:
     """Run one erosion point and write its tidy outputs (atomically)."""
     params = {**FIXED_DEFAULTS, **dict(fixed), **{k: float(v) for k, v in point.items()}}
-    missing = [k for k in ("gamma", "eta", "shear_velocity", "drupt_over_dmin", "shear_time", "kn", "gn", "dt")
-               if k not in params]
+    missing = [
+        k
+        for k in ("gamma", "eta", "shear_velocity", "drupt_over_dmin", "shear_time", "kn", "gn", "dt")
+        if k not in params
+    ]
     if missing:
         raise ValueError(f"erosion run: parameters {missing} are neither fixed nor swept")
     bed = json.loads(Path(info).read_text())
@@ -215,14 +304,29 @@ def run_point(point: Mapping[str, float], fixed: Mapping[str, float], engine: Ma
     atomic_write_json(outputs["params"], {"parameters": params, "deck_variables": variables, "bed": bed})
     start = time.time()
     exe = engine.get("liggghts", "build/liggghts-agglo")
-    run_deck(repo_root() / "workflows" / "decks" / "erosion.in", work, variables,
-             nprocs=int(engine.get("mpi_ranks", 1)), timeout=float(engine.get("timeout_s", 1800)),
-             executable=Path(exe) if Path(exe).is_absolute() else repo_root() / exe)
+    run_deck(
+        repo_root() / "workflows" / "decks" / "erosion.in",
+        work,
+        variables,
+        nprocs=int(engine.get("mpi_ranks", 1)),
+        timeout=float(engine.get("timeout_s", 1800)),
+        executable=Path(exe) if Path(exe).is_absolute() else repo_root() / exe,
+    )
     series = obs.read_timeseries(work / "timeseries.txt")
     snaps = read_dump(work / "snapshots.dump")
-    summary = obs.summarize(series, snaps, n_wet=bed["n_wet"], area=bed["area"], sigma_p=bed["sigma_p"],
-                            d_mean=bed["d_mean"], rho=bed["density"], gamma=params["gamma"], eta=params["eta"],
-                            z_bottom=bed["z_bottom"], wall_diameter=bed["wall_diameter"])
+    summary = obs.summarize(
+        series,
+        snaps,
+        n_wet=bed["n_wet"],
+        area=bed["area"],
+        sigma_p=bed["sigma_p"],
+        d_mean=bed["d_mean"],
+        rho=bed["density"],
+        gamma=params["gamma"],
+        eta=params["eta"],
+        z_bottom=bed["z_bottom"],
+        wall_diameter=bed["wall_diameter"],
+    )
     for key, value in point.items():
         summary.insert(0, key, float(value))
     summary["wall_seconds"] = time.time() - start
@@ -234,8 +338,10 @@ def run_point(point: Mapping[str, float], fixed: Mapping[str, float], engine: Ma
     shutil.rmtree(work, ignore_errors=True)
     row = summary.iloc[0]
     label = ", ".join(f"{k}={v:g}" for k, v in point.items())
-    print(f"erosion run {label}: done in {row['wall_seconds']:.1f} s (K_e = {row['K_e']:.3g} 1/s, "
-          f"I = {row['I']:.3g}, xi = {row['xi']:.3g}, St = {row['St']:.3g})")
+    print(
+        f"erosion run {label}: done in {row['wall_seconds']:.1f} s (K_e = {row['K_e']:.3g} 1/s, "
+        f"I = {row['I']:.3g}, xi = {row['xi']:.3g}, St = {row['St']:.3g})"
+    )
     return summary
 
 
@@ -253,12 +359,24 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
     if fixed_beta is not None:
         print(f"all runs have St >> beta (min St = {table['St'].min():.3g}): beta fixed at {fixed_beta}")
     try:
-        res = fitting.fit_im_collapse(table["I"], table["St"], table["xi"], y,
-                                      p0=(pub["beta"], pub["a"], pub["x0"], pub["alpha"]), beta=fixed_beta)
+        res = fitting.fit_im_collapse(
+            table["I"],
+            table["St"],
+            table["xi"],
+            y,
+            p0=(pub["beta"], pub["a"], pub["x0"], pub["alpha"]),
+            beta=fixed_beta,
+        )
     except (ValueError, RuntimeError) as exc:
         print(f"fit of the I_m collapse failed: {exc}")
-        res = pd.DataFrame({"parameter": ["beta", "a", "x0", "alpha"], "value": np.nan, "stderr": np.nan,
-                            "reduced_chi2": np.nan})
+        res = pd.DataFrame(
+            {
+                "parameter": ["beta", "a", "x0", "alpha"],
+                "value": np.nan,
+                "stderr": np.nan,
+                "reduced_chi2": np.nan,
+            }
+        )
     res.insert(0, "quantity", "K_e_over_gdot")
     res["published"] = [pub[p] for p in res["parameter"]]
     atomic_write_csv(fit, res)
@@ -268,16 +386,31 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
     fig, axes = new_figure(2)
     ok = all(np.isfinite(v) for v in par.values())
     master_curve_panel(
-        axes[0], table, "I_m", "K_e_over_gdot", group="gamma" if "gamma" in table else None,
+        axes[0],
+        table,
+        "I_m",
+        "K_e_over_gdot",
+        group="gamma" if "gamma" in table else None,
         fit=(lambda x: fitting.cutoff_power_law(x, par["a"], par["x0"], par["alpha"])) if ok else None,
-        fit_label=(f"fit β={par['beta']:.3g}, A={par['a']:.3g}, I0={par['x0']:.3g}, α={par['alpha']:.3g}"
-                   if ok else "fit"),
+        fit_label=(
+            f"fit β={par['beta']:.3g}, A={par['a']:.3g}, I0={par['x0']:.3g}, α={par['alpha']:.3g}"
+            if ok
+            else "fit"
+        ),
         published=lambda x: fitting.cutoff_power_law(x, pub["a"], pub["x0"], pub["alpha"]),
         published_label="seed 001: 0.045 (I_m^1.45 - 0.05^1.45)",
-        xlabel=r"$I_m = I^{1/4}/((1+\beta/St)\,\xi)$", ylabel=r"$K_e/\dot\gamma$",
+        xlabel=r"$I_m = I^{1/4}/((1+\beta/St)\,\xi)$",
+        ylabel=r"$K_e/\dot\gamma$",
     )
-    master_curve_panel(axes[1], table, "I", "K_e", group="gamma" if "gamma" in table else None,
-                       xlabel=r"$I$", ylabel=r"$K_e$ [1/s]")
+    master_curve_panel(
+        axes[1],
+        table,
+        "I",
+        "K_e",
+        group="gamma" if "gamma" in table else None,
+        xlabel=r"$I$",
+        ylabel=r"$K_e$ [1/s]",
+    )
     fig.suptitle(f"erosion of wet agglomerates: {len(table)} runs")
     fig.tight_layout()
     Path(figure).parent.mkdir(parents=True, exist_ok=True)

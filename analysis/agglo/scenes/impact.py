@@ -5,8 +5,9 @@ from __future__ import annotations
 import math
 import shutil
 import time
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -22,11 +23,24 @@ from ..workflow import atomic_write_csv, atomic_write_json
 
 DECK = "workflows/decks/impact.in"
 FIXED_DEFAULTS: dict[str, float] = {
-    "delta0_over_dmin": 5e-4, "kn": 1e6, "kt": 8e5, "gn": 0.5, "gt": 0.5, "mu": 0.5, "g": 9.81,
-    "dt": 2e-7, "relax_steps": 5000, "every": 20, "pair_every": 200,
+    "delta0_over_dmin": 5e-4,
+    "kn": 1e6,
+    "kt": 8e5,
+    "gn": 0.5,
+    "gt": 0.5,
+    "mu": 0.5,
+    "g": 9.81,
+    "dt": 2e-7,
+    "relax_steps": 5000,
+    "every": 20,
+    "pair_every": 200,
 }
 AGGLOMERATE_DEFAULTS: dict[str, float] = {
-    "density": 2600.0, "phi": 0.62, "seed": 1, "compaction_steps": 20000, "compaction_relax_steps": 5000,
+    "density": 2600.0,
+    "phi": 0.62,
+    "seed": 1,
+    "compaction_steps": 20000,
+    "compaction_relax_steps": 5000,
 }
 
 
@@ -55,9 +69,16 @@ def generate_agglomerate(cfg: Mapping[str, Any], data: str | Path, info: str | P
     work = data.parent / ".work"
     shutil.rmtree(work, ignore_errors=True)
     start = time.time()
-    agg = gen.make_agglomerate(int(c["n"]), float(c["d_min"]), work, density=float(c["density"]),
-                               phi_target=float(c["phi"]), seed=int(c["seed"]),
-                               nsteps=int(c["compaction_steps"]), nrelax=int(c["compaction_relax_steps"]))
+    agg = gen.make_agglomerate(
+        int(c["n"]),
+        float(c["d_min"]),
+        work,
+        density=float(c["density"]),
+        phi_target=float(c["phi"]),
+        seed=int(c["seed"]),
+        nsteps=int(c["compaction_steps"]),
+        nrelax=int(c["compaction_relax_steps"]),
+    )
     parts = agg.particles.copy()
     radius = agg.probe_radius
     parts["z"] += -float((parts["z"] - 0.5 * parts["d"]).min()) + 0.5 * radius
@@ -66,12 +87,21 @@ def generate_agglomerate(cfg: Mapping[str, Any], data: str | Path, info: str | P
     gen.write_data(tmp, parts, box, float(c["density"]))
     tmp.replace(data)
     report = agg.report(bond_gap=0.01 * float(c["d_min"]))
-    report.update({"d_min": float(c["d_min"]), "d_mean": float(parts["d"].mean()), "density": float(c["density"]),
-                   "radius": radius, "generator_seconds": time.time() - start})
+    report.update(
+        {
+            "d_min": float(c["d_min"]),
+            "d_mean": float(parts["d"].mean()),
+            "density": float(c["density"]),
+            "radius": radius,
+            "generator_seconds": time.time() - start,
+        }
+    )
     atomic_write_json(info, report)
     shutil.rmtree(work, ignore_errors=True)
-    print(f"agglomerate: {int(report['n'])} particles, packing fraction {report['packing_fraction']:.3f}, "
-          f"coordination {report['coordination']:.2f}, in {report['generator_seconds']:.1f} s")
+    print(
+        f"agglomerate: {int(report['n'])} particles, packing fraction {report['packing_fraction']:.3f}, "
+        f"coordination {report['coordination']:.2f}, in {report['generator_seconds']:.1f} s"
+    )
     return report
 
 
@@ -88,12 +118,18 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
         "delta0": float(params["delta0_over_dmin"]) * d_min,
         "v0": float(params["v0"]),
         "hdrop": 0.5 * float(info["radius"]),
-        "kn": float(params["kn"]), "kt": float(params["kt"]), "gn": float(params["gn"]), "gt": float(params["gt"]),
-        "mu": float(params["mu"]), "g": float(params["g"]), "dt": dt,
+        "kn": float(params["kn"]),
+        "kt": float(params["kt"]),
+        "gn": float(params["gn"]),
+        "gt": float(params["gt"]),
+        "mu": float(params["mu"]),
+        "g": float(params["g"]),
+        "dt": dt,
         "nrelax": int(params["relax_steps"]),
         "relaxdamp": m_min / (500 * dt),
         "nimpact": int(round(float(params["impact_time"]) / dt)),
-        "every": int(params["every"]), "pairevery": int(params["pair_every"]),
+        "every": int(params["every"]),
+        "pairevery": int(params["pair_every"]),
         "skin": 0.2 * d_min,
     }
 
@@ -138,19 +174,37 @@ def run_point(
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     variables = deck_variables(params, agg, str(Path(data).resolve()))
-    atomic_write_json(outputs["params"], {"parameters": params, "deck_variables": variables, "agglomerate": agg})
+    atomic_write_json(
+        outputs["params"], {"parameters": params, "deck_variables": variables, "agglomerate": agg}
+    )
     start = time.time()
     exe = engine.get("liggghts", "build/liggghts-agglo")
     exe_path = Path(exe) if Path(exe).is_absolute() else repo_root() / exe
-    run_deck(repo_root() / DECK, work, variables, nprocs=int(engine.get("mpi_ranks", 1)),
-             timeout=float(engine.get("timeout_s", 1800)), executable=exe_path)
+    run_deck(
+        repo_root() / DECK,
+        work,
+        variables,
+        nprocs=int(engine.get("mpi_ranks", 1)),
+        timeout=float(engine.get("timeout_s", 1800)),
+        executable=exe_path,
+    )
     series = obs.read_timeseries(work / "timeseries.txt")
     pairs = obs.read_pairs(work / "pairs.dump")
     release = read_dump(work / "release.dump")
     final = read_dump(work / "final.dump")
-    summary = obs.summarize(series, pairs, release, final, volume=float(agg["volume"]), n_particles=int(agg["n"]),
-                            d_mean=float(agg["d_mean"]), rho=float(agg["density"]), gamma=params["gamma"],
-                            eta=params["eta"], g=params["g"])
+    summary = obs.summarize(
+        series,
+        pairs,
+        release,
+        final,
+        volume=float(agg["volume"]),
+        n_particles=int(agg["n"]),
+        d_mean=float(agg["d_mean"]),
+        rho=float(agg["density"]),
+        gamma=params["gamma"],
+        eta=params["eta"],
+        g=params["g"],
+    )
     for key, value in point.items():
         summary.insert(0, key, float(value))
     summary["wall_seconds"] = time.time() - start
@@ -162,9 +216,11 @@ def run_point(
     shutil.rmtree(work, ignore_errors=True)
     label = ", ".join(f"{k}={v:g}" for k, v in point.items())
     row = summary.iloc[0]
-    print(f"impact run {label}: done in {row['wall_seconds']:.1f} s "
-          f"(v_i = {row['v_i']:.3g} m/s, I_CS = {row['I_CS']:.3g}, sigma_p/sigma_c = {row['sigma_p_over_sigma_c']:.3g}, "
-          f"D_stop/D0 = {row['D_stop_over_D0']:.3g})")
+    print(
+        f"impact run {label}: done in {row['wall_seconds']:.1f} s "
+        f"(v_i = {row['v_i']:.3g} m/s, I_CS = {row['I_CS']:.3g}, sigma_p/sigma_c = {row['sigma_p_over_sigma_c']:.3g}, "
+        f"D_stop/D0 = {row['D_stop_over_D0']:.3g})"
+    )
     return summary
 
 
@@ -188,7 +244,9 @@ def fit_master_curves(table: pd.DataFrame) -> pd.DataFrame:
             res = func(table["I_CS"], table[y])
         except (ValueError, RuntimeError) as exc:
             print(f"fit of {quantity} failed: {exc}")
-            res = pd.DataFrame({"parameter": list(pub), "value": np.nan, "stderr": np.nan, "reduced_chi2": np.nan})
+            res = pd.DataFrame(
+                {"parameter": list(pub), "value": np.nan, "stderr": np.nan, "reduced_chi2": np.nan}
+            )
         res.insert(0, "quantity", quantity)
         res["published"] = [pub.get(p, np.nan) for p in res["parameter"]]
         rows.append(res)
@@ -222,26 +280,44 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
     ps = par["sigma_p_over_sigma_c"]
     ok_s = all(np.isfinite(v) for v in ps.values())
     master_curve_panel(
-        axes[0], table.assign(err=table["sigma_p_std"] / table["sigma_c"]), "I_CS", "sigma_p_over_sigma_c",
-        yerr="err", group="eta" if "eta" in table else None,
+        axes[0],
+        table.assign(err=table["sigma_p_std"] / table["sigma_c"]),
+        "I_CS",
+        "sigma_p_over_sigma_c",
+        yerr="err",
+        group="eta" if "eta" in table else None,
         fit=(lambda x: fitting.quadratic(x, ps["a"], ps["b"], ps["c"])) if ok_s else None,
         fit_label=(f"fit {ps['a']:.3g} I² + {ps['b']:.3g} I + {ps['c']:.3g}" if ok_s else "fit"),
         published=lambda x: fitting.quadratic(x, pub_s["a"], pub_s["b"], pub_s["c"]),
         published_label="seed 003: 95.0 I² + 8.10 I + 0.17",
-        xlabel=r"$I_{CS} = (Ca\,St)^{1/2}$", ylabel=r"$\sigma_p/\sigma_c$", logy=True,
+        xlabel=r"$I_{CS} = (Ca\,St)^{1/2}$",
+        ylabel=r"$\sigma_p/\sigma_c$",
+        logy=True,
     )
     pdp = par["D_stop_over_D0"]
     ok_d = all(np.isfinite(v) for v in pdp.values())
     master_curve_panel(
-        axes[1], table, "I_CS", "D_stop_over_D0", group="eta" if "eta" in table else None,
+        axes[1],
+        table,
+        "I_CS",
+        "D_stop_over_D0",
+        group="eta" if "eta" in table else None,
         fit=(lambda x: fitting.inverse_power(x, pdp["d"], pdp["n"])) if ok_d else None,
         fit_label=(f"fit 1/(1 + {pdp['d']:.3g} I^{pdp['n']:.3g})" if ok_d else "fit"),
         published=lambda x: fitting.inverse_power(x, pub_d["d"], pub_d["n"]),
         published_label="seed 003: 1/(1 + 67.2 I^1.55)",
-        xlabel=r"$I_{CS}$", ylabel=r"$D_{stop}/D_0$",
+        xlabel=r"$I_{CS}$",
+        ylabel=r"$D_{stop}/D_0$",
     )
-    master_curve_panel(axes[2], table, "I_CS", "Z_lost", group="eta" if "eta" in table else None,
-                       xlabel=r"$I_{CS}$", ylabel=r"$Z_{lost}$")
+    master_curve_panel(
+        axes[2],
+        table,
+        "I_CS",
+        "Z_lost",
+        group="eta" if "eta" in table else None,
+        xlabel=r"$I_{CS}$",
+        ylabel=r"$Z_{lost}$",
+    )
     fig.suptitle(f"impact of wet agglomerates: {len(table)} runs")
     fig.tight_layout()
     Path(figure).parent.mkdir(parents=True, exist_ok=True)
