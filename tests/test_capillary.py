@@ -313,7 +313,7 @@ def test_bridges_only_between_wet_types(two_particles) -> None:
 # MPI and restart
 
 
-CLUSTER = {"eta": 0.01, "lubrication": "stable", "formation": "initial", "write_restart": 0}
+CLUSTER = {"gamma": 0.072, "eta": 0.01, "lubrication": "stable", "formation": "initial", "write_restart": 0}
 
 
 def _last(path: Path) -> pd.DataFrame:
@@ -547,3 +547,36 @@ def test_erosion_counter_counts_the_last_bridge_only(tmp_path: Path, agglo_launc
     assert both is not None
     assert (flags.loc[410 : both - 10, [1, 2]] == 0).all().all()
     assert (flags.loc[both:, [1, 2, 3]] == 1).all().all()
+
+
+@pytest.mark.parametrize("gamma", [5.0, 50.0])
+def test_strong_cohesion_stays_bounded(tmp_path: Path, agglo_launcher: Path, gamma: float) -> None:
+    """Stress test: surface tension 70x and 700x water's in the bridged cluster.
+
+    The capillary force (up to 0.16 N per bridge) pulls the cluster together
+    and turns bridge energy into motion; the run stays bounded: no atom lost,
+    and no particle faster than if all the capillary work the 144 bridges can
+    do (closing the gap, plus a generous 0.1 d of overlap) went into it.
+    """
+    out = run_deck(
+        DECKS / "wet_cluster.in",
+        tmp_path,
+        {**CLUSTER, "gamma": gamma, "nsteps": 3000, "dumpevery": 100, "out": "d.txt"},
+        timeout=120,
+    )
+    assert "Lost atoms" not in out.output
+    table = read_dump(tmp_path / "d.txt")
+    speed = np.sqrt(table["vx"] ** 2 + table["vy"] ** 2 + table["vz"] ** 2)
+    assert np.all(np.isfinite(speed))
+    m = mass(1e-3)
+    start = table[table["step"] == 0]
+    # every sphere at the wet mass (the two dry ones are heavier: a tighter bound)
+    ke0 = 0.5 * m * float((speed[table["step"] == 0] ** 2).sum())
+    kappa_r = 2 * math.pi * gamma * 5e-4
+    lam = float(cap.decay_length(5e-4, 5e-4, 1e-12))
+    work = 144 * kappa_r * (lam + 1e-4)
+    assert len(start) == 65
+    assert speed.max() <= math.sqrt(2 * (ke0 + work) / m)
+    # strong bridges hold: nothing is lost once the cluster has closed up
+    wet = table[table["id"] <= 64]
+    assert wet[wet["step"] == wet["step"].max()]["c_br[2]"].sum() <= 4
