@@ -7,6 +7,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 from agglo import generator as gen
 from agglo.analysis import impact as obs
@@ -184,3 +185,45 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
     assert row["sigma_zz"] == pytest.approx(100.0, rel=0.1)
     assert 0 <= row["C_e_final_A"] <= 1 and 0 <= row["C_e_final_B"] <= 1
     assert row["gdot"] > 0 and row["I"] > 0
+
+
+def test_impact_run_under_mpi_matches_serial(
+    agglomerate: tuple[Path, dict], tmp_path: Path, mpi: None
+) -> None:
+    """engine.mpi_ranks = 2 runs the same point and gives the same observables.
+
+    Round-off differences between the decompositions grow during the relaxation
+    (the agglomerate's internal motion, ~1e-6 m before impact), so the impact
+    speed agrees to 1e-4, not to round-off.
+    """
+    from agglo.scenes.impact import run_point
+
+    folder, _ = agglomerate
+    fixed = {
+        "gamma": 4.0,
+        "eta": 0.1,
+        "v0": 2.0,
+        "drupt_over_dmin": 0.1,
+        "relax_steps": 500,
+        "impact_time": 0.0012,
+        "every": 10,
+        "pair_every": 100,
+    }
+    rows = {}
+    for n in (1, 2):
+        out = {k: str(tmp_path / f"np{n}" / f"{k}.csv") for k in ("summary", "series", "stress")}
+        out["params"] = str(tmp_path / f"np{n}" / "params.json")
+        rows[n] = run_point(
+            {"gamma": 4.0},
+            fixed,
+            {"mpi_ranks": n, "timeout_s": 300},
+            folder / "agg.data",
+            folder / "agg.json",
+            out,
+        ).iloc[0]
+    assert rows[2]["v_i"] == pytest.approx(rows[1]["v_i"], rel=1e-4)
+    assert rows[2]["D0"] == pytest.approx(rows[1]["D0"], rel=1e-3)
+    # the bond network at release is the same (the stress peaks of an
+    # 80-particle agglomerate are too chaotic to compare across decompositions)
+    release = {n: pd.read_csv(tmp_path / f"np{n}" / "stress.csv").iloc[0] for n in (1, 2)}
+    assert release[1]["n_pairs"] == release[2]["n_pairs"]
