@@ -97,7 +97,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (!is_wall_) ensureCountsFix();
   }
 
-  void connectToProperties(PropertyRegistry &registry) {
+  void connectToProperties(PropertyRegistry &) {
     if (is_wall_) {
       if (comm->me == 0)
         error->warning(FLERR, "cohesion model richefeu/capillary/viscous: walls are dry, a wall/gran with this "
@@ -136,7 +136,12 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       // (plus 10 % so that rupture is seen inside the range) for the smallest
       // wet pair; dry scenes and liquid-free settings do not extend the range
       const double rmin = minWetRadius();
-      if (rmin > 0.) neighbor->register_contact_dist_factor(1. + 1.1 * drupt_ / (2. * rmin));
+      if (rmin > 0.)
+        neighbor->register_contact_dist_factor(1. + 1.1 * drupt_ / (2. * rmin));
+      else if (comm->me == 0)
+        error->warning(FLERR, "cohesion model richefeu/capillary/viscous: no wet particle exists yet, so the "
+                              "contact range is not extended for bridges; insert the wet particles before the "
+                              "first run (or set neigh_modify contact_distance_factor)");
     }
   }
 
