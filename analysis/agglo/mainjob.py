@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 from .paths import repo_root
 
@@ -30,10 +28,13 @@ def main_job(out: str = "results/main-job", cores: int | None = None) -> int:
         Exit status of Snakemake.
     """
     root = repo_root()
-    snakemake = shutil.which("snakemake") or str(Path(sys.executable).with_name("snakemake"))
+    # the Snakemake of this environment (the .venv's 9.x), not the first one on
+    # PATH: Debian's 7.21 fetches licence texts from the network for --report
     cores_arg = str(cores) if cores else "all"
     cmd = [
-        snakemake,
+        sys.executable,
+        "-m",
+        "snakemake",
         "--snakefile",
         str(root / "Snakefile"),
         "--directory",
