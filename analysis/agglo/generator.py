@@ -238,7 +238,7 @@ def write_data(
     path: str | Path,
     particles: pd.DataFrame,
     box: tuple[float, float, float, float, float, float],
-    density: float,
+    density: float | np.ndarray,
     atom_type: int = 1,
     ntypes: int = 1,
 ) -> None:
@@ -249,16 +249,20 @@ def write_data(
     path : str or pathlib.Path
         Output file.
     particles : pandas.DataFrame
-        Columns ``x y z d``.
+        Columns ``x y z d``, and optionally ``type`` (else ``atom_type``).
     box : tuple of float
         ``(xlo, xhi, ylo, yhi, zlo, zhi)``.
-    density : float
-        Particle density [kg/m^3].
+    density : float or numpy.ndarray
+        Particle density [kg/m^3], one for all or one per particle.
     atom_type : int
-        Type of every particle.
+        Type of every particle without a ``type`` column.
     ntypes : int
         Number of atom types of the simulation.
     """
+    types = (
+        particles["type"].to_numpy(dtype=int) if "type" in particles else np.full(len(particles), atom_type)
+    )
+    dens = np.broadcast_to(np.asarray(density, dtype=float), (len(particles),))
     lines = [
         "LIGGGHTS data file written by agglo.generator",
         "",
@@ -273,7 +277,9 @@ def write_data(
         "",
     ]
     for k, row in enumerate(particles.itertuples(index=False), start=1):
-        lines.append(f"{k} {atom_type} {row.d:.17g} {density:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}")
+        lines.append(
+            f"{k} {types[k - 1]} {row.d:.17g} {dens[k - 1]:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}"
+        )
     Path(path).write_text("\n".join(lines) + "\n")
 
 

@@ -70,28 +70,6 @@ def _slab_packing(d: np.ndarray, lx: float, zlo: float, zhi: float, seed: int) -
     return pos
 
 
-def _write(path: Path, table: pd.DataFrame, box: tuple[float, ...], density: pd.Series | float) -> None:
-    dens = np.broadcast_to(np.asarray(density, dtype=float), (len(table),))
-    lines = [
-        "LIGGGHTS data file written by agglo.scenes.erosion",
-        "",
-        f"{len(table)} atoms",
-        "4 atom types",
-        "",
-        f"{box[0]:.17g} {box[1]:.17g} xlo xhi",
-        f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
-        f"{box[4]:.17g} {box[5]:.17g} zlo zhi",
-        "",
-        "Atoms",
-        "",
-    ]
-    for k, row in enumerate(table.itertuples(index=False), start=1):
-        lines.append(
-            f"{k} {int(row.type)} {row.d:.17g} {dens[k - 1]:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}"
-        )
-    path.write_text("\n".join(lines) + "\n")
-
-
 def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dict[str, Any]:
     """Prepare the bed, compact it under sigma_p and carve the wet agglomerates.
 
@@ -158,7 +136,7 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     box = (0.0, lx, 0.0, lx, -1.5 * d_wall, z_top + 1.5 * d_wall)
-    _write(work / "loose.data", table, box, float(c["density"]))
+    gen.write_data(work / "loose.data", table, box, float(c["density"]), ntypes=4)
     mass = float(c["density"]) * math.pi / 6 * d_min**3
     kn, gn = float(c["kn"]), float(c["gn"])
     dt = 0.05 * 2 * math.pi * math.sqrt(mass / kn)
@@ -202,12 +180,8 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
         chosen.update(pick)
         wet_counts[name] = len(pick)
     tmp = data.with_name(data.name + ".tmp")
-    _write(
-        tmp,
-        table,
-        (0.0, lx, 0.0, lx, -1.5 * d_wall, float(table["z"].max()) + 2 * d_wall),
-        float(c["density"]),
-    )
+    top = float(table["z"].max()) + 2 * d_wall
+    gen.write_data(tmp, table, (0.0, lx, 0.0, lx, -1.5 * d_wall, top), float(c["density"]), ntypes=4)
     tmp.replace(data)
     beds = table[table["type"] != TYPE_WALL]
     report = {
