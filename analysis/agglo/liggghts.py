@@ -122,6 +122,42 @@ def run_deck(
     return result
 
 
+def run_with_engine(
+    deck: str | Path, workdir: str | Path, variables: Mapping[str, object], engine: Mapping[str, object]
+) -> RunResult:
+    """Run a deck as a workflow config's ``engine`` section says.
+
+    Parameters
+    ----------
+    deck : str or pathlib.Path
+        Input deck.
+    workdir : str or pathlib.Path
+        Folder to run in.
+    variables : mapping
+        ``-var`` pairs.
+    engine : mapping
+        ``liggghts`` (launcher, relative to the repository root unless
+        absolute; default ``build/liggghts-agglo``), ``mpi_ranks`` (default 1),
+        ``timeout_s`` (default 1800).
+
+    Returns
+    -------
+    RunResult
+        Exit status and output (raises :class:`LiggghtsError` on failure).
+    """
+    from .paths import repo_root
+
+    exe = Path(str(engine.get("liggghts", "build/liggghts-agglo")))
+    return run_deck(
+        deck,
+        workdir,
+        variables,
+        nprocs=int(engine.get("mpi_ranks", 1)),  # type: ignore[arg-type]
+        timeout=float(engine.get("timeout_s", 1800)),  # type: ignore[arg-type]
+        executable=exe if exe.is_absolute() else repo_root() / exe,
+    )
+
+
 def run_bounded(cmd: Sequence[str], workdir: str | Path, timeout: float) -> RunResult:
     """Run a command in ``workdir`` (created if missing), killed with SIGKILL after ``timeout`` s.
 

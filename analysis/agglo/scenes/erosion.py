@@ -18,7 +18,7 @@ from .. import generator as gen
 from ..analysis import erosion as obs
 from ..analysis import fitting
 from ..io import read_dump
-from ..liggghts import run_deck
+from ..liggghts import run_deck, run_with_engine
 from ..paths import repo_root
 from ..workflow import atomic_write_csv, atomic_write_json
 
@@ -277,15 +277,7 @@ def run_point(
     variables = deck_variables(params, bed, str(data_file))
     atomic_write_json(outputs["params"], {"parameters": params, "deck_variables": variables, "bed": bed})
     start = time.time()
-    exe = engine.get("liggghts", "build/liggghts-agglo")
-    run_deck(
-        repo_root() / "workflows" / "decks" / "erosion.in",
-        work,
-        variables,
-        nprocs=int(engine.get("mpi_ranks", 1)),
-        timeout=float(engine.get("timeout_s", 1800)),
-        executable=Path(exe) if Path(exe).is_absolute() else repo_root() / exe,
-    )
+    run_with_engine(repo_root() / "workflows" / "decks" / "erosion.in", work, variables, engine)
     series = obs.read_timeseries(work / "timeseries.txt")
     snaps = read_dump(work / "snapshots.dump")
     summary = obs.summarize(

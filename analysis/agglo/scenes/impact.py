@@ -17,7 +17,7 @@ from .. import generator as gen
 from ..analysis import fitting
 from ..analysis import impact as obs
 from ..io import read_dump
-from ..liggghts import run_deck
+from ..liggghts import run_with_engine
 from ..paths import repo_root
 from ..workflow import atomic_write_csv, atomic_write_json
 
@@ -178,16 +178,7 @@ def run_point(
         outputs["params"], {"parameters": params, "deck_variables": variables, "agglomerate": agg}
     )
     start = time.time()
-    exe = engine.get("liggghts", "build/liggghts-agglo")
-    exe_path = Path(exe) if Path(exe).is_absolute() else repo_root() / exe
-    run_deck(
-        repo_root() / DECK,
-        work,
-        variables,
-        nprocs=int(engine.get("mpi_ranks", 1)),
-        timeout=float(engine.get("timeout_s", 1800)),
-        executable=exe_path,
-    )
+    run_with_engine(repo_root() / DECK, work, variables, engine)
     series = obs.read_timeseries(work / "timeseries.txt")
     pairs = obs.read_pairs(work / "pairs.dump")
     release = read_dump(work / "release.dump")
