@@ -41,6 +41,7 @@
 #include "agglo_access.h"
 #include "agglo_plugin.h"
 #include "compute_bridges_atom.h"
+#include "fix_stokes_flow.h"
 
 #ifndef AGGLO_VERSION
 #define AGGLO_VERSION "0.1.0"
@@ -310,8 +311,12 @@ Compute *compute_creator(LAMMPS *lmp, int iarg, int narg, char **arg) {
   return new T(lmp, iarg, narg, arg);
 }
 
-// the project's computes: THE list (fixes get a table like it when the
-// first one lands)
+template <typename T>
+Fix *fix_creator(LAMMPS *lmp, int narg, char **arg) {
+  return new T(lmp, narg, arg);
+}
+
+// the project's computes and fixes: THE lists
 struct ComputeEntry {
   const char *name;
   agglo::access::ComputeCreator create;
@@ -319,11 +324,21 @@ struct ComputeEntry {
 const ComputeEntry agglo_computes[] = {
     {"bridges/atom", &compute_creator<ComputeBridgesAtom>},
 };
+struct FixEntry {
+  const char *name;
+  agglo::access::FixCreator create;
+};
+const FixEntry agglo_fixes[] = {
+    {"stokes/flow", &fix_creator<FixStokesFlow>},
+};
 
 void install_modify_styles(Modify *modify) {
   agglo::access::ComputeMap *computes = agglo::access::compute_map(modify);
   for (size_t k = 0; k < sizeof(agglo_computes) / sizeof(agglo_computes[0]); ++k)
     (*computes)[agglo_computes[k].name] = agglo_computes[k].create;
+  agglo::access::FixMap *fixes = agglo::access::fix_map(modify);
+  for (size_t k = 0; k < sizeof(agglo_fixes) / sizeof(agglo_fixes[0]); ++k)
+    (*fixes)[agglo_fixes[k].name] = agglo_fixes[k].create;
 }
 
 }  // namespace
@@ -370,6 +385,8 @@ AGGLO_API void agglo_print_styles(void *file) {
     std::fprintf(out, "  cohesion model  %-28s %s\n", cohesion_name(*it), registered_description(*it).c_str());
   for (size_t k = 0; k < sizeof(agglo_computes) / sizeof(agglo_computes[0]); ++k)
     std::fprintf(out, "  compute style   %s\n", agglo_computes[k].name);
+  for (size_t k = 0; k < sizeof(agglo_fixes) / sizeof(agglo_fixes[0]); ++k)
+    std::fprintf(out, "  fix style       %s\n", agglo_fixes[k].name);
   std::fprintf(out, "\n");
 }
 
