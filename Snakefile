@@ -19,6 +19,7 @@ if not config:
 include: "workflows/rules/common.smk"
 include: "workflows/rules/impact.smk"
 include: "workflows/rules/erosion.smk"
+include: "workflows/rules/shear_fragmentation.smk"
 
 
 rule all:

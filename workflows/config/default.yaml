@@ -59,3 +59,28 @@ scenes:
     sweep:
       gamma: [0.036, 0.072, 0.144, 0.288]
       shear_velocity: [0.1, 0.3, 0.6]
+  shear_fragmentation:
+    # Scaled down from seed 000 (see docs/scenes/shear_fragmentation.md):
+    # 256 spheres, h0 = 40 nm instead of ~0.4 nm (a/h0 = 25-50) and soft
+    # contacts (overlap 2 % of a under F_max), so that a run to the
+    # quasi-stationary state takes ~10^5 steps.
+    agglomerate:
+      n: 256
+      df: 1.8
+      kf: 1.3
+      seed: 1
+    fixed:
+      density: 2650.0
+      h0: 4.0e-8
+      hc_over_h0: 12.0
+      eta: 1.0e-3
+      friction: 0.3
+      overlap_at_fmax: 0.02
+      dt_safety: 0.2
+      min_strain: 10.0
+      window: 5
+      max_strain: 40.0
+    sweep:
+      radius: [1.0e-6, 2.0e-6]
+      hamaker: [1.0e-20, 4.0e-20]
+      gdot: [2.0, 6.0, 18.0]

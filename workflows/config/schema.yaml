@@ -36,6 +36,8 @@ properties:
         $ref: "#/definitions/impact"
       erosion:
         $ref: "#/definitions/erosion"
+      shear_fragmentation:
+        $ref: "#/definitions/shear_fragmentation"
 definitions:
   axis:
     description: "a sweep axis: a list of values, or {log: [lo, hi, n]} / {lin: [lo, hi, n]}"
@@ -166,3 +168,53 @@ definitions:
           shear_velocity: {$ref: "#/definitions/axis"}
           drupt_over_dmin: {$ref: "#/definitions/axis"}
           density_ratio: {$ref: "#/definitions/axis"}
+  shear_fragmentation:
+    type: object
+    additionalProperties: false
+    required: [agglomerate, fixed, sweep]
+    properties:
+      enabled: {type: boolean, default: true}
+      agglomerate:
+        type: object
+        additionalProperties: false
+        properties:
+          n: {type: integer, minimum: 2, default: 256, description: spheres of the CCA agglomerate}
+          df: {type: number, exclusiveMinimum: 1, exclusiveMaximum: 3, default: 1.8, description: fractal dimension D_f}
+          kf: {type: number, exclusiveMinimum: 0, default: 1.3, description: fractal prefactor k_f}
+          seed: {type: integer, minimum: 1, default: 1}
+      fixed:
+        type: object
+        additionalProperties: false
+        description: parameters of every run (a swept parameter overrides its value here)
+        properties:
+          radius: {type: number, exclusiveMinimum: 0, default: 1.0e-6, description: "sphere radius a [m]"}
+          density: {type: number, exclusiveMinimum: 0, default: 2650.0, description: "[kg/m^3]"}
+          hamaker: {type: number, exclusiveMinimum: 0, default: 1.0e-20, description: "Hamaker constant A [J]"}
+          h0: {type: number, exclusiveMinimum: 0, default: 4.0e-8, description: "minimum separation [m]"}
+          hc_over_h0: {type: number, exclusiveMinimum: 1, default: 12.0, description: "vdW cut-off gap / h0"}
+          eta: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "viscosity [Pa s]"}
+          gdot: {type: number, exclusiveMinimum: 0, description: "shear rate [1/s]"}
+          Fa: {type: number, exclusiveMinimum: 0, description: "fragmentation number (sets gdot when gdot is not given)"}
+          poisson: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, default: 0.3}
+          restitution: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5}
+          friction: {type: number, minimum: 0, default: 0.3}
+          youngs_modulus: {type: number, exclusiveMinimum: 0, description: "[Pa]; default: from overlap_at_fmax"}
+          overlap_at_fmax: {type: number, exclusiveMinimum: 0, maximum: 0.2, default: 0.02, description: "overlap/a under F_max (sets E)"}
+          dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "dt / stability limit"}
+          check_strain: {type: number, exclusiveMinimum: 0, default: 1.0, description: "strain between checks"}
+          min_strain: {type: number, minimum: 0, default: 10.0}
+          window: {type: integer, minimum: 1, default: 5, description: "checks of the steady-state window"}
+          max_strain: {type: number, exclusiveMinimum: 0, default: 40.0}
+          ztol: {type: number, exclusiveMinimum: 0, default: 0.02, description: "relative coordination tolerance"}
+          skin_over_a: {type: number, exclusiveMinimum: 0, default: 0.5}
+      sweep:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        properties:
+          gdot: {$ref: "#/definitions/axis"}
+          Fa: {$ref: "#/definitions/axis"}
+          eta: {$ref: "#/definitions/axis"}
+          hamaker: {$ref: "#/definitions/axis"}
+          h0: {$ref: "#/definitions/axis"}
+          radius: {$ref: "#/definitions/axis"}

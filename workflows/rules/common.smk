@@ -34,6 +34,11 @@ def scene_targets():
         targets += [f"{RESULTS}/figures/impact_master_curves.png", f"{RESULTS}/impact/fit.csv"]
     if scene_enabled("erosion"):
         targets += [f"{RESULTS}/figures/erosion_master_curve.png", f"{RESULTS}/erosion/fit.csv"]
+    if scene_enabled("shear_fragmentation"):
+        targets += [
+            f"{RESULTS}/figures/shear_fragmentation_master_curves.png",
+            f"{RESULTS}/shear_fragmentation/fit.csv",
+        ]
     return targets
 
 

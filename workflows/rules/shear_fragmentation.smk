@@ -1,0 +1,71 @@
+# Seed 000: fractal agglomerates breaking in simple shear; the Fa master curves.
+
+if scene_enabled("shear_fragmentation"):
+    SHEARFRAG = SCENES["shear_fragmentation"]
+    SHEARFRAG_SPACE = paramspace("shear_fragmentation")
+
+    rule shear_fragmentation_agglomerate:
+        output:
+            table=f"{RESULTS}/shear_fragmentation/agglomerate/cca_unit_radius.csv",
+            info=f"{RESULTS}/shear_fragmentation/agglomerate/cca.json",
+        log:
+            f"{RESULTS}/logs/shear_fragmentation_agglomerate.log",
+        params:
+            agglomerate=SHEARFRAG["agglomerate"],
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/shear_fragmentation_agglomerate.py"
+
+    rule shear_fragmentation_run:
+        input:
+            table=rules.shear_fragmentation_agglomerate.output.table,
+            info=rules.shear_fragmentation_agglomerate.output.info,
+        output:
+            summary=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/summary.csv",
+            series=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/timeseries.csv",
+            params=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/params.json",
+        log:
+            f"{RESULTS}/logs/shear_fragmentation_run/{SHEARFRAG_SPACE.wildcard_pattern}.log",
+        params:
+            point=lambda wildcards: SHEARFRAG_SPACE.instance(wildcards),
+            fixed=SHEARFRAG["fixed"],
+            engine=ENGINE,
+        threads: ENGINE.get("mpi_ranks", 1)
+        resources:
+            runtime=lambda wildcards: int(ENGINE.get("timeout_s", 1800) / 60) + 1,
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/shear_fragmentation_run.py"
+
+    rule shear_fragmentation_collect:
+        input:
+            expand(
+                f"{RESULTS}/shear_fragmentation/runs/{{params}}/summary.csv",
+                params=SHEARFRAG_SPACE.instance_patterns,
+            ),
+        output:
+            f"{RESULTS}/shear_fragmentation/summary.csv",
+        log:
+            f"{RESULTS}/logs/shear_fragmentation_collect.log",
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/collect.py"
+
+    rule shear_fragmentation_master_curve:
+        input:
+            rules.shear_fragmentation_collect.output,
+        output:
+            figure=report(
+                f"{RESULTS}/figures/shear_fragmentation_master_curves.png",
+                category="shear fragmentation (seed 000)",
+            ),
+            fit=f"{RESULTS}/shear_fragmentation/fit.csv",
+        log:
+            f"{RESULTS}/logs/shear_fragmentation_master_curve.log",
+        conda:
+            "../envs/agglo.yaml"
+        script:
+            "../scripts/shear_fragmentation_master_curve.py"
