@@ -304,21 +304,29 @@ void FixStokesFlow::halfKick(double eta, double gdot) {
   const double cpref = k_ * M_PI * eta, rpref = torque_ ? kr_ * M_PI * eta : 0.;
   const double spin = vort_sign_ * 0.5 * gdot;
   const int fa = flow_, ga = grad_, va = vort_;
+  // the factors depend on R and m only: reuse them while consecutive atoms
+  // have the same radius and mass (mono- and bidisperse packings)
+  double lastR = -1., lastm = -1.;
+  double a = 0., kick = 0., ar = 0., rkick = 0.;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double R = radius[i], m = rmass[i];
-    double a, g;
-    relax_factors(dtf_ * cpref * R / m, a, g);
-    const double kick = dtf_ * g / m;
+    if (R != lastR || m != lastm) {
+      double g;
+      relax_factors(dtf_ * cpref * R / m, a, g);
+      kick = dtf_ * g / m;
+      const double I = inertia_ * m * R * R;
+      relax_factors(dtf_ * rpref * R * R * R / I, ar, g);
+      rkick = dtf_ * g / I;
+      lastR = R;
+      lastm = m;
+    }
     double u[3] = {0., 0., 0.};
     u[fa] = gdot * (x[i][ga] - origin_);
     for (int d = 0; d < 3; ++d) v[i][d] += a * (u[d] - v[i][d]) + kick * f[i][d];
-    const double I = inertia_ * m * R * R;
-    relax_factors(dtf_ * rpref * R * R * R / I, a, g);
-    const double rkick = dtf_ * g / I;
     double w[3] = {0., 0., 0.};
     w[va] = spin;
-    for (int d = 0; d < 3; ++d) omega[i][d] += a * (w[d] - omega[i][d]) + rkick * torque[i][d];
+    for (int d = 0; d < 3; ++d) omega[i][d] += ar * (w[d] - omega[i][d]) + rkick * torque[i][d];
   }
 }
 

@@ -1,0 +1,226 @@
+"""Seed 000 generator and analysis: CCA agglomerates, fragments, Fa, fits, the scene's sweep."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from agglo import cca
+from agglo.analysis import fragments as frag
+from agglo.scenes import shear_fragmentation as scene
+from conftest import ROOT
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+# ---------------------------------------------------------------- CCA
+
+
+@pytest.mark.parametrize("df", [1.8, 2.1])
+def test_cca_fractal_dimension_from_pair_correlation(df: float) -> None:
+    """The internal estimator (slope of the pair-distance count C(r) over
+    4a <= r <= R_g), averaged over 5 seeds, is within 0.1 of the target; the
+    radius of gyration of the whole agglomerate obeys N = k_f (R_g/a)^D_f."""
+    estimates = []
+    for seed in range(1, 6):
+        res = cca.make_cca(256, df, 1.3, radius=1.0, seed=seed)
+        estimates.append(cca.correlation_dimension(res.positions, 1.0))
+        rg = cca.radius_of_gyration(res.positions)
+        assert 256 * (1.0 / rg) ** df == pytest.approx(1.3, rel=0.05)
+    assert abs(np.mean(estimates) - df) < 0.1, estimates
+
+
+def test_cca_tree_fit_and_report() -> None:
+    res = cca.make_cca(512, 2.1, 1.3, radius=2e-6, seed=4)
+    rep = res.report()
+    assert rep["df_fit"] == pytest.approx(2.1, abs=0.1)
+    assert rep["kf_fit"] == pytest.approx(1.3, rel=0.2)
+    assert rep["n"] == 512 and rep["radius"] == 2e-6
+    # a tree of N - 1 contacts at least
+    assert rep["coordination"] >= 2 * 511 / 512 - 1e-12
+
+
+@pytest.mark.parametrize("n, df", [(300, 1.8), (97, 2.1), (2, 1.8)])
+def test_cca_touching_without_overlap_and_connected(n: int, df: float) -> None:
+    a = 1.5e-6
+    res = cca.make_cca(n, df, 1.3, radius=a, seed=7)
+    p = res.positions
+    assert p.shape == (n, 3)
+    assert np.allclose(p.mean(axis=0), 0.0, atol=1e-9 * a)
+    tree = cKDTree(p)
+    dist, _ = tree.query(p, k=2)
+    assert dist[:, 1].min() >= 2 * a * (1 - 1e-8)
+    pairs = tree.query_pairs(2 * a * (1 + 1e-6), output_type="ndarray")
+    from scipy.sparse import coo_matrix
+
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    assert connected_components(graph, directed=False)[0] == 1
+
+
+def test_cca_same_seed_same_agglomerate() -> None:
+    a = cca.make_cca(200, 1.8, 1.3, seed=11).positions
+    b = cca.make_cca(200, 1.8, 1.3, seed=11).positions
+    c = cca.make_cca(200, 1.8, 1.3, seed=12).positions
+    assert np.array_equal(a, b)
+    assert not np.allclose(a, c)
+
+
+@pytest.mark.parametrize(
+    "kwargs, word",
+    [
+        ({"n": 1, "df": 1.8, "kf": 1.3}, "n = 1"),
+        ({"n": 100, "df": 1.0, "kf": 1.3}, "df = 1.0"),
+        ({"n": 100, "df": 3.2, "kf": 1.3}, "df = 3.2"),
+        ({"n": 100, "df": 1.8, "kf": 0.0}, "kf = 0.0"),
+        ({"n": 100, "df": 1.8, "kf": 1.3, "radius": -1.0}, "radius = -1.0"),
+    ],
+)
+def test_cca_bad_targets_name_the_parameter(kwargs: dict, word: str) -> None:
+    with pytest.raises(ValueError, match=word.replace(".", r"\.")):
+        cca.make_cca(**kwargs)
+
+
+def test_cca_writes_data_file_and_table(tmp_path: Path) -> None:
+    res = cca.make_cca(64, 1.8, 1.3, radius=1e-6, seed=2)
+    rep = cca.write_cca(res, tmp_path / "a.data", tmp_path / "a.csv", 2650.0)
+    text = (tmp_path / "a.data").read_text()
+    assert "64 atoms" in text
+    table = pd.read_csv(tmp_path / "a.csv")
+    assert table["df_fit"].iloc[0] == pytest.approx(rep["df_fit"])
+    atoms = [line.split() for line in text.split("Atoms")[1].strip().splitlines()]
+    assert len(atoms) == 64 and float(atoms[0][2]) == pytest.approx(2e-6)
+
+
+# ---------------------------------------------------------------- analysis
+
+
+def test_fragmentation_number_definition() -> None:
+    # a = 1 um, water, gdot = 100/s, A = 1e-20 J, h0 = 0.4 nm:
+    # F_max = 1e-20 * 1e-6 / (12 * 1.6e-19) = 5.2083e-9 N
+    # Fa = 6 pi 1e-3 1e-12 100 / F_max = 1.88496e-12 / 5.2083e-9 = 3.6191e-4
+    fa = frag.fragmentation_number(1e-3, 100.0, 1e-6, 1e-20, 4e-10)
+    assert float(fa) == pytest.approx(3.61911e-4, rel=1e-5)
+    assert float(frag.max_vdw_force(1e-20, 1e-6, 4e-10)) == pytest.approx(5.208333e-9, rel=1e-6)
+
+
+def _spheres(points: list[tuple[float, float, float]], a: float) -> pd.DataFrame:
+    p = np.array(points, dtype=float) * a
+    return pd.DataFrame({"x": p[:, 0], "y": p[:, 1], "z": p[:, 2], "radius": a})
+
+
+def test_fragment_counter_on_constructed_configuration() -> None:
+    a = 1e-6
+    thr = 0.05 * a
+    pts = [(0, 0, 0), (2, 0, 0), (4, 0, 0), (6, 0, 0)]  # chain of 4, touching
+    pts += [(0, 10, 0), (2, 10, 0), (1, 10 + math.sqrt(3), 0)]  # triangle
+    pts += [(20, 0, 0)]  # monomer
+    pts += [(0, 0, 20), (2.04, 0, 20)]  # dimer joined by a gap of 0.04 a < thr
+    pts += [(0, 20, 20), (2.06, 20, 20)]  # two monomers: gap 0.06 a > thr
+    table = frag.fragment_table(_spheres(pts, a), thr, contact_gap=1e-9 * a)
+    assert sorted(table["n"]) == [1, 1, 1, 2, 3, 4]
+    chain = table[table["n"] == 4].iloc[0]
+    # R_g^2 = mean |x - xc|^2 + 3/5 a^2 = 5 a^2 + 0.6 a^2 for centres 0, 2, 4, 6 a
+    assert chain["rg_over_a"] == pytest.approx(math.sqrt(5.6), rel=1e-12)
+    assert chain["coordination"] == pytest.approx(1.5)
+    tri = table[table["n"] == 3].iloc[0]
+    assert tri["coordination"] == pytest.approx(2.0)
+    mono = table[table["n"] == 1].iloc[0]
+    assert mono["packing_density"] == pytest.approx(1.0) and mono["rg_over_a"] == pytest.approx(math.sqrt(0.6))
+    dimer = table[table["n"] == 2].iloc[0]
+    rg2 = (1.02**2 + 0.6)  # in a^2
+    assert dimer["packing_density"] == pytest.approx(2.0 / (5.0 / 3.0 * rg2) ** 1.5, rel=1e-12)
+    assert dimer["coordination"] == 0.0  # a gap, no contact
+
+
+def test_snapshot_summary_and_steady_state() -> None:
+    a = 1e-6
+    snap0 = _spheres([(0, 0, 0), (2, 0, 0), (4, 0, 0), (6, 0, 0)], a).assign(step=0)
+    snap1 = _spheres([(0, 0, 0), (2, 0, 0), (14, 0, 0), (16, 0, 0)], a).assign(step=10)
+    series = frag.snapshot_summary(pd.concat([snap0, snap1]), 0.01 * a, contact_gap=1e-9 * a)
+    assert list(series["n_fragments"]) == [1, 2]
+    assert list(series["largest"]) == [4, 2]
+    st = frag.steady_state(series, window=1)
+    assert st["n_fragments"].iloc[0] == 1.5 and st["n_fragments_std"].iloc[0] == 0.5
+
+
+def test_exponent_fit_recovers_known_power_law() -> None:
+    rng = np.random.default_rng(3)
+    fa = np.geomspace(0.01, 1.0, 12)
+    table = pd.DataFrame(
+        {
+            "Fa": fa,
+            "rg_over_a": 2.0 * fa**-0.3 * np.exp(rng.normal(0, 0.01, fa.size)),
+            "ctx": np.where(np.arange(fa.size) % 2, "a", "b"),
+        }
+    )
+    fits = frag.exponent_table(table, ["rg_over_a"], group="ctx")
+    for _, row in fits.iterrows():
+        assert row["alpha"] == pytest.approx(-0.3, abs=4 * row["alpha_stderr"] + 1e-3)
+        assert row["alpha_stderr"] < 0.02
+    assert set(fits["group"]) == {"all", "a", "b"}
+
+
+# ---------------------------------------------------------------- scene
+
+
+def test_time_step_names_the_stiffest_mechanism() -> None:
+    base = scene.resolved_parameters({"gdot": 5.0}, {})
+    lim = scene.time_step(base)
+    # default: contact k = 1.5 F_max / (0.02 a) = 75 F_max/a > k_vdw = 2 F_max/h0 = 50 F_max/a
+    assert lim["limiting"] == "contact"
+    assert lim["k_contact"] == pytest.approx(75 * lim["F_max"] / base["radius"])
+    stiff_vdw = scene.time_step(scene.resolved_parameters({"gdot": 5.0}, {"h0": 1e-8}))
+    assert stiff_vdw["limiting"] == "van der Waals"
+    assert stiff_vdw["dt"] == pytest.approx(0.2 * stiff_vdw["drag"] / stiff_vdw["k_vdw"])
+    with pytest.raises(ValueError, match="eta"):
+        scene.resolved_parameters({"gdot": 5.0, "eta": -1.0}, {})
+
+
+def test_fa_axis_sets_the_shear_rate() -> None:
+    p = scene.resolved_parameters({"Fa": 0.1}, {"radius": 2e-6})
+    fa = frag.fragmentation_number(p["eta"], p["gdot"], p["radius"], p["hamaker"], p["h0"])
+    assert float(fa) == pytest.approx(0.1, rel=1e-12)
+
+
+def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
+    """A tiny sweep of the scene through Snakemake: runs to a steady state
+    (or its maximum), collects, fits and draws."""
+    config = {
+        "results": str(tmp_path / "res"),
+        "engine": {"mpi_ranks": 1, "timeout_s": 300},
+        "scenes": {
+            "shear_fragmentation": {
+                "agglomerate": {"n": 48, "seed": 2},
+                "fixed": {"min_strain": 3.0, "window": 2, "max_strain": 8.0, "h0": 4e-8},
+                "sweep": {"gdot": [3.0, 10.0, 30.0]},
+            }
+        },
+    }
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(yaml.safe_dump(config))
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT),
+         "--configfile", str(cfg), "--cores", "2"],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    res = tmp_path / "res"
+    assert (res / "figures" / "shear_fragmentation_master_curves.png").stat().st_size > 10_000
+    table = pd.read_csv(res / "shear_fragmentation" / "summary.csv")
+    assert len(table) == 3
+    # Fa from each run's parameters, by its definition
+    fa = frag.fragmentation_number(table["eta"], table["gdot"], table["radius"], table["hamaker"], table["h0"])
+    assert np.allclose(table["Fa"], fa, rtol=1e-12)
+    # stronger shear, more fragments
+    t = table.sort_values("Fa")
+    assert t["n_fragments"].iloc[-1] > t["n_fragments"].iloc[0]
+    series = pd.read_csv(next((res / "shear_fragmentation" / "runs").rglob("timeseries.csv")))
+    # the deck's own fragment count (cluster/atom) equals the analysis' count
+    assert np.array_equal(series["n_fragments"].to_numpy(), series["n_fragments_deck"].to_numpy())
+    fit = pd.read_csv(res / "shear_fragmentation" / "fit.csv")
+    assert set(fit["quantity"]) == set(scene.OBSERVABLES)
