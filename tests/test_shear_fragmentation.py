@@ -130,9 +130,11 @@ def test_fragment_counter_on_constructed_configuration() -> None:
     tri = table[table["n"] == 3].iloc[0]
     assert tri["coordination"] == pytest.approx(2.0)
     mono = table[table["n"] == 1].iloc[0]
-    assert mono["packing_density"] == pytest.approx(1.0) and mono["rg_over_a"] == pytest.approx(math.sqrt(0.6))
+    assert mono["packing_density"] == pytest.approx(1.0) and mono["rg_over_a"] == pytest.approx(
+        math.sqrt(0.6)
+    )
     dimer = table[table["n"] == 2].iloc[0]
-    rg2 = (1.02**2 + 0.6)  # in a^2
+    rg2 = 1.02**2 + 0.6  # in a^2
     assert dimer["packing_density"] == pytest.approx(2.0 / (5.0 / 3.0 * rg2) ** 1.5, rel=1e-12)
     assert dimer["coordination"] == 0.0  # a gap, no contact
 
@@ -181,6 +183,27 @@ def test_time_step_names_the_stiffest_mechanism() -> None:
         scene.resolved_parameters({"gdot": 5.0, "eta": -1.0}, {})
 
 
+def test_time_step_rule_marks_the_stability_limit(tmp_path: Path) -> None:
+    """Below the stated limit (dt_safety 0.2) the agglomerate breaks into a few
+    fragments; at twice the limit c/k the stiff contacts explode it."""
+    scene.generate_agglomerate({"n": 64, "seed": 3}, tmp_path / "a.csv", tmp_path / "a.json")
+    counts = {}
+    for safety in (0.2, 2.0):
+        out = {f: str(tmp_path / f"s{safety}" / f"{f}.csv") for f in ("summary", "series")}
+        out["params"] = str(tmp_path / f"s{safety}" / "params.json")
+        s = scene.run_point(
+            {"gdot": 6.0},
+            {"dt_safety": safety, "max_strain": 6.0, "min_strain": 6.0},
+            {"timeout_s": 120},
+            tmp_path / "a.csv",
+            tmp_path / "a.json",
+            out,
+        )
+        counts[safety] = float(s["n_fragments"].iloc[0])
+    assert counts[0.2] <= 10
+    assert counts[2.0] >= 40
+
+
 def test_fa_axis_sets_the_shear_rate() -> None:
     p = scene.resolved_parameters({"Fa": 0.1}, {"radius": 2e-6})
     fa = frag.fragmentation_number(p["eta"], p["gdot"], p["radius"], p["hamaker"], p["h0"])
@@ -204,9 +227,23 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
     cfg = tmp_path / "c.yaml"
     cfg.write_text(yaml.safe_dump(config))
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT),
-         "--configfile", str(cfg), "--cores", "2"],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600,
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "--snakefile",
+            str(ROOT / "Snakefile"),
+            "--directory",
+            str(ROOT),
+            "--configfile",
+            str(cfg),
+            "--cores",
+            "2",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        timeout=600,
     )
     assert proc.returncode == 0, proc.stdout[-3000:]
     res = tmp_path / "res"
@@ -214,7 +251,9 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
     table = pd.read_csv(res / "shear_fragmentation" / "summary.csv")
     assert len(table) == 3
     # Fa from each run's parameters, by its definition
-    fa = frag.fragmentation_number(table["eta"], table["gdot"], table["radius"], table["hamaker"], table["h0"])
+    fa = frag.fragmentation_number(
+        table["eta"], table["gdot"], table["radius"], table["hamaker"], table["h0"]
+    )
     assert np.allclose(table["Fa"], fa, rtol=1e-12)
     # stronger shear, more fragments
     t = table.sort_values("Fa")

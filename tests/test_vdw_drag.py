@@ -112,7 +112,10 @@ def test_vdw_truncation_reported_and_warned(tmp_path: Path) -> None:
         ({"A": 0.0}, ["hamakerConstant = 0", "must be > 0"]),
         ({"h0": 0.0}, ["vdwMinSeparation = 0", "> 0"]),
         ({"hc": 3e-10}, ["vdwCutoffSeparation = 3e-10", "must be > vdwMinSeparation"]),
-        ({"pairform": 1, "type2": 2, "Aoff": -1e-21}, ["hamakerConstant = -1e-21 for atom types 2 2", ">= 0"]),
+        (
+            {"pairform": 1, "type2": 2, "Aoff": -1e-21},
+            ["hamakerConstant = -1e-21 for atom types 2 2", ">= 0"],
+        ),
     ],
     ids=["A<0", "A=0", "h0=0", "hc<h0", "pair<0"],
 )
@@ -133,8 +136,16 @@ TAU = MASS / (6.0 * math.pi * ETA * D / 2)
 TAU_R = 0.4 * MASS * (D / 2) ** 2 / (8.0 * math.pi * ETA * (D / 2) ** 3)
 
 
-def stokes_run(tmp: Path, name: str, integrate: str, dt: float, nsteps: int, nprocs: int = 1, check: bool = True,
-               **overrides: object):
+def stokes_run(
+    tmp: Path,
+    name: str,
+    integrate: str,
+    dt: float,
+    nsteps: int,
+    nprocs: int = 1,
+    check: bool = True,
+    **overrides: object,
+):
     variables = {
         "d": D,
         "eta": ETA,
@@ -160,6 +171,7 @@ def stokes_run(tmp: Path, name: str, integrate: str, dt: float, nsteps: int, npr
         "vxb": 0.0,
         "vyb": 0.0,
         "dim": 3,
+        "fz": 0.0,
         **overrides,
     }
     work = tmp / name
@@ -178,8 +190,9 @@ def atom(table: pd.DataFrame, k: int) -> pd.DataFrame:
     [("explicit", 1e-4 * TAU, 40000, 2000), ("exact", 10 * TAU, 6, 1), ("exact", 37 * TAU, 3, 1)],
     ids=["explicit_small_dt", "exact_dt_10tau", "exact_dt_37tau"],
 )
-def test_free_sphere_relaxes_to_local_flow(tmp_path: Path, integrate: str, dt: float, nsteps: int,
-                                           every: int) -> None:
+def test_free_sphere_relaxes_to_local_flow(
+    tmp_path: Path, integrate: str, dt: float, nsteps: int, every: int
+) -> None:
     gdot, v0, w0 = 0.5, 0.02, 30.0  # small shear: the sphere stays in the box
     t = stokes_run(tmp_path, "r", integrate, dt, nsteps, every=every, gdot=gdot, vxa=v0, wza=w0, torque="yes")
     a = atom(t, 1)
@@ -192,8 +205,22 @@ def test_free_sphere_relaxes_to_local_flow(tmp_path: Path, integrate: str, dt: f
     assert np.max(np.abs(rel_w - np.exp(-time_ / TAU_R))) < 1e-4
     # the sphere of the other size is at rest in the flow at its own height
     b = atom(t, 2)
-    assert np.all(np.abs(b["vx"].to_numpy() - gdot * 0.007 * (1 - np.exp(-b["step"].to_numpy() * dt / (TAU * 2.25))))
-                  < 1e-4 * gdot * 0.007)
+    assert np.all(
+        np.abs(b["vx"].to_numpy() - gdot * 0.007 * (1 - np.exp(-b["step"].to_numpy() * dt / (TAU * 2.25))))
+        < 1e-4 * gdot * 0.007
+    )
+
+
+def test_exact_integrator_terminal_velocity_under_constant_force(tmp_path: Path) -> None:
+    """Overdamped limit: with dt = 20 tau a pushed sphere moves at f/c from the first step on."""
+    f = 1e-9
+    dt = 20 * TAU
+    t = stokes_run(tmp_path, "push", "exact", dt, 4, gdot=0.0, fz=f, torque="no")
+    for k, r in ((1, D / 2), (2, 0.75 * D)):
+        vz = atom(t, k)["vz"].to_numpy()[1:]
+        c = 6.0 * math.pi * ETA * r
+        tau_k = TAU * (r / (D / 2)) ** 2
+        assert np.allclose(vz, f / c * (1 - np.exp(-np.arange(1, 5) * dt / tau_k)), rtol=1e-12, atol=0)
 
 
 def test_half_immersed_prefactor_doubles_tau(tmp_path: Path) -> None:
@@ -206,7 +233,9 @@ def test_half_immersed_prefactor_doubles_tau(tmp_path: Path) -> None:
     assert np.allclose(a["omegaz"].to_numpy(), 5.0, rtol=1e-14)
 
 
-def _lees_edwards_exact(step: np.ndarray, dt: float, ya: float, vy0: float, gdot: float) -> tuple[np.ndarray, np.ndarray]:
+def _lees_edwards_exact(
+    step: np.ndarray, dt: float, ya: float, vy0: float, gdot: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Unwrapped y(t) and v_x(t) of a sphere launched with v_y = vy0 at rest in x (exact)."""
     s = step * dt / TAU
     b = vy0 * TAU
@@ -282,8 +311,29 @@ def test_drag_unknown_axis_and_double_integration_rejected(tmp_path: Path) -> No
 
 def _stokes_vars() -> dict[str, object]:
     return {
-        "d": D, "eta": ETA, "gdot": 1.0, "k": 6, "integrate": "explicit", "nve": 1, "torque": "yes",
-        "dt": 1e-4 * TAU, "nsteps": 1, "every": 1, "out": "s.txt", "L": 0.01, "le": 0, "y0": 0.0,
-        "xa": 0.005, "ya": 0.003, "vxa": 0.0, "vya": 0.0, "wza": 0.0, "xb": 0.004, "yb": 0.007,
-        "vxb": 0.0, "vyb": 0.0, "dim": 3,
+        "d": D,
+        "eta": ETA,
+        "gdot": 1.0,
+        "k": 6,
+        "integrate": "explicit",
+        "nve": 1,
+        "torque": "yes",
+        "dt": 1e-4 * TAU,
+        "nsteps": 1,
+        "every": 1,
+        "out": "s.txt",
+        "L": 0.01,
+        "le": 0,
+        "y0": 0.0,
+        "xa": 0.005,
+        "ya": 0.003,
+        "vxa": 0.0,
+        "vya": 0.0,
+        "wza": 0.0,
+        "xb": 0.004,
+        "yb": 0.007,
+        "vxb": 0.0,
+        "vyb": 0.0,
+        "dim": 3,
+        "fz": 0.0,
     }

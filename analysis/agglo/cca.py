@@ -143,7 +143,9 @@ def fractal_fit(positions: np.ndarray, clusters: list[np.ndarray], radius: float
     if len(set(sizes)) < 2:
         return {"df": math.nan, "df_stderr": math.nan, "kf": math.nan, "points": len(sizes)}
     x, y = np.log(rgs), np.log(sizes)
-    coef, cov = np.polyfit(x, y, 1, cov=True) if len(x) > 3 else (np.polyfit(x, y, 1), np.full((2, 2), np.nan))
+    coef, cov = (
+        np.polyfit(x, y, 1, cov=True) if len(x) > 3 else (np.polyfit(x, y, 1), np.full((2, 2), np.nan))
+    )
     return {
         "df": float(coef[0]),
         "df_stderr": float(np.sqrt(cov[0, 0])),
@@ -152,7 +154,9 @@ def fractal_fit(positions: np.ndarray, clusters: list[np.ndarray], radius: float
     }
 
 
-def correlation_dimension(positions: np.ndarray, radius: float, r_lo: float = 4.0, r_hi_rg: float = 1.0) -> float:
+def correlation_dimension(
+    positions: np.ndarray, radius: float, r_lo: float = 4.0, r_hi_rg: float = 1.0
+) -> float:
     """Slope of ln C(r) against ln r, C = pairs closer than r, over ``[r_lo a, r_hi_rg R_g]``.
 
     An internal estimate, independent of the construction; for N of a few
@@ -249,7 +253,9 @@ def _try_merge(
         else:
             pi_hat = pa[i] / ra[i]
             cos_t = np.clip((rho * rho - ra[i] ** 2 - 4.0 * a * a) / (4.0 * a * ra[i]), -1.0, 1.0)
-            n_hat = cos_t * pi_hat + math.sqrt(max(0.0, 1.0 - cos_t * cos_t)) * _perpendicular_unit(pi_hat, rng)
+            n_hat = cos_t * pi_hat + math.sqrt(max(0.0, 1.0 - cos_t * cos_t)) * _perpendicular_unit(
+                pi_hat, rng
+            )
         cj = pa[i] + 2.0 * a * n_hat
         rho = float(np.linalg.norm(cj))
         # COM of b: distance gamma from the origin, rb[j] from c_j

@@ -5,4 +5,6 @@ from agglo.scenes.shear_fragmentation import generate_agglomerate
 from agglo.workflow import log_to
 
 with log_to(snakemake.log[0]):
-    generate_agglomerate(snakemake.params.agglomerate, table=snakemake.output.table, info=snakemake.output.info)
+    generate_agglomerate(
+        snakemake.params.agglomerate, table=snakemake.output.table, info=snakemake.output.info
+    )

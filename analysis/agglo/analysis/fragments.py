@@ -37,7 +37,11 @@ from scipy.spatial import cKDTree
 
 def max_vdw_force(hamaker: ArrayLike, radius: ArrayLike, h0: ArrayLike) -> np.ndarray:
     """``F_max = A a / (12 h0^2)``: van der Waals force of two touching spheres of radius ``a``."""
-    return np.asarray(hamaker, dtype=float) * np.asarray(radius, dtype=float) / (12.0 * np.asarray(h0, float) ** 2)
+    return (
+        np.asarray(hamaker, dtype=float)
+        * np.asarray(radius, dtype=float)
+        / (12.0 * np.asarray(h0, float) ** 2)
+    )
 
 
 def fragmentation_number(
@@ -60,7 +64,15 @@ def fragmentation_number(
         The fragmentation number.
     """
     a = np.asarray(radius, dtype=float)
-    return 6.0 * math.pi * np.asarray(eta, float) * a * a * np.asarray(gdot, float) / max_vdw_force(hamaker, a, h0)
+    return (
+        6.0
+        * math.pi
+        * np.asarray(eta, float)
+        * a
+        * a
+        * np.asarray(gdot, float)
+        / max_vdw_force(hamaker, a, h0)
+    )
 
 
 def _pairs_within(pos: np.ndarray, rad: np.ndarray, gap: float) -> np.ndarray:
@@ -229,8 +241,16 @@ def exponent_table(table: pd.DataFrame, quantities: list[str], group: str | None
             y = part[q].to_numpy(float)
             ok = np.isfinite(x) & np.isfinite(y) & (y > 0)
             if np.count_nonzero(ok) < 3 or np.ptp(x[ok]) == 0:
-                rows.append({"quantity": q, "group": name, "alpha": np.nan, "alpha_stderr": np.nan,
-                             "prefactor": np.nan, "points": int(np.count_nonzero(ok))})
+                rows.append(
+                    {
+                        "quantity": q,
+                        "group": name,
+                        "alpha": np.nan,
+                        "alpha_stderr": np.nan,
+                        "prefactor": np.nan,
+                        "points": int(np.count_nonzero(ok)),
+                    }
+                )
                 continue
             xs, ys = x[ok], np.log(y[ok])
             coef, cov = np.polyfit(xs, ys, 1, cov="unscaled")

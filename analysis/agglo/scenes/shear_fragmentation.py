@@ -96,7 +96,9 @@ def resolved_parameters(point: Mapping[str, float], fixed: Mapping[str, float]) 
     if "gdot" not in params and "Fa" not in params:
         raise ValueError("shear fragmentation run: neither gdot nor Fa is fixed or swept")
     if "Fa" in params and "gdot" not in params:
-        a, fmax = params["radius"], float(frag.max_vdw_force(params["hamaker"], params["radius"], params["h0"]))
+        a, fmax = params["radius"], float(
+            frag.max_vdw_force(params["hamaker"], params["radius"], params["h0"])
+        )
         params["gdot"] = params["Fa"] * fmax / (6.0 * math.pi * params["eta"] * a * a)
     for key in ("radius", "density", "hamaker", "h0", "eta", "gdot"):
         if not params[key] > 0:
@@ -266,7 +268,11 @@ def run_point(
     checks, steady = read_checks(work / "checks.txt")
     series = series.merge(checks, on="step", how="left")
     summary = frag.steady_state(series, int(params["window"]))
-    fa = float(frag.fragmentation_number(params["eta"], params["gdot"], params["radius"], params["hamaker"], params["h0"]))
+    fa = float(
+        frag.fragmentation_number(
+            params["eta"], params["gdot"], params["radius"], params["hamaker"], params["h0"]
+        )
+    )
     for key in ("radius", "hamaker", "h0", "eta", "gdot"):
         summary.insert(0, key, params[key])
     summary.insert(0, "Fa", fa)
@@ -335,13 +341,19 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
             part = part.sort_values("Fa")
             f = fits[(fits["quantity"] == q) & (fits["group"] == ctx)].iloc[0]
             lab = ctx if not np.isfinite(f["alpha"]) else f"{ctx}: α={f['alpha']:.2f}±{f['alpha_stderr']:.2f}"
-            ax.errorbar(part["Fa"], part[q], yerr=part[f"{q}_std"], fmt="o", ms=4, capsize=2, color=f"C{k}",
-                        label=lab)
+            ax.errorbar(
+                part["Fa"], part[q], yerr=part[f"{q}_std"], fmt="o", ms=4, capsize=2, color=f"C{k}", label=lab
+            )
         f = fits[(fits["quantity"] == q) & (fits["group"] == "all")].iloc[0]
         if np.isfinite(f["alpha"]):
             grid = np.geomspace(table["Fa"].min() / 1.3, table["Fa"].max() * 1.3, 100)
-            ax.plot(grid, f["prefactor"] * grid ** f["alpha"], "k--", lw=1,
-                    label=f"all: α={f['alpha']:.2f}±{f['alpha_stderr']:.2f}")
+            ax.plot(
+                grid,
+                f["prefactor"] * grid ** f["alpha"],
+                "k--",
+                lw=1,
+                label=f"all: α={f['alpha']:.2f}±{f['alpha_stderr']:.2f}",
+            )
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(r"$Fa = 6\pi\eta a^2\dot\gamma/F_{max}$")
