@@ -43,6 +43,12 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=16, help="spheres per edge (n^3 in all)")
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--repeat", type=int, default=3, help="runs per case; the minimum counts")
+    parser.add_argument(
+        "--spacing",
+        type=float,
+        default=2.02e-6,
+        help="lattice constant [m]: 2.02e-6 gaps of 0.02 a (default), 1.998e-6 every neighbour in contact",
+    )
     args = parser.parse_args()
     results: dict[str, float] = {name: float("inf") for name in CASES}
     with tempfile.TemporaryDirectory() as tmp:
@@ -50,11 +56,11 @@ def main() -> None:
         for k in range(args.repeat):
             for name, variables in CASES.items():
                 out = run_deck(
-                    DECK, Path(tmp) / f"r{k}", {**variables, "n": args.n, "nsteps": args.steps}, timeout=1800
+                    DECK, Path(tmp) / f"r{k}", {**variables, "n": args.n, "nsteps": args.steps, "spacing": args.spacing}, timeout=1800
                 ).output
                 results[name] = min(results[name], loop_time(out))
     base = results["plain hertz (baseline)"]
-    print(f"{args.n ** 3} spheres, {args.steps} steps, best of {args.repeat}")
+    print(f"{args.n ** 3} spheres, spacing {args.spacing:g} m, {args.steps} steps, best of {args.repeat}")
     print("| case | loop time [s] | ratio to plain |")
     print("|---|---|---|")
     for name, value in results.items():
