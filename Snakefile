@@ -20,6 +20,7 @@ include: "workflows/rules/common.smk"
 include: "workflows/rules/impact.smk"
 include: "workflows/rules/erosion.smk"
 include: "workflows/rules/shear_fragmentation.smk"
+include: "workflows/rules/raft.smk"
 
 
 rule all:

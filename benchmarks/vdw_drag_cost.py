@@ -56,7 +56,10 @@ def main() -> None:
         for k in range(args.repeat):
             for name, variables in CASES.items():
                 out = run_deck(
-                    DECK, Path(tmp) / f"r{k}", {**variables, "n": args.n, "nsteps": args.steps, "spacing": args.spacing}, timeout=1800
+                    DECK,
+                    Path(tmp) / f"r{k}",
+                    {**variables, "n": args.n, "nsteps": args.steps, "spacing": args.spacing},
+                    timeout=1800,
                 ).output
                 results[name] = min(results[name], loop_time(out))
     base = results["plain hertz (baseline)"]

@@ -260,7 +260,7 @@ def test_unregistered_rolling_model_fails_with_list(tmp_path: Path, agglo_launch
     message = liggghts_error(result)
     assert "rolling_friction cdt" in message
     assert "not compiled into the agglo plugin" in message
-    assert "model {hooke, hooke/stiffness, hertz, hertz/stiffness}" in message
+    assert "model {hooke, hooke/stiffness, hertz, hertz/stiffness, softcore}" in message
     assert "rolling_friction {off, epsd2}" in message
 
 

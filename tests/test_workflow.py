@@ -99,7 +99,13 @@ def test_schema_rejects_bad_config_naming_the_key(tmp_path: Path, change, key: s
 
 
 def test_shipped_configs_are_valid(tmp_path: Path) -> None:
-    for name in ("default.yaml", "paper_impact.yaml", "paper_erosion.yaml", "paper_shear_fragmentation.yaml"):
+    for name in (
+        "default.yaml",
+        "paper_impact.yaml",
+        "paper_erosion.yaml",
+        "paper_shear_fragmentation.yaml",
+        "paper_raft.yaml",
+    ):
         proc = snakemake(None, tmp_path, "-n", "--quiet", configfile=ROOT / "workflows" / "config" / name)
         assert proc.returncode == 0, proc.stdout[-3000:]
 

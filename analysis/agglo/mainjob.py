@@ -43,6 +43,9 @@ def main_job(out: str = "results/main-job", cores: int | None = None) -> int:
         cores_arg,
         "--configfile",
         str(root / "workflows" / "config" / "default.yaml"),
+        # a failed point does not stop the others (its outputs are absent,
+        # never partial); Snakemake lists it and exits non-zero
+        "--keep-going",
     ]
     status = subprocess.call(cmd, cwd=root)
     if status != 0:

@@ -9,6 +9,7 @@
 
 #include "contact_models.h"
 #include "agglo_style_cohesion_model.h"
+#include "agglo_style_normal_model.h"
 
 namespace agglo {
 
@@ -17,15 +18,18 @@ struct IntList {};
 
 using namespace LIGGGHTS::ContactModels;
 
-typedef IntList<HOOKE, HOOKE_STIFFNESS, HERTZ, HERTZ_STIFFNESS> NormalModels;
+typedef IntList<HOOKE, HOOKE_STIFFNESS, HERTZ, HERTZ_STIFFNESS, SOFTCORE> NormalModels;
 typedef IntList<TANGENTIAL_NO_HISTORY, TANGENTIAL_HISTORY> TangentialModels;
 typedef IntList<ROLLING_OFF, ROLLING_EPSD2> RollingModels;
 typedef IntList<SURFACE_DEFAULT> SurfaceModels;
 
-// the cohesion models themselves: agglo_style_cohesion_model.h
+// the cohesion models themselves: agglo_style_cohesion_model.h; the
+// project's normal models (agglo_style_normal_model.h) are also registered
+// with cohesion off, over the tangential x rolling x surface lists
 
 static const int FIRST_AGGLO_COHESION_ID = 48;
 static const int LAST_AGGLO_COHESION_ID = 63;
+static const int FIRST_AGGLO_NORMAL_ID = 48;
 
 }  // namespace agglo
 

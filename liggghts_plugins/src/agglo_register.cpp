@@ -66,6 +66,7 @@ const char *normal_name(int id) {
 #define NORMAL_MODEL(ID, NAME, CONST) \
   if (id == CONST) return #NAME;
 #include "style_normal_model.h"
+#include "agglo_style_normal_model.h"
 #undef NORMAL_MODEL
   return "?";
 }
@@ -145,6 +146,11 @@ template <int C>
 void register_cohesion() {
   over_normal<C>(agglo::NormalModels());
 }
+// a project normal model with stock cohesion off
+template <int N>
+void register_normal() {
+  over_tangential<N, ContactModels::COHESION_OFF>(agglo::TangentialModels());
+}
 
 // ---- fallback for unregistered combinations -----------------------------
 typedef PairStyles::IGranularPairStyle *(*PairCreator)(LAMMPS *, PairGran *, int64_t);
@@ -193,8 +199,9 @@ std::string registered_description(int cohesion) {
 }
 
 bool is_agglo_cohesion(int64_t hash) {
-  const int c = (hash >> 12) & 63;
-  return c >= agglo::FIRST_AGGLO_COHESION_ID && c <= agglo::LAST_AGGLO_COHESION_ID;
+  const int n = hash & 63, c = (hash >> 12) & 63;
+  return (c >= agglo::FIRST_AGGLO_COHESION_ID && c <= agglo::LAST_AGGLO_COHESION_ID) ||
+         n >= agglo::FIRST_AGGLO_NORMAL_ID;
 }
 
 PairStyles::IGranularPairStyle *fallback_pair(LAMMPS *lmp, PairGran *parent, int64_t hash) {
@@ -356,6 +363,12 @@ AGGLO_API void agglo_register_contact_styles() {
 #define COHESION_MODEL(ID, NAME, CONST) register_cohesion<ContactModels::ID>();
 #include "agglo_style_cohesion_model.h"
 #undef COHESION_MODEL
+#define NORMAL_MODEL(ID, NAME, CONST) models.addNormalModel(#NAME, CONST);
+#include "agglo_style_normal_model.h"
+#undef NORMAL_MODEL
+#define NORMAL_MODEL(ID, NAME, CONST) register_normal<ContactModels::ID>();
+#include "agglo_style_normal_model.h"
+#undef NORMAL_MODEL
 }
 
 AGGLO_API void agglo_install(LAMMPS *lmp, Modify *modify) {
@@ -380,7 +393,14 @@ AGGLO_API void agglo_print_styles(void *file) {
   agglo_register_contact_styles();
   std::fprintf(out, "\nagglo plugin %s styles:\n", AGGLO_VERSION);
   std::set<int> cohesions;
-  for (size_t k = 0; k < registered().size(); ++k) cohesions.insert(registered()[k].cohesion);
+  std::set<int> normals;
+  for (size_t k = 0; k < registered().size(); ++k) {
+    if (registered()[k].cohesion != 0) cohesions.insert(registered()[k].cohesion);
+    if (registered()[k].normal >= agglo::FIRST_AGGLO_NORMAL_ID) normals.insert(registered()[k].normal);
+  }
+  for (std::set<int>::const_iterator it = normals.begin(); it != normals.end(); ++it)
+    std::fprintf(out, "  normal model    %-28s with cohesion off and with every cohesion model below\n",
+                 normal_name(*it));
   for (std::set<int>::const_iterator it = cohesions.begin(); it != cohesions.end(); ++it)
     std::fprintf(out, "  cohesion model  %-28s %s\n", cohesion_name(*it), registered_description(*it).c_str());
   for (size_t k = 0; k < sizeof(agglo_computes) / sizeof(agglo_computes[0]); ++k)

@@ -84,3 +84,19 @@ scenes:
       radius: [1.0e-6, 2.0e-6]
       hamaker: [1.0e-20, 4.0e-20]
       gdot: [2.0, 6.0, 18.0]
+  raft:
+    # Shortened from seed 002 (see docs/scenes/raft.md): strain 20 + 20
+    # sampled instead of 100 + 100, one realization instead of 20, three
+    # shear rates; both engines from the same initial state.
+    engines: [liggghts, yade]
+    fixed:
+      n: 1304
+      area_fraction: 0.16
+      rho: 0.2
+      dt: 1.0e-3
+      strain_skip: 20.0
+      strain_sample: 20.0
+      samples: 10
+    sweep:
+      gdot: [0.5, 1.0, 2.0]
+      realization: [1]

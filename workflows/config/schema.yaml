@@ -38,6 +38,8 @@ properties:
         $ref: "#/definitions/erosion"
       shear_fragmentation:
         $ref: "#/definitions/shear_fragmentation"
+      raft:
+        $ref: "#/definitions/raft"
 definitions:
   axis:
     description: "a sweep axis: a list of values, or {log: [lo, hi, n]} / {lin: [lo, hi, n]}"
@@ -218,3 +220,48 @@ definitions:
           hamaker: {$ref: "#/definitions/axis"}
           h0: {$ref: "#/definitions/axis"}
           radius: {$ref: "#/definitions/axis"}
+  raft:
+    type: object
+    additionalProperties: false
+    required: [fixed, sweep]
+    properties:
+      enabled: {type: boolean, default: true}
+      engines:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [liggghts, yade]}
+        default: [liggghts, yade]
+        description: "engines that run every point (liggghts, yade)"
+      fixed:
+        type: object
+        additionalProperties: false
+        description: "raft units: D = sigma = mu = 1, T0 = mu D/sigma"
+        properties:
+          n: {type: integer, minimum: 2, default: 1304}
+          area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.16}
+          ratio: {type: number, minimum: 1, default: 1.05, description: "R_> / R_<"}
+          sstar: {type: number, exclusiveMinimum: 0, default: 0.1, description: "rupture gap s* [D] (YADE: 0.1 only)"}
+          A: {type: number, exclusiveMinimum: 0, default: 100.0, description: "soft-core prefactor [sigma D^1/2]"}
+          sigma: {type: number, exclusiveMinimum: 0, default: 1.0}
+          mu: {type: number, exclusiveMinimum: 0, default: 1.0}
+          rho: {type: number, exclusiveMinimum: 0, default: 0.2, description: "sphere density [mu^2/(sigma D)]"}
+          dt: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "[T0]"}
+          gdot: {type: number, exclusiveMinimum: 0, description: "[1/T0]"}
+          realization: {type: integer, minimum: 1, default: 1}
+          strain_skip: {type: number, minimum: 0, default: 100.0}
+          strain_sample: {type: number, exclusiveMinimum: 0, default: 100.0}
+          samples: {type: integer, minimum: 1, default: 20}
+          kn_yade: {type: number, exclusiveMinimum: 0, default: 7000.0, description: "YADE linear repulsion [sigma]"}
+          time_scale: {type: number, exclusiveMinimum: 0, default: 100.0, description: "YADE time-unit rescale"}
+          disk_eps: {type: number, exclusiveMinimum: 0, default: 1.7320508075688772, description: "disk diameter [D] of the experiment's clusters"}
+          n_min_delta: {type: integer, minimum: 2, default: 5}
+      sweep:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        properties:
+          gdot: {$ref: "#/definitions/axis"}
+          realization: {$ref: "#/definitions/axis"}
+          rho: {$ref: "#/definitions/axis"}
+          area_fraction: {$ref: "#/definitions/axis"}
