@@ -1,0 +1,450 @@
+"""Virtual microstructures of bonded agglomerates (seed 004 §1.1 and §2.1).
+
+Two stages, as in the seed:
+
+1. :func:`force_biased_packing`: spheres placed at random in a sphere or a
+   cylinder and moved apart by virtual forces (after Mościński and Bargieł,
+   1989): in every iteration each pair whose *outer* spheres (radii ``s r``,
+   ``s >= 1``) overlap is pushed apart along its centre line by half the
+   overlap each, with the same weight for every size (no segregation); a
+   sphere that pokes out of the container is pushed back; the outer scale
+   ``s`` contracts towards 1 while the pushes relax the structure.  The
+   container's volume is the spheres' volume over the target packing
+   density, so the density is the target once every sphere is inside; the
+   algorithm stops when the largest overlap of the true spheres is below
+   ``tol`` (relative to the smaller radius).
+2. :func:`bond_network`: bonds from the relative-neighbourhood graph and its
+   minimum spanning tree under ``d = max(0, |x - x'| - r - r' - l)`` (Eq. 1),
+   plus every edge of "length" zero; the threshold ``l*`` minimises
+   ``|sum of bond volumes - b V_particles|`` (Eq. 2).  The MST of the RNG is
+   the MST of the complete graph under d (an MST edge never has a third
+   vertex closer to both ends), so it is built from near pairs directly.
+
+Bond radius ``r_b = k_b min(r, r')``; bond volume: the cylinder of radius
+r_b between the centres minus its parts inside the two spheres
+(:func:`bond_volume`).  All lengths in metres.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components, minimum_spanning_tree
+from scipy.spatial import cKDTree
+
+# ---------------------------------------------------------------- containers
+
+
+@dataclass
+class Container:
+    """A sphere (``height`` None) of ``radius``, or a cylinder of ``radius`` and ``height`` along z.
+
+    Centred at the origin.
+    """
+
+    radius: float
+    height: float | None = None
+
+    @property
+    def volume(self) -> float:
+        """Volume [m^3]."""
+        if self.height is None:
+            return 4.0 / 3.0 * math.pi * self.radius**3
+        return math.pi * self.radius**2 * self.height
+
+    def push_inside(self, x: np.ndarray, r: np.ndarray) -> np.ndarray:
+        """Move spheres (centres x, radii r) so that they lie inside; returns the new centres."""
+        x = x.copy()
+        if self.height is None:
+            dist = np.linalg.norm(x, axis=1)
+            out = dist + r > self.radius
+            scale = np.where(out, (self.radius - r) / np.maximum(dist, 1e-300), 1.0)
+            return x * scale[:, None]
+        rho = np.linalg.norm(x[:, :2], axis=1)
+        out = rho + r > self.radius
+        scale = np.where(out, (self.radius - r) / np.maximum(rho, 1e-300), 1.0)
+        x[:, :2] *= scale[:, None]
+        half = 0.5 * self.height
+        x[:, 2] = np.clip(x[:, 2], -half + r, half - r)
+        return x
+
+    def random_points(self, n: int, r: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """n random centres, uniform in the part of the container where sphere k fits whole
+        (rejection sampling; no sphere starts on the wall)."""
+        r = np.broadcast_to(np.asarray(r, dtype=float), (n,))
+        pts = np.empty((n, 3))
+        todo = np.arange(n)
+        while len(todo):
+            m = len(todo)
+            if self.height is None:
+                cand = rng.uniform(-self.radius, self.radius, (m, 3))
+                ok = np.linalg.norm(cand, axis=1) + r[todo] <= self.radius
+            else:
+                cand = np.column_stack(
+                    [rng.uniform(-self.radius, self.radius, (m, 2)), rng.uniform(-0.5, 0.5, m) * self.height]
+                )
+                ok = (np.linalg.norm(cand[:, :2], axis=1) + r[todo] <= self.radius) & (
+                    np.abs(cand[:, 2]) + r[todo] <= 0.5 * self.height
+                )
+            pts[todo[ok]] = cand[ok]
+            todo = todo[~ok]
+        return pts
+
+
+def bidisperse_radii(
+    container_volume: float, eta: float, r1: float, r2: float, mixing: float, rng: np.random.Generator
+) -> np.ndarray:
+    """Radii r1 (volume fraction ``mixing`` = a, seed Eq. 7) and r2 drawn at random until the
+    spheres' volume reaches ``eta`` times the container's.
+
+    ``p = a r2^3 / (a r2^3 + (1 - a) r1^3)`` is the probability of r1.
+    """
+    if not 0.0 <= mixing <= 1.0:
+        raise ValueError(f"mixing = {mixing!r} is not allowed: the volume fraction a of r1 must be in [0, 1]")
+    if not (r1 > 0 and r2 > 0):
+        raise ValueError(f"radii r1 = {r1!r}, r2 = {r2!r} are not allowed: they must be > 0")
+    p = mixing * r2**3 / (mixing * r2**3 + (1.0 - mixing) * r1**3) if 0 < mixing < 1 else float(mixing)
+    target = eta * container_volume
+    out: list[float] = []
+    vol = 0.0
+    while vol < target:
+        r = r1 if rng.random() < p else r2
+        v = 4.0 / 3.0 * math.pi * r**3
+        if vol + v > target and abs(vol + v - target) > abs(vol - target):
+            break
+        out.append(r)
+        vol += v
+    return np.array(out)
+
+
+def mean_radius_eq10(mixing: float, r2: float) -> float:
+    """Seed 004 Eq. 10 for r1 = 2 r2: ``(8 - 6a)/(8 - 7a) r2``."""
+    return (8.0 - 6.0 * mixing) / (8.0 - 7.0 * mixing) * r2
+
+
+@dataclass
+class Packing:
+    """A packing of spheres in a container (result of :func:`force_biased_packing`)."""
+
+    x: np.ndarray
+    r: np.ndarray
+    container: Container
+    iterations: int
+    max_overlap: float  # relative to the smaller radius of the pair
+    eta_target: float
+    info: dict = field(default_factory=dict)
+
+    @property
+    def packing_density(self) -> float:
+        """Sphere volume over container volume."""
+        return float(np.sum(4.0 / 3.0 * math.pi * self.r**3) / self.container.volume)
+
+
+def force_biased_packing(
+    radii: np.ndarray,
+    container: Container,
+    seed: int = 1,
+    tol: float = 5e-3,
+    max_iter: int = 20000,
+    contraction_steps: int = 1000,
+    relax: float = 0.8,
+) -> Packing:
+    """Force-biased packing of the given spheres in the container (see the module doc).
+
+    Parameters
+    ----------
+    radii : numpy.ndarray
+        Sphere radii [m].
+    container : Container
+        The volume; the packing density is ``sum(4/3 pi r^3) / volume``.
+    seed : int
+        Random seed of the initial placement.
+    tol : float
+        Stop when the largest overlap of two spheres is below ``tol`` times
+        the smaller radius of the pair.
+    max_iter : int
+        Iterations at most.
+    contraction_steps : int
+        Iterations over which the outer scale s falls linearly to 1.
+    relax : float
+        Fraction of the half overlap by which a pair is pushed apart per
+        iteration (< 1 damps the oscillation of jammed neighbours).
+
+    Returns
+    -------
+    Packing
+        Centres, radii, iterations and the largest relative overlap.
+
+    Raises
+    ------
+    ValueError
+        When the packing density is above 0.66 (beyond random close packing)
+        or the spheres do not fit in the container.
+    """
+    r = np.asarray(radii, dtype=float)
+    eta = float(np.sum(4.0 / 3.0 * math.pi * r**3) / container.volume)
+    if eta > 0.66:
+        raise ValueError(f"packing density {eta:.3f} is not allowed: a random packing needs <= 0.66")
+    if container.height is not None and 2 * r.max() > container.height:
+        raise ValueError("the cylinder is lower than the largest sphere")
+    rng = np.random.default_rng(seed)
+    x = container.random_points(len(r), r, rng)
+    s0 = s = eta ** (-1.0 / 3.0)
+    rmax = float(r.max())
+    max_ov = math.inf
+    it = 0
+    while it < max_iter:
+        it += 1
+        tree = cKDTree(x)
+        pairs = tree.query_pairs(2.0 * rmax * s, output_type="ndarray")
+        if len(pairs):
+            i, j = pairs[:, 0], pairs[:, 1]
+            d = x[j] - x[i]
+            dist = np.linalg.norm(d, axis=1)
+            reach = s * (r[i] + r[j])
+            hit = dist < reach
+            i, j, d, dist, reach = i[hit], j[hit], d[hit], dist[hit], reach[hit]
+            true_ov = (r[i] + r[j] - dist) / np.minimum(r[i], r[j])
+            max_ov = float(true_ov.max()) if len(true_ov) else 0.0
+            n = d / np.maximum(dist, 1e-300)[:, None]
+            push = 0.5 * relax * (reach - dist)
+            disp = np.zeros_like(x)
+            np.add.at(disp, i, -push[:, None] * n)
+            np.add.at(disp, j, push[:, None] * n)
+            x = x + disp
+        else:
+            max_ov = 0.0
+        x = container.push_inside(x, s * r if s > 1.0 else r)
+        if s <= 1.0 + 1e-12 and max_ov < tol:
+            break
+        s = max(1.0, s - (s0 - 1.0) / contraction_steps)
+    x = container.push_inside(x, r)
+    # final overlap of the true spheres
+    pairs = cKDTree(x).query_pairs(2.0 * rmax, output_type="ndarray")
+    if len(pairs):
+        dist = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1)
+        ov = (r[pairs[:, 0]] + r[pairs[:, 1]] - dist) / np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
+        max_ov = max(0.0, float(ov.max()))
+    return Packing(x, r, container, it, max_ov, eta)
+
+
+# ---------------------------------------------------------------- bonds
+
+
+def bond_volume(dist: np.ndarray, r1: np.ndarray, r2: np.ndarray, rb: np.ndarray) -> np.ndarray:
+    """Volume of the bond cylinder (radius rb, between the centres) outside the two spheres.
+
+    Inside sphere k the cylinder occupies a disc-cylinder of length
+    ``h_k = sqrt(r_k^2 - rb^2)`` plus a spherical cap of height ``r_k - h_k``;
+    the rest of the centre distance is binder.  Clipped at 0 for
+    overlapping spheres.
+    """
+    dist, r1, r2, rb = (np.asarray(a, dtype=float) for a in (dist, r1, r2, rb))
+    inside = np.zeros_like(dist)
+    for rk in (r1, r2):
+        h = np.sqrt(np.maximum(rk * rk - rb * rb, 0.0))
+        cap = rk - h
+        inside += math.pi * rb * rb * h + math.pi * cap * cap * (3.0 * rk - cap) / 3.0
+    return np.maximum(0.0, math.pi * rb * rb * dist - inside)
+
+
+def _edges(x: np.ndarray, r: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray]:
+    pairs = cKDTree(x).query_pairs(reach, output_type="ndarray")
+    gap = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1) - r[pairs[:, 0]] - r[pairs[:, 1]]
+    return pairs, gap
+
+
+def _graph(n: int, pairs: np.ndarray, gap: np.ndarray, l: float) -> np.ndarray:
+    """Edge indices of G^(l): every pair with gap <= l, plus the MST edges under d."""
+    d = np.maximum(0.0, gap - l)
+    zero = d <= 0.0
+    # MST under d: zero edges get a tiny weight so that scipy keeps them as edges
+    w = np.where(zero, 1e-300, d)
+    mst = minimum_spanning_tree(coo_matrix((w, (pairs[:, 0], pairs[:, 1])), shape=(n, n))).tocoo()
+    index = {(int(a), int(b)): k for k, (a, b) in enumerate(pairs)}
+    mst_edges = [index.get((min(a, b), max(a, b))) for a, b in zip(mst.row, mst.col)]
+    chosen = np.zeros(len(pairs), dtype=bool)
+    chosen[zero] = True
+    chosen[[k for k in mst_edges if k is not None]] = True
+    return np.flatnonzero(chosen)
+
+
+@dataclass
+class BondNetwork:
+    """Bonds of a packing: index pairs, radii, materials, lengths, volumes and the threshold."""
+
+    pairs: np.ndarray
+    radius: np.ndarray
+    material: np.ndarray
+    length: np.ndarray
+    volume: np.ndarray
+    threshold: float
+    binder_target: float
+
+    def coordination(self, n: int) -> tuple[float, float]:
+        """Mean and standard deviation of the number of bonds per particle."""
+        z = np.bincount(self.pairs.ravel(), minlength=n)
+        return float(z.mean()), float(z.std())
+
+
+def bond_network(
+    packing: Packing,
+    binder_fraction: float,
+    kb: float,
+    material_fraction: float = 0.0,
+    seed: int = 1,
+    l_max_over_r: float = 1.0,
+) -> BondNetwork:
+    """Bonds after seed 004 §2.1 with the threshold l* of Eq. 2.
+
+    Parameters
+    ----------
+    packing : Packing
+        The particles.
+    binder_fraction : float
+        b: bond volume over particle volume, > 0.
+    kb : float
+        Bond radius factor, ``r_b = kb min(r, r')``, in (0, 1].
+    material_fraction : float
+        Fraction of bonds of material 2 (at random), in [0, 1].
+    seed : int
+        Random seed of the material assignment.
+    l_max_over_r : float
+        Largest threshold tried, in units of the mean radius.
+
+    Returns
+    -------
+    BondNetwork
+
+    Raises
+    ------
+    ValueError
+        For b <= 0, kb outside (0, 1], a material fraction outside [0, 1], or a
+        binder fraction that no threshold in [0, l_max] reaches (the message
+        gives the reachable range).
+    """
+    if not binder_fraction > 0:
+        raise ValueError(f"binder_fraction = {binder_fraction!r} is not allowed: b must be > 0")
+    if not 0 < kb <= 1:
+        raise ValueError(f"kb = {kb!r} is not allowed: the bond radius factor must be in (0, 1]")
+    if not 0 <= material_fraction <= 1:
+        raise ValueError(f"material_fraction = {material_fraction!r} is not allowed: it must be in [0, 1]")
+    x, r = packing.x, packing.r
+    n = len(r)
+    l_max = l_max_over_r * float(r.mean())
+    reach = 2.0 * float(r.max()) + l_max
+    pairs, gap = _edges(x, r, reach)
+    while (
+        connected_components(coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)))[0]
+        > 1
+    ):
+        reach *= 1.5
+        pairs, gap = _edges(x, r, reach)
+    rb_all = kb * np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
+    dist_all = gap + r[pairs[:, 0]] + r[pairs[:, 1]]
+    vol_all = bond_volume(dist_all, r[pairs[:, 0]], r[pairs[:, 1]], rb_all)
+    target = binder_fraction * float(np.sum(4.0 / 3.0 * math.pi * r**3))
+
+    def total(l: float) -> float:
+        return float(vol_all[_graph(n, pairs, gap, l)].sum())
+
+    lo_v, hi_v = total(0.0), total(l_max)
+    if not lo_v <= target <= hi_v:
+        raise ValueError(
+            f"binder_fraction = {binder_fraction!r} is not allowed for this packing: thresholds 0 .. {l_max:.3g} m "
+            f"give b = {lo_v / (target / binder_fraction):.4g} .. {hi_v / (target / binder_fraction):.4g}"
+        )
+    # the total grows with l in steps at the gaps: bisect on the sorted gaps, then pick the closer side
+    cand = np.unique(np.clip(gap[(gap >= 0) & (gap <= l_max)], 0, None))
+    cand = np.concatenate([[0.0], cand])
+    lo, hi = 0, len(cand) - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if total(cand[mid]) < target:
+            lo = mid
+        else:
+            hi = mid
+    best = min((cand[lo], cand[hi]), key=lambda l: abs(total(l) - target))
+    chosen = _graph(n, pairs, gap, best)
+    rng = np.random.default_rng(seed)
+    material = np.where(rng.random(len(chosen)) < material_fraction, 2, 1)
+    return BondNetwork(
+        pairs[chosen],
+        rb_all[chosen],
+        material,
+        dist_all[chosen],
+        vol_all[chosen],
+        float(best),
+        binder_fraction,
+    )
+
+
+def write_bpm(
+    packing: Packing,
+    bonds: BondNetwork,
+    prefix: str | Path,
+    density: float,
+    particle_material: np.ndarray | None = None,
+) -> dict[str, float]:
+    """Write ``<prefix>.data`` (LIGGGHTS), ``<prefix>_particles.csv``, ``<prefix>_bonds.csv`` and return the report.
+
+    ``particles.csv``: id type radius x y z; ``bonds.csv``: id1 id2 radius
+    material length (ids from 1) - the input of both engines.
+    """
+    from .generator import write_data
+    from .workflow import atomic_write_csv
+
+    prefix = Path(prefix)
+    n = len(packing.r)
+    ptype = np.ones(n, dtype=int) if particle_material is None else np.asarray(particle_material, dtype=int)
+    parts = pd.DataFrame(
+        {"x": packing.x[:, 0], "y": packing.x[:, 1], "z": packing.x[:, 2], "d": 2 * packing.r, "type": ptype}
+    )
+    c = packing.container
+    half_h = 0.5 * c.height if c.height is not None else c.radius
+    pad = 4.0 * float(packing.r.max())
+    box = (-c.radius - pad, c.radius + pad, -c.radius - pad, c.radius + pad, -half_h - pad, half_h + 3 * pad)
+    write_data(prefix.with_suffix(".data"), parts, box, density, ntypes=int(ptype.max()))
+    atomic_write_csv(
+        prefix.with_name(prefix.name + "_particles.csv"),
+        pd.DataFrame(
+            {
+                "id": np.arange(1, n + 1),
+                "type": ptype,
+                "radius": packing.r,
+                "x": packing.x[:, 0],
+                "y": packing.x[:, 1],
+                "z": packing.x[:, 2],
+            }
+        ),
+    )
+    atomic_write_csv(
+        prefix.with_name(prefix.name + "_bonds.csv"),
+        pd.DataFrame(
+            {
+                "id1": bonds.pairs[:, 0] + 1,
+                "id2": bonds.pairs[:, 1] + 1,
+                "radius": bonds.radius,
+                "material": bonds.material,
+                "length": bonds.length,
+            }
+        ),
+    )
+    zmean, zsd = bonds.coordination(n)
+    return {
+        "particles": float(n),
+        "bonds": float(len(bonds.pairs)),
+        "packing_density": packing.packing_density,
+        "max_overlap": packing.max_overlap,
+        "iterations": float(packing.iterations),
+        "coordination_mean": zmean,
+        "coordination_sd": zsd,
+        "binder_fraction": float(bonds.volume.sum() / np.sum(4 / 3 * math.pi * packing.r**3)),
+        "threshold": bonds.threshold,
+        "mean_radius": float(packing.r.mean()),
+    }
