@@ -145,3 +145,51 @@ def test_bond_bad_input(sphere_packing: bpm.Packing) -> None:
         bpm.bond_network(sphere_packing, 0.1, kb=1.5)
     with pytest.raises(ValueError, match="material_fraction = -0.1"):
         bpm.bond_network(sphere_packing, 0.1, kb=0.4, material_fraction=-0.1)
+
+
+# ---------------------------------------------------------------- breakage analysis
+
+
+def _curve(k: float, fb: float, n: int = 400):  # noqa: ANN202 - a pandas.DataFrame
+    import pandas as pd
+
+    s_b = fb / k
+    s = np.linspace(0, 2 * s_b, n)
+    # linear up to s_b, then a drop to 40 % and a slow rise (post-breakage)
+    f = np.where(s <= s_b, k * s, 0.4 * fb + 0.1 * k * (s - s_b))
+    return pd.DataFrame({"displacement": s, "force": f, "broken": np.where(s <= s_b, 0, 50)})
+
+
+def test_breakage_summary_of_a_known_curve() -> None:
+    from agglo.analysis import breakage
+
+    k, fb = 2.0e5, 215.0  # N/m, N
+    curve = _curve(k, fb)
+    row = breakage.summarize(curve, height=20e-3, mass=1e-3, bonds_total=1000).iloc[0]
+    s_b = fb / k
+    step = 2 * s_b / 399
+    assert row["breakage_force"] == pytest.approx(fb, abs=k * step)
+    assert row["stiffness"] == pytest.approx(k, rel=1e-9)
+    assert row["breakage_energy"] == pytest.approx(0.5 * fb * s_b, rel=0.01)
+    assert row["breakage_energy_per_mass"] == pytest.approx(row["breakage_energy"] / 1e-3)
+    assert row["breakage_strain"] == pytest.approx(row["breakage_displacement"] / 20e-3)
+    assert row["broken_fraction_at_breakage"] == 0.0
+
+
+def test_breakage_point_skips_noise_below_the_drop() -> None:
+    import pandas as pd
+    from agglo.analysis import breakage
+
+    s = np.linspace(0, 1, 11)
+    f = np.array([0, 1, 2, 1.95, 3, 4, 5, 2, 1, 1, 1], dtype=float)  # a 2.5 % dip is no breakage
+    k = breakage.breakage_point(pd.DataFrame({"displacement": s, "force": f}))
+    assert k == 6
+
+
+def test_fragments_over_intact_bonds() -> None:
+    from agglo.analysis import breakage
+
+    pairs = np.array([(0, 1), (1, 2), (3, 4)])
+    table = breakage.fragments(6, pairs, weights=np.array([1, 1, 1, 5, 5, 1.0]))
+    assert list(table["particles"]) == [2, 3, 1]
+    assert list(table["weight"]) == [10.0, 3.0, 1.0]

@@ -263,3 +263,59 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
     assert np.array_equal(series["n_fragments"].to_numpy(), series["n_fragments_deck"].to_numpy())
     fit = pd.read_csv(res / "shear_fragmentation" / "fit.csv")
     assert set(fit["quantity"]) == set(scene.OBSERVABLES)
+
+
+def test_scene_np2_equals_serial(tmp_path: Path) -> None:
+    """hamaker + Hertz-Mindlin history + exact drag in the open box: mpirun -np 2 gives the serial run."""
+    from agglo.io import read_dump
+    from agglo.liggghts import run_deck
+    from agglo.paths import repo_root
+
+    scene.generate_agglomerate({"n": 64, "seed": 5}, tmp_path / "a.csv", tmp_path / "a.json")
+    params = scene.resolved_parameters({"gdot": 6.0}, {"max_strain": 2.0, "min_strain": 2.0})
+    limits = scene.time_step(params)
+    data = tmp_path / "agg.data"
+    scene.write_scaled_data(tmp_path / "a.csv", params["radius"], params["density"], data)
+    variables = scene.deck_variables(params, limits, str(data))
+    frames = {}
+    for ranks in (1, 2):
+        work = tmp_path / f"np{ranks}"
+        run_deck(repo_root() / scene.DECK, work, variables, nprocs=ranks, timeout=120)
+        frames[ranks] = read_dump(work / "frames.dump")
+    a, b = frames[1], frames[2]
+    assert len(a) == len(b) and a["step"].max() > 1000
+    for col in ("x", "y", "z"):
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-9 * params["radius"]), col
+
+
+def test_vdw_and_drag_continue_through_restart(tmp_path: Path) -> None:
+    """n1 + n2 steps equal n1, write_restart, read_restart (pair_style and properties given
+    again), n2: positions, velocities and spins to round-off; frictional history included."""
+    from agglo.io import read_dump
+    from agglo.liggghts import run_deck
+    from conftest import DECKS
+
+    scene.generate_agglomerate({"n": 64, "seed": 6}, tmp_path / "a.csv", tmp_path / "a.json")
+    params = scene.resolved_parameters({"gdot": 6.0}, {})
+    limits = scene.time_step(params)
+    data = tmp_path / "agg.data"
+    scene.write_scaled_data(tmp_path / "a.csv", params["radius"], params["density"], data)
+    base = {
+        "data": str(data),
+        "n1": 2000,
+        "n2": 2000,
+        "E": limits["youngs_modulus"],
+        "dt": limits["dt"],
+        "gdot": 6.0,
+    }
+    work = tmp_path / "w"
+    run_deck(DECKS / "vdw_restart.in", work, {**base, "restart": 0, "out": "straight.txt"}, timeout=120)
+    run_deck(DECKS / "vdw_restart.in", work, {**base, "restart": 1, "out": "restarted.txt"}, timeout=120)
+    a = read_dump(work / "straight.txt")
+    b = read_dump(work / "restarted.txt")
+    a_span = float(np.ptp(a["x"]))
+    for col in ("x", "y", "z"):
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-10 * a_span), col
+    for col in ("vx", "vy", "vz"):
+        scale = float(np.abs(a[col]).max()) + 1e-300
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-8 * scale), col

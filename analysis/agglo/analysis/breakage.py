@@ -1,0 +1,138 @@
+"""Breakage of a bonded agglomerate under compression (seed 004), engine-independent.
+
+Input: a force-displacement table (``displacement`` of the top plate [m]
+into the agglomerate, ``force`` on it [N], optionally ``broken`` bonds) and
+bond tables; output: DataFrames.
+
+Definitions
+-----------
+breakage point
+    The first local maximum of the force after which the force drops by at
+    least ``drop`` (default 10 %) of that maximum before it rises above it
+    again; if none, the global maximum.  Breakage force ``F_b`` and
+    displacement ``s_b`` there.
+breakage energy
+    Work of the plate up to the breakage point, the trapezoidal integral of
+    F ds from 0 to s_b; also per mass of the agglomerate.
+stiffness
+    Slope of a least-squares line through the points with
+    ``lo F_b <= F <= hi F_b`` before the breakage point (default 10-50 %).
+strain at breakage
+    ``s_b / H0`` with H0 the initial height of the agglomerate.
+fragments
+    Connected components of the particles over the intact bonds; the largest
+    and second-largest by particle count (or mass).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+
+def breakage_point(curve: pd.DataFrame, drop: float = 0.1) -> int:
+    """Row position (0-based, in displacement order) of the breakage point; see the module doc."""
+    c = curve.sort_values("displacement")
+    f = c["force"].to_numpy(dtype=float)
+    if len(f) == 0:
+        raise ValueError("breakage_point: the force-displacement curve is empty")
+    for k in range(1, len(f) - 1):
+        if f[k] >= f[k - 1] and f[k] > f[k + 1]:
+            after = f[k + 1 :]
+            above = np.flatnonzero(after > f[k])
+            window = after[: above[0]] if len(above) else after
+            if len(window) and window.min() <= (1.0 - drop) * f[k]:
+                return k
+    return int(np.argmax(f))
+
+
+def summarize(
+    curve: pd.DataFrame,
+    height: float,
+    mass: float,
+    drop: float = 0.1,
+    fit_range: tuple[float, float] = (0.1, 0.5),
+    bonds_total: int | None = None,
+) -> pd.DataFrame:
+    """Breakage force, energy (and per mass), stiffness, strain and broken fraction of one test.
+
+    Parameters
+    ----------
+    curve : pandas.DataFrame
+        ``displacement force`` (and ``broken``: bonds broken so far).
+    height : float
+        Initial height H0 of the agglomerate [m], > 0.
+    mass : float
+        Its mass [kg], > 0.
+    drop : float
+        Relative drop after a maximum that marks breakage.
+    fit_range : tuple of float
+        Force range (fractions of F_b) of the stiffness fit.
+    bonds_total : int, optional
+        Bonds at the start (for the broken fraction at breakage).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row: ``breakage_force breakage_displacement breakage_energy
+        breakage_energy_per_mass stiffness breakage_strain
+        broken_fraction_at_breakage``.
+    """
+    if not height > 0 or not mass > 0:
+        raise ValueError(f"height = {height!r} and mass = {mass!r} must be > 0")
+    c = curve.sort_values("displacement").reset_index(drop=True)
+    k = breakage_point(c, drop)
+    s = c["displacement"].to_numpy(float)
+    f = c["force"].to_numpy(float)
+    fb, sb = float(f[k]), float(s[k])
+    energy = float(np.sum(0.5 * (f[1 : k + 1] + f[:k]) * np.diff(s[: k + 1]))) if k > 0 else 0.0
+    lo, hi = fit_range
+    sel = (f[: k + 1] >= lo * fb) & (f[: k + 1] <= hi * fb)
+    stiffness = (
+        float(np.polyfit(s[: k + 1][sel], f[: k + 1][sel], 1)[0]) if np.count_nonzero(sel) >= 2 else np.nan
+    )
+    broken = np.nan
+    if bonds_total and "broken" in c:
+        broken = float(c["broken"].iloc[k]) / bonds_total
+    return pd.DataFrame(
+        [
+            {
+                "breakage_force": fb,
+                "breakage_displacement": sb,
+                "breakage_energy": energy,
+                "breakage_energy_per_mass": energy / mass,
+                "stiffness": stiffness,
+                "breakage_strain": sb / height,
+                "broken_fraction_at_breakage": broken,
+            }
+        ]
+    )
+
+
+def fragments(n_particles: int, intact_pairs: np.ndarray, weights: np.ndarray | None = None) -> pd.DataFrame:
+    """Fragments over the intact bonds, largest first.
+
+    Parameters
+    ----------
+    n_particles : int
+        Particles (indices 0 .. n - 1).
+    intact_pairs : numpy.ndarray
+        (m, 2) index pairs of the bonds still intact.
+    weights : numpy.ndarray, optional
+        Per-particle mass (default: count).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``fragment particles weight`` sorted by weight, descending.
+    """
+    p = np.asarray(intact_pairs, dtype=int).reshape(-1, 2)
+    graph = coo_matrix((np.ones(len(p)), (p[:, 0], p[:, 1])), shape=(n_particles, n_particles))
+    _, labels = connected_components(graph, directed=False)
+    w = np.ones(n_particles) if weights is None else np.asarray(weights, dtype=float)
+    count = np.bincount(labels, minlength=labels.max() + 1)
+    mass = np.bincount(labels, weights=w, minlength=labels.max() + 1)
+    table = pd.DataFrame({"fragment": np.arange(len(count)), "particles": count, "weight": mass})
+    return table.sort_values(["weight", "particles"], ascending=False).reset_index(drop=True)
