@@ -391,10 +391,12 @@ def write_bpm(
     density: float,
     particle_material: np.ndarray | None = None,
 ) -> dict[str, float]:
-    """Write ``<prefix>.data`` (LIGGGHTS), ``<prefix>_particles.csv``, ``<prefix>_bonds.csv`` and return the report.
+    """Write the inputs of both engines and return the report.
 
-    ``particles.csv``: id type radius x y z; ``bonds.csv``: id1 id2 radius
-    material length (ids from 1) - the input of both engines.
+    ``<prefix>.data`` (LIGGGHTS data file), ``<prefix>_bonds.txt`` (the bond
+    list of ``fix bond/bpm``: ``id1 id2 r_b material L0``),
+    ``<prefix>_particles.csv`` (id type radius x y z) and
+    ``<prefix>_bonds.csv`` (id1 id2 radius material length); ids from 1.
     """
     from .generator import write_data
     from .workflow import atomic_write_csv
@@ -435,6 +437,12 @@ def write_bpm(
             }
         ),
     )
+    from .workflow import atomic_write_text
+
+    lines = ["# fix bond/bpm bond list written by agglo.bpm: id1 id2 r_b material L0"]
+    for (a, b), rb, mat, length in zip(bonds.pairs, bonds.radius, bonds.material, bonds.length):
+        lines.append(f"{a + 1} {b + 1} {rb!r} {int(mat)} {length!r}")
+    atomic_write_text(prefix.with_name(prefix.name + "_bonds.txt"), "\n".join(lines) + "\n")
     zmean, zsd = bonds.coordination(n)
     return {
         "particles": float(n),

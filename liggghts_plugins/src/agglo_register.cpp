@@ -42,6 +42,7 @@
 #include "agglo_plugin.h"
 #include "compute_bridges_atom.h"
 #include "fix_stokes_flow.h"
+#include "fix_bond_bpm.h"
 
 #ifndef AGGLO_VERSION
 #define AGGLO_VERSION "0.1.0"
@@ -337,6 +338,7 @@ struct FixEntry {
 };
 const FixEntry agglo_fixes[] = {
     {"stokes/flow", &fix_creator<FixStokesFlow>},
+    {"bond/bpm", &fix_creator<FixBondBPM>},
 };
 
 void install_modify_styles(Modify *modify) {

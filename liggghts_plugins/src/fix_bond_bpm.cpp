@@ -1,0 +1,575 @@
+#include <mpi.h>
+#include "fix_bond_bpm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_property_global.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+inline double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline void cross(const double *a, const double *b, double *c) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double norm(const double *a) { return std::sqrt(dot(a, a)); }
+
+/* rotate v about the unit axis k by the angle with cosine c and sine s (Rodrigues) */
+inline void rotate(double *v, const double *k, double c, double s) {
+  double kxv[3];
+  cross(k, v, kxv);
+  const double kv = dot(k, v);
+  for (int d = 0; d < 3; ++d) v[d] = v[d] * c + kxv[d] * s + k[d] * kv * (1. - c);
+}
+
+/* rotate v by the smallest rotation that takes unit a to unit b */
+inline void rotate_between(double *v, const double *a, const double *b) {
+  double axis[3];
+  cross(a, b, axis);
+  const double s = norm(axis);
+  const double c = dot(a, b);
+  if (s < 1e-300) return;  // parallel (antiparallel cannot happen within one step)
+  for (int d = 0; d < 3; ++d) axis[d] /= s;
+  rotate(v, axis, c, s);
+}
+
+}  // namespace
+
+FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), nmat_(0), beta_(0.), nb_(0), partner_(0), state_(0), fb_(0), nmax_fb_(0),
+      restarted_(false), every_(0) {
+  char msg[640];
+  if (!atom->sphere_flag || !atom->rmass || !atom->omega || !atom->torque)
+    error->all(FLERR, "fix bond/bpm needs finite-size spheres with mass (atom_style granular or sphere)");
+  if (!atom->tag_enable || !atom->map_style)
+    error->all(FLERR, "fix bond/bpm needs atom ids and an atom map (atom_modify map array)");
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg) {
+      snprintf(msg, sizeof msg, "fix bond/bpm: keyword '%s' needs a value", arg[iarg]);
+      error->all(FLERR, msg);
+    }
+    if (!std::strcmp(arg[iarg], "file"))
+      file_ = arg[iarg + 1];
+    else if (!std::strcmp(arg[iarg], "out"))
+      out_ = arg[iarg + 1];
+    else if (!std::strcmp(arg[iarg], "every")) {
+      every_ = std::atoi(arg[iarg + 1]);
+      if (every_ < 1) {
+        snprintf(msg, sizeof msg, "fix bond/bpm: every = %s is not allowed (a number of steps >= 1)", arg[iarg + 1]);
+        error->all(FLERR, msg);
+      }
+    } else {
+      snprintf(msg, sizeof msg, "fix bond/bpm: unknown keyword '%s' (known: file out every)", arg[iarg]);
+      error->all(FLERR, msg);
+    }
+  }
+  restart_peratom = 1;
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 0;
+  comm_reverse = 6;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nmax; ++i) nb_[i] = 0;
+  // after read_restart the bonds (with their state) come back from the
+  // restart file's per-atom data, which LIGGGHTS unpacks after this
+  // constructor and which replaces whatever a bond list gave
+  restarted_ = modify->nfix_restart_peratom > 0;
+  if (!file_.empty())
+    readBonds();
+  else if (!restarted_)
+    error->all(FLERR, "fix bond/bpm needs 'file <bond list>' (lines: id1 id2 r_b material [L0])");
+}
+
+FixBondBPM::~FixBondBPM() {
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(nb_);
+  memory->destroy(partner_);
+  memory->destroy(state_);
+  memory->destroy(fb_);
+}
+
+int FixBondBPM::setmask() {
+  int mask = POST_FORCE | POST_RUN;
+  if (every_ > 0) mask |= END_OF_STEP;
+  return mask;
+}
+
+void FixBondBPM::readBonds() {
+  char msg[640];
+  std::vector<double> rows;  // id1 id2 rb mat L0 line
+  int ok = 1;
+  std::string bad;
+  if (comm->me == 0) {
+    std::ifstream in(file_.c_str());
+    if (!in) {
+      ok = 0;
+      bad = "cannot open bond list '" + file_ + "'";
+    }
+    std::string line;
+    int lineno = 0;
+    while (ok && std::getline(in, line)) {
+      ++lineno;
+      const std::string::size_type hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      std::istringstream words(line);
+      double a, b, rb, mat, l0 = -1.;
+      if (!(words >> a)) continue;
+      if (!(words >> b >> rb >> mat)) {
+        ok = 0;
+        std::ostringstream os;
+        os << file_ << " line " << lineno << ": expected 'id1 id2 r_b material [L0]'";
+        bad = os.str();
+        break;
+      }
+      words >> l0;
+      if (!(rb > 0.) || a < 1 || b < 1 || a == b || mat < 1 || mat != std::floor(mat)) {
+        ok = 0;
+        std::ostringstream os;
+        os << file_ << " line " << lineno << ": bond " << a << "-" << b << " with r_b = " << rb << ", material "
+           << mat << " is not allowed (ids >= 1 and different, r_b > 0, material an integer >= 1)";
+        bad = os.str();
+        break;
+      }
+      rows.push_back(a);
+      rows.push_back(b);
+      rows.push_back(rb);
+      rows.push_back(mat);
+      rows.push_back(l0);
+      rows.push_back(lineno);
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) {
+    // every rank stops with rank 0's message (error->all is collective)
+    char text[512] = {0};
+    if (comm->me == 0) snprintf(text, sizeof text, "%s", bad.c_str());
+    MPI_Bcast(text, sizeof text, MPI_CHAR, 0, world);
+    snprintf(msg, sizeof msg, "fix bond/bpm: %s", text);
+    error->all(FLERR, msg);
+  }
+  int n = static_cast<int>(rows.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  rows.resize(n);
+  if (n) MPI_Bcast(&rows[0], n, MPI_DOUBLE, 0, world);
+  const int nbonds = n / 6;
+  // every id must exist; every pair once
+  std::vector<int> seen(2 * nbonds, 0), all(2 * nbonds, 0);
+  for (int k = 0; k < nbonds; ++k)
+    for (int e = 0; e < 2; ++e) {
+      const int tag = static_cast<int>(rows[6 * k + e]);
+      const int i = tag <= atom->map_tag_max ? atom->map(tag) : -1;
+      seen[2 * k + e] = (i >= 0 && i < atom->nlocal) ? 1 : 0;
+    }
+  if (nbonds) MPI_Allreduce(&seen[0], &all[0], 2 * nbonds, MPI_INT, MPI_SUM, world);
+  std::set<std::pair<int, int> > pairs;
+  for (int k = 0; k < nbonds; ++k) {
+    const int a = static_cast<int>(rows[6 * k]), b = static_cast<int>(rows[6 * k + 1]);
+    for (int e = 0; e < 2; ++e)
+      if (all[2 * k + e] != 1) {
+        snprintf(msg, sizeof msg, "fix bond/bpm: %s line %d: atom id %d of bond %d-%d does not exist", file_.c_str(),
+                 static_cast<int>(rows[6 * k + 5]), e ? b : a, a, b);
+        error->all(FLERR, msg);
+      }
+    if (!pairs.insert(std::make_pair(a < b ? a : b, a < b ? b : a)).second) {
+      snprintf(msg, sizeof msg, "fix bond/bpm: %s line %d: bond %d-%d is listed twice", file_.c_str(),
+               static_cast<int>(rows[6 * k + 5]), a, b);
+      error->all(FLERR, msg);
+    }
+    const int owner = a < b ? a : b, other = a < b ? b : a;
+    const int i = atom->map(owner);
+    if (i < 0 || i >= atom->nlocal) continue;
+    if (nb_[i] >= MAXB) {
+      snprintf(msg, sizeof msg, "fix bond/bpm: atom %d owns more than %d bonds (the limit of MAXB)", owner, MAXB);
+      error->one(FLERR, msg);
+    }
+    const int m = nb_[i]++;
+    partner_[i][m] = other;
+    double *s = &state_[i][m * NS];
+    for (int q = 0; q < NS; ++q) s[q] = 0.;
+    s[S_RB] = rows[6 * k + 2];
+    s[S_MAT] = rows[6 * k + 3];
+    s[S_L0] = rows[6 * k + 4] > 0. ? rows[6 * k + 4] : -1.;
+    s[S_BROKEN] = -1.;
+  }
+  if (comm->me == 0) {
+    snprintf(msg, sizeof msg, "fix bond/bpm: %d bonds from %s\n", nbonds, file_.c_str());
+    if (screen) fputs(msg, screen);
+    if (logfile) fputs(msg, logfile);
+  }
+}
+
+void FixBondBPM::readProperties() {
+  char msg[640];
+  const char *names[4] = {"bondYoungsModulus", "bondPoissonsRatio", "bondTensileStrength", "bondShearStrength"};
+  std::vector<double> *targets[4] = {&E_, &nu_, &smax_, &tmax_};
+  for (int p = 0; p < 4; ++p) {
+    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
+        modify->find_fix_property(names[p], "property/global", "vector", 0, 0, "fix bond/bpm", false));
+    if (!fix) {
+      snprintf(msg, sizeof msg,
+               "fix bond/bpm needs 'fix ID all property/global %s vector <value of material 1> ...' (one value per "
+               "bond material); no such fix is defined",
+               names[p]);
+      error->all(FLERR, msg);
+    }
+    const int n = fix->size_vector;
+    if (p == 0) nmat_ = n;
+    if (n != nmat_) {
+      snprintf(msg, sizeof msg, "fix bond/bpm: property %s has %d values, bondYoungsModulus %d (one per bond material)",
+               names[p], n, nmat_);
+      error->all(FLERR, msg);
+    }
+    targets[p]->assign(n, 0.);
+    for (int m = 0; m < n; ++m) {
+      const double v = fix->compute_vector(m);
+      const bool good = p == 0 ? v > 0. : (p == 1 ? (v > -1. && v < 0.5) : v >= 0.);
+      if (!good || !std::isfinite(v)) {
+        snprintf(msg, sizeof msg, "fix bond/bpm: property %s = %g for bond material %d is not allowed (%s)", names[p],
+                 v, m + 1, p == 0 ? "E must be > 0" : (p == 1 ? "nu must be in (-1, 0.5)" : "strengths must be >= 0"));
+        error->all(FLERR, msg);
+      }
+      (*targets[p])[m] = v;
+    }
+  }
+  beta_ = 0.;
+  FixPropertyGlobal *damp = static_cast<FixPropertyGlobal *>(
+      modify->find_fix_property("bondDamping", "property/global", "scalar", 0, 0, "fix bond/bpm", false));
+  if (damp) {
+    beta_ = damp->compute_scalar();
+    if (!(beta_ >= 0.) || !std::isfinite(beta_)) {
+      snprintf(msg, sizeof msg, "fix bond/bpm: property bondDamping = %g is not allowed (>= 0, fraction of critical)",
+               beta_);
+      error->all(FLERR, msg);
+    }
+  }
+  int badmat = 0, badatom = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int k = 0; k < nb_[i]; ++k) {
+      const int m = static_cast<int>(state_[i][k * NS + S_MAT]);
+      if (m < 1 || m > nmat_) {
+        badmat = m;
+        badatom = atom->tag[i];
+      }
+    }
+  int mine[2] = {badmat != 0 ? badatom : 0, badmat}, all[2] = {0, 0};
+  MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MAX, world);
+  if (all[0]) {
+    snprintf(msg, sizeof msg, "fix bond/bpm: a bond of atom %d has material %d, but the properties define %d", all[0],
+             all[1], nmat_);
+    error->all(FLERR, msg);
+  }
+}
+
+void FixBondBPM::init() { readProperties(); }
+
+void FixBondBPM::setup(int) { computeBonds(true); }
+
+void FixBondBPM::post_force(int) { computeBonds(false); }
+
+/* The bond forces of this step.  `setup`: forces from the stored state and
+ * the present positions, no increments and no breakage (as contact history
+ * is not updated in a setup pass). */
+void FixBondBPM::computeBonds(bool setup) {
+  char msg[512];
+  const int nall = atom->nlocal + atom->nghost;
+  if (atom->nmax > nmax_fb_) {
+    memory->destroy(fb_);
+    nmax_fb_ = atom->nmax;
+    memory->create(fb_, nmax_fb_, 6, "bond/bpm:fb");
+  }
+  for (int i = 0; i < nall; ++i)
+    for (int d = 0; d < 6; ++d) fb_[i][d] = 0.;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double *rmass = atom->rmass;
+  const double dt = update->dt;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    for (int k = 0; k < nb_[i]; ++k) {
+      double *s = &state_[i][k * NS];
+      if (s[S_BROKEN] >= 0.) continue;
+      int j = atom->map(partner_[i][k]);
+      if (j < 0) {
+        snprintf(msg, sizeof msg,
+                 "fix bond/bpm: bond %d-%d: atom %d is beyond the ghost cutoff of this rank (the bond is longer than "
+                 "the communication range allows); give 'communicate single cutoff <more than the longest bond> vel yes'",
+                 atom->tag[i], partner_[i][k], partner_[i][k]);
+        error->one(FLERR, msg);
+      }
+      j = domain->closest_image(i, j);
+      double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double L = norm(d);
+      const double n[3] = {d[0] / L, d[1] / L, d[2] / L};
+      if (s[S_L0] <= 0.) s[S_L0] = L;
+      double *np = &s[S_NPREV];
+      if (dot(np, np) == 0.) {
+        np[0] = n[0];
+        np[1] = n[1];
+        np[2] = n[2];
+      }
+      const int mat = static_cast<int>(s[S_MAT]) - 1;
+      const double rb = s[S_RB], L0 = s[S_L0];
+      const double A = M_PI * rb * rb, I = 0.25 * M_PI * rb * rb * rb * rb, J = 2. * I;
+      const double E = E_[mat], G = E / (2. * (1. + nu_[mat]));
+      double *Ft = &s[S_FT], *Mn = &s[S_MN], *Mt = &s[S_MT];
+      const double ri[3] = {0.5 * L * n[0], 0.5 * L * n[1], 0.5 * L * n[2]};  // i -> bond centre
+      double vrel[3], vt[3], wn[3], wt[3];
+      {
+        double wi_r[3], wj_r[3];
+        const double rj[3] = {-ri[0], -ri[1], -ri[2]};
+        cross(omega[i], ri, wi_r);
+        cross(omega[j], rj, wj_r);
+        for (int q = 0; q < 3; ++q) vrel[q] = v[j][q] + wj_r[q] - v[i][q] - wi_r[q];
+        const double vn = dot(vrel, n);
+        for (int q = 0; q < 3; ++q) vt[q] = vrel[q] - vn * n[q];
+        double wrel[3] = {omega[j][0] - omega[i][0], omega[j][1] - omega[i][1], omega[j][2] - omega[i][2]};
+        const double w = dot(wrel, n);
+        for (int q = 0; q < 3; ++q) {
+          wn[q] = w * n[q];
+          wt[q] = wrel[q] - wn[q];
+        }
+      }
+      if (!setup) {
+        // follow the bond: the turn of its axis, then the pair's mean spin about it
+        rotate_between(Ft, np, n);
+        rotate_between(Mt, np, n);
+        const double twist = dt * 0.5 * (dot(omega[i], n) + dot(omega[j], n));
+        if (twist != 0.) {
+          rotate(Ft, n, std::cos(twist), std::sin(twist));
+          rotate(Mt, n, std::cos(twist), std::sin(twist));
+        }
+        const double ftn = dot(Ft, n), mtn = dot(Mt, n);
+        const double mn_len = dot(Mn, np);  // the torsion moment keeps its value along the (new) axis
+        for (int q = 0; q < 3; ++q) {
+          Ft[q] -= ftn * n[q];
+          Mt[q] -= mtn * n[q];
+          Mn[q] = mn_len * n[q];
+        }
+        const double kt = A * G / L0, kn_tw = J * G / L0, kb = I * E / L0;
+        for (int q = 0; q < 3; ++q) {
+          Ft[q] += dt * vt[q] * kt;
+          Mn[q] += dt * wn[q] * kn_tw;
+          Mt[q] += dt * wt[q] * kb;
+        }
+        np[0] = n[0];
+        np[1] = n[1];
+        np[2] = n[2];
+      }
+      const double Fn = (L - L0) / L0 * A * E;
+      const double ft = norm(Ft), mn = norm(Mn), mt = norm(Mt);
+      const double sigma = Fn / A + mt * rb / I;
+      const double tau = ft / A + mn * rb / J;
+      s[S_FN] = Fn;
+      s[S_SIGMA] = sigma;
+      s[S_TAU] = tau;
+      if (!setup && ((Fn > 0. && sigma > smax_[mat]) || tau > tmax_[mat])) {
+        s[S_BROKEN] = static_cast<double>(update->ntimestep);
+        continue;
+      }
+      double F[3];
+      for (int q = 0; q < 3; ++q) F[q] = Fn * n[q] + Ft[q];
+      if (beta_ > 0.) {
+        const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+        const double cn = 2. * beta_ * std::sqrt(meff * A * E / L0);
+        const double ct = 2. * beta_ * std::sqrt(meff * A * G / L0);
+        const double vn = dot(vrel, n);
+        for (int q = 0; q < 3; ++q) F[q] += cn * vn * n[q] + ct * vt[q];
+      }
+      double arm[3];
+      cross(ri, F, arm);  // the force acts at the bond centre
+      for (int q = 0; q < 3; ++q) {
+        fb_[i][q] += F[q];
+        fb_[j][q] -= F[q];
+        const double M = Mn[q] + Mt[q];
+        fb_[i][3 + q] += M + arm[q];
+        fb_[j][3 + q] += -M + arm[q];
+      }
+    }
+  }
+  comm->reverse_comm_fix(this);
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < nlocal; ++i)
+    for (int q = 0; q < 3; ++q) {
+      f[i][q] += fb_[i][q];
+      torque[i][q] += fb_[i][3 + q];
+    }
+}
+
+int FixBondBPM::pack_reverse_comm(int n, int first, double *buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int d = 0; d < 6; ++d) buf[m++] = fb_[i][d];
+  return m;
+}
+
+void FixBondBPM::unpack_reverse_comm(int n, int *list, double *buf) {
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int d = 0; d < 6; ++d) fb_[list[k]][d] += buf[m++];
+}
+
+void FixBondBPM::countBonds(double &intact, double &broken) {
+  double c[2] = {0., 0.}, all[2] = {0., 0.};
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int k = 0; k < nb_[i]; ++k) c[state_[i][k * NS + S_BROKEN] >= 0. ? 1 : 0] += 1.;
+  MPI_Allreduce(c, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  intact = all[0];
+  broken = all[1];
+}
+
+double FixBondBPM::compute_vector(int n) {
+  double intact, broken;
+  countBonds(intact, broken);
+  return n == 0 ? intact : broken;
+}
+
+void FixBondBPM::end_of_step() {
+  if (every_ > 0 && update->ntimestep % every_ == 0) writeTable();
+}
+
+void FixBondBPM::post_run() {
+  if (!out_.empty()) writeTable();
+}
+
+void FixBondBPM::writeTable() {
+  if (out_.empty()) return;
+  const int ncol = 13;
+  std::vector<double> rows;
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int k = 0; k < nb_[i]; ++k) {
+      const double *s = &state_[i][k * NS];
+      int j = atom->map(partner_[i][k]);
+      double L = NAN;
+      if (j >= 0) {
+        j = domain->closest_image(i, j);
+        const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        L = norm(d);
+      }
+      const double row[ncol] = {double(atom->tag[i]), double(partner_[i][k]), s[S_MAT], s[S_RB], s[S_L0], L,
+                                s[S_FN], norm(&s[S_FT]), norm(&s[S_MN]), norm(&s[S_MT]), s[S_SIGMA], s[S_TAU],
+                                s[S_BROKEN]};
+      rows.insert(rows.end(), row, row + ncol);
+    }
+  int mine = static_cast<int>(rows.size());
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs);
+  MPI_Gather(&mine, 1, MPI_INT, &counts[0], 1, MPI_INT, 0, world);
+  int total = 0;
+  if (comm->me == 0)
+    for (int p = 0; p < comm->nprocs; ++p) {
+      displs[p] = total;
+      total += counts[p];
+    }
+  std::vector<double> all(comm->me == 0 ? (total > 0 ? total : 1) : 1);
+  MPI_Gatherv(mine ? &rows[0] : 0, mine, MPI_DOUBLE, &all[0], &counts[0], &displs[0], MPI_DOUBLE, 0, world);
+  if (comm->me != 0) return;
+  // sorted by the pair of ids, written atomically
+  std::vector<std::pair<std::pair<int, int>, int> > order;
+  for (int r = 0; r < total / ncol; ++r)
+    order.push_back(std::make_pair(std::make_pair(int(all[r * ncol]), int(all[r * ncol + 1])), r));
+  std::sort(order.begin(), order.end());
+  const std::string tmp = out_ + ".tmp";
+  FILE *fp = fopen(tmp.c_str(), "w");
+  if (!fp) {
+    error->warning(FLERR, ("fix bond/bpm: cannot write " + out_).c_str());
+    return;
+  }
+  fprintf(fp, "# step " BIGINT_FORMAT "\nid1 id2 material r_b L0 L F_n F_t M_n M_t sigma tau broken_step\n",
+          update->ntimestep);
+  for (size_t q = 0; q < order.size(); ++q) {
+    const double *r = &all[order[q].second * ncol];
+    fprintf(fp, "%d %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.0f\n", int(r[0]), int(r[1]),
+            int(r[2]), r[3], r[4], r[5], r[6], r[7], r[8], r[9], r[10], r[11], r[12]);
+  }
+  fclose(fp);
+  std::rename(tmp.c_str(), out_.c_str());
+}
+
+/* ---- per-atom storage: grow, copy, migration, restart ------------------ */
+
+void FixBondBPM::grow_arrays(int nmax) {
+  memory->grow(nb_, nmax, "bond/bpm:nb");
+  memory->grow(partner_, nmax, MAXB, "bond/bpm:partner");
+  memory->grow(state_, nmax, MAXB * NS, "bond/bpm:state");
+}
+
+void FixBondBPM::copy_arrays(int i, int j, int) {
+  nb_[j] = nb_[i];
+  for (int k = 0; k < nb_[i]; ++k) {
+    partner_[j][k] = partner_[i][k];
+    for (int q = 0; q < NS; ++q) state_[j][k * NS + q] = state_[i][k * NS + q];
+  }
+}
+
+int FixBondBPM::pack_exchange(int i, double *buf) {
+  int m = 0;
+  buf[m++] = nb_[i];
+  for (int k = 0; k < nb_[i]; ++k) {
+    buf[m++] = partner_[i][k];
+    for (int q = 0; q < NS; ++q) buf[m++] = state_[i][k * NS + q];
+  }
+  return m;
+}
+
+int FixBondBPM::unpack_exchange(int nlocal, double *buf) {
+  int m = 0;
+  nb_[nlocal] = static_cast<int>(buf[m++]);
+  for (int k = 0; k < nb_[nlocal]; ++k) {
+    partner_[nlocal][k] = static_cast<int>(buf[m++]);
+    for (int q = 0; q < NS; ++q) state_[nlocal][k * NS + q] = buf[m++];
+  }
+  return m;
+}
+
+int FixBondBPM::pack_restart(int i, double *buf) {
+  int m = 1;
+  buf[m++] = nb_[i];
+  for (int k = 0; k < nb_[i]; ++k) {
+    buf[m++] = partner_[i][k];
+    for (int q = 0; q < NS; ++q) buf[m++] = state_[i][k * NS + q];
+  }
+  buf[0] = m;
+  return m;
+}
+
+void FixBondBPM::unpack_restart(int nlocal, int nth) {
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  nb_[nlocal] = static_cast<int>(extra[nlocal][m++]);
+  for (int k = 0; k < nb_[nlocal]; ++k) {
+    partner_[nlocal][k] = static_cast<int>(extra[nlocal][m++]);
+    for (int q = 0; q < NS; ++q) state_[nlocal][k * NS + q] = extra[nlocal][m++];
+  }
+}
+
+int FixBondBPM::size_restart(int nlocal) { return 2 + nb_[nlocal] * (1 + NS); }
+
+int FixBondBPM::maxsize_restart() { return 2 + MAXB * (1 + NS); }
+
+double FixBondBPM::memory_usage() {
+  return double(atom->nmax) * (sizeof(int) * (1 + MAXB) + sizeof(double) * MAXB * NS) + 6. * nmax_fb_ * sizeof(double);
+}

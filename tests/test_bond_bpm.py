@@ -1,0 +1,195 @@
+"""fix bond/bpm (seed 004 Eqs. 3-6) against the closed forms of one elastic bond.
+
+Two spheres (r = 0.5 mm) 1.1 mm apart, bonded by a cylinder of r_b = 0.25 mm
+(not touching: the pair style contributes nothing).  Without an integrator
+the positions stay; velocities and spins set on the atoms are the relative
+motion the bond integrates, so after N steps of dt its displacement is
+exactly v N dt: the shear, torsion and bending responses are k v N dt with
+k = G A/L, G J/L, E I/L; the axial force comes from the positions.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from agglo.io import read_dump
+from agglo.liggghts import run_deck
+from conftest import liggghts_error
+
+RB, L0, DT = 0.25e-3, 1.1e-3, 1e-7
+E1, NU1, E2, NU2 = 4e7, 0.3, 1e7, 0.25
+A, I, J = math.pi * RB**2, math.pi * RB**4 / 4, math.pi * RB**4 / 2
+G1 = E1 / (2 * (1 + NU1))
+
+BASE = """atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single cutoff 0.005 vel yes
+units si
+processors * 1 1
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box
+create_box 1 box
+neighbor 0.001 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 1e8
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
+fix b1 all property/global bondYoungsModulus vector {E1} {E2}
+fix b2 all property/global bondPoissonsRatio vector {NU1} {NU2}
+fix b3 all property/global bondTensileStrength vector {smax} 1e6
+fix b4 all property/global bondShearStrength vector {tmax} 1e6
+pair_style gran model hertz tangential history
+pair_coeff * *
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single {L0} 0 0 units box
+set group all diameter 0.001 density 2500
+timestep {DT}
+fix bonds all bond/bpm file bonds.txt out bonds_out.txt
+thermo_style custom step f_bonds[1] f_bonds[2]
+thermo 1
+"""
+
+DUMP = 'write_dump all custom d.txt id x y z fx fy fz tqx tqy tqz modify format "%d' + " %.17g" * 9 + '"\n'
+
+
+def bond_run(tmp: Path, body: str, check: bool = True, bonds: str = f"1 2 {RB} 1\n", **kw: float):
+    params = {"E1": E1, "E2": E2, "NU1": NU1, "NU2": NU2, "smax": 1e6, "tmax": 1e6, "L0": L0, "DT": DT, **kw}
+    tmp.mkdir(parents=True, exist_ok=True)
+    (tmp / "bonds.txt").write_text(bonds)
+    deck = tmp / "in.bond"
+    deck.write_text(BASE.format(**params) + body)
+    res = run_deck(deck, tmp, {}, timeout=60, check=check)
+    if not check:
+        return res
+    d = read_dump(tmp / "d.txt") if (tmp / "d.txt").exists() else pd.DataFrame()
+    table = pd.read_csv(tmp / "bonds_out.txt", sep=r"\s+", comment="#")
+    return d, table, res
+
+
+def atom(d: pd.DataFrame, k: int) -> pd.Series:
+    return d[d["id"] == k].iloc[0]
+
+
+def test_shear_stiffness_is_GA_over_L(tmp_path: Path) -> None:
+    d, t, _ = bond_run(tmp_path, "set atom 2 vy 0.01\nrun 100\n" + DUMP)
+    ft = A * G1 / L0 * 0.01 * 100 * DT
+    assert atom(d, 1)["fy"] == pytest.approx(ft, rel=1e-9)
+    assert atom(d, 2)["fy"] == pytest.approx(-ft, rel=1e-9)
+    # the shear force acts at the bond centre: a torque L/2 F_t on each sphere
+    assert atom(d, 1)["tqz"] == pytest.approx(0.5 * L0 * ft, rel=1e-9)
+    assert t["F_t"][0] == pytest.approx(ft, rel=1e-9)
+
+
+def test_axial_stiffness_is_EA_over_L_and_material_two(tmp_path: Path) -> None:
+    dl = 1e-7
+    d, t, _ = bond_run(tmp_path, f"run 0\nset atom 2 x {L0 + dl!r}\nrun 0\n" + DUMP)
+    assert atom(d, 1)["fx"] == pytest.approx(E1 * A * dl / L0, rel=1e-9)
+    d2, _, _ = bond_run(
+        tmp_path / "m2", f"run 0\nset atom 2 x {L0 + dl!r}\nrun 0\n" + DUMP, bonds=f"1 2 {RB} 2\n"
+    )
+    assert atom(d2, 1)["fx"] == pytest.approx(E2 * A * dl / L0, rel=1e-9)
+
+
+def test_torsion_stiffness_is_GJ_over_L(tmp_path: Path) -> None:
+    d, t, _ = bond_run(tmp_path, "set atom 2 omegax 2.0\nrun 100\n" + DUMP)
+    mn = J * G1 / L0 * 2.0 * 100 * DT
+    assert atom(d, 1)["tqx"] == pytest.approx(mn, rel=1e-9)
+    assert atom(d, 2)["tqx"] == pytest.approx(-mn, rel=1e-9)
+    assert abs(atom(d, 1)["fy"]) < 1e-12 * mn / L0 and abs(atom(d, 1)["fz"]) < 1e-12 * mn / L0
+
+
+def test_bending_stiffness_is_EI_over_L(tmp_path: Path) -> None:
+    d, t, _ = bond_run(tmp_path, "set atom 2 omegay 2.0\nrun 100\n" + DUMP)
+    mt = I * E1 / L0 * 2.0 * 100 * DT
+    # sphere 2 spinning about y moves the bond centre by w L/2 along z: a shear force too
+    ft = A * G1 / L0 * (2.0 * 0.5 * L0) * 100 * DT
+    assert t["M_t"][0] == pytest.approx(mt, rel=1e-9)
+    assert atom(d, 1)["fz"] == pytest.approx(ft, rel=1e-9)
+    # torque on sphere 1: M_t e_y plus (L/2 e_x) x (F_t e_z) = -L/2 F_t e_y
+    assert atom(d, 1)["tqy"] == pytest.approx(mt - 0.5 * L0 * ft, rel=1e-9)
+
+
+def test_rigid_rotation_creates_no_force_and_carries_the_preload(tmp_path: Path) -> None:
+    body = (
+        "set atom 2 vy 0.01\nrun 100\nset atom 2 vy 0\n"
+        f"fix rot all move rotate {0.5 * L0!r} 0 0 0 0 1 {2 * math.pi / 200.0!r}\nrun 2000\n" + DUMP
+    )
+    d, t, _ = bond_run(tmp_path, body)
+    ft = A * G1 / L0 * 0.01 * 100 * DT
+    angle = 200.0 * 2000 * DT
+    assert t["F_t"][0] == pytest.approx(ft, rel=1e-10)  # magnitude kept
+    assert abs(t["F_n"][0]) < 1e-10 * ft and t["M_n"][0] < 1e-10 * ft * L0 and t["M_t"][0] < 1e-10 * ft * L0
+    # the preload turned with the pair
+    f1 = atom(d, 1)
+    assert f1["fx"] == pytest.approx(-ft * math.sin(angle), rel=1e-8)
+    assert f1["fy"] == pytest.approx(ft * math.cos(angle), rel=1e-8)
+    # from an unloaded bond a rigid rotation gives nothing
+    d0, t0, _ = bond_run(
+        tmp_path / "free", f"fix rot all move rotate {0.5 * L0!r} 0 0 0.3 0.2 1 0.01\nrun 2000\n" + DUMP
+    )
+    typical = E1 * A * 1e-3  # the force of a 0.1 % strain
+    assert np.all(np.abs(d0[["fx", "fy", "fz"]].to_numpy()) < 1e-10 * typical)
+
+
+def test_tensile_breakage_to_the_step_and_none_in_compression(tmp_path: Path) -> None:
+    smax = 5e4
+    dl_break = smax * L0 / E1  # F_n/A = sigma_max
+    step = dl_break / 10.37
+    lines = []
+    for k in range(1, 16):
+        lines.append(f"set atom 2 x {L0 + k * step!r}\nrun 1\n")
+    with_l0 = f"1 2 {RB} 1 {L0!r}\n"  # L0 given: not taken from the first (stretched) position
+    d, t, _ = bond_run(tmp_path, "".join(lines), smax=smax, bonds=with_l0)
+    k_expected = math.ceil(10.37)  # the first k with k step > dl_break
+    assert t["broken_step"][0] == k_expected  # one step per stretch increment
+    # after breakage the bond is gone for good: no force although it is stretched back
+    d2, t2, _ = bond_run(
+        tmp_path / "c", "".join(lines) + f"set atom 2 x {L0!r}\nrun 1\n" + DUMP, smax=smax, bonds=with_l0
+    )
+    assert t2["broken_step"][0] >= 0
+    assert atom(d2, 1)["fx"] == 0.0
+    # compression far beyond the tensile strain: no breakage
+    comp = "".join(f"set atom 2 x {L0 - k * step!r}\nrun 1\n" for k in range(1, 16))
+    _, t3, _ = bond_run(tmp_path / "p", comp, smax=smax, bonds=with_l0)
+    assert t3["broken_step"][0] == -1
+
+
+@pytest.mark.parametrize(
+    "bonds, kw, words",
+    [
+        ("1 7 0.00025 1\n", {}, ["atom id 7 of bond 1-7 does not exist"]),
+        ("1 2 -0.00025 1\n", {}, ["r_b = -0.00025", "r_b > 0"]),
+        ("1 2 0.00025 3\n", {}, ["material 3", "define 2"]),
+        ("1 2 0.00025 1\n", {"E1": 0.0}, ["bondYoungsModulus = 0", "E must be > 0"]),
+        ("1 2 0.00025 1\n", {"NU1": 0.5}, ["bondPoissonsRatio = 0.5", "(-1, 0.5)"]),
+        ("1 2 0.00025 1\n", {"smax": -1.0}, ["bondTensileStrength = -1", ">= 0"]),
+        ("1 2 0.00025 1\n1 2 0.00025 1\n", {}, ["listed twice"]),
+    ],
+    ids=["missing-id", "rb<0", "material", "E=0", "nu=0.5", "strength<0", "twice"],
+)
+def test_bad_bond_input_names_the_item(tmp_path: Path, bonds: str, kw: dict, words: list[str]) -> None:
+    res = bond_run(tmp_path, "run 0\n", check=False, bonds=bonds, **kw)
+    msg = liggghts_error(res)
+    for w in words:
+        assert w in msg, msg
+
+
+def test_bond_beyond_the_ghost_cutoff_is_an_error(tmp_path: Path, mpi: None) -> None:
+    """Two ranks split the box at x = 0; a bond across it longer than the ghost cutoff cannot be computed."""
+    body = "run 0\n"
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    (tmp_path / "bonds.txt").write_text(f"1 2 {RB} 1\n")
+    deck = tmp_path / "in.bond"
+    text = BASE.format(E1=E1, E2=E2, NU1=NU1, NU2=NU2, smax=1e6, tmax=1e6, L0=0.008, DT=DT)
+    text = text.replace("cutoff 0.005", "cutoff 0.002").replace(
+        "create_atoms 1 single 0 0 0", "create_atoms 1 single -0.004 0 0"
+    )
+    deck.write_text(text + body)
+    res = run_deck(deck, tmp_path, {}, nprocs=2, timeout=60, check=False)
+    assert "beyond the ghost cutoff" in liggghts_error(res) or "beyond the ghost cutoff" in res.output
