@@ -193,3 +193,79 @@ def test_bond_beyond_the_ghost_cutoff_is_an_error(tmp_path: Path, mpi: None) -> 
     deck.write_text(text + body)
     res = run_deck(deck, tmp_path, {}, nprocs=2, timeout=60, check=False)
     assert "beyond the ghost cutoff" in liggghts_error(res) or "beyond the ghost cutoff" in res.output
+
+
+@pytest.fixture(scope="module")
+def bonded_cluster(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    from agglo import bpm
+
+    out = tmp_path_factory.mktemp("cluster")
+    rng = np.random.default_rng(3)
+    c = bpm.Container(1.6e-3)
+    r = bpm.bidisperse_radii(c.volume, 0.5, 0.25e-3, 0.25e-3, 1.0, rng)
+    p = bpm.force_biased_packing(r, c, seed=3)
+    net = bpm.bond_network(p, 0.05, 0.4)
+    bpm.write_bpm(p, net, out / "agg", 2500.0)
+    return out
+
+
+def test_bonds_break_alike_under_np2_and_through_a_restart(
+    bonded_cluster: Path, tmp_path: Path, mpi: None
+) -> None:
+    """131 bonded spheres shaken by a velocity field: about a third of the 339 bonds break,
+    many across the rank boundary.  2000 + 2000 steps serial, the same with a restart after
+    2000, and np 2: the same bonds break at the same steps; positions to round-off."""
+    deck = Path(__file__).resolve().parent / "decks" / "bpm_cluster.in"
+    base = {
+        "data": str(bonded_cluster / "agg.data"),
+        "bonds": str(bonded_cluster / "agg_bonds.txt"),
+        "n1": 2000,
+        "n2": 2000,
+        "amp": 0.5,
+    }
+    w = tmp_path / "w"
+    run_deck(deck, w, {**base, "restart": 0, "out": "a.txt", "table": "ta.txt"}, timeout=120)
+    run_deck(deck, w, {**base, "restart": 1, "out": "b.txt", "table": "tb.txt"}, timeout=120)
+    run_deck(
+        deck, tmp_path / "p", {**base, "restart": 0, "out": "c.txt", "table": "tc.txt"}, nprocs=2, timeout=120
+    )
+    tables = [
+        pd.read_csv(f, sep=r"\s+", comment="#")
+        for f in (w / "ta.txt", w / "tb.txt", tmp_path / "p" / "tc.txt")
+    ]
+    a, b, c = tables
+    broken = a["broken_step"] >= 0
+    assert 50 < broken.sum() < 300
+    assert (a["broken_step"] > 2000).sum() > 10  # bonds also break after the restart point
+    for other in (b, c):
+        assert np.array_equal(a[["id1", "id2"]].to_numpy(), other[["id1", "id2"]].to_numpy())
+        assert np.array_equal(a["broken_step"].to_numpy(), other["broken_step"].to_numpy())
+        intact = ~broken.to_numpy()
+        assert np.allclose(
+            a["F_n"][intact], other["F_n"][intact], rtol=1e-6, atol=1e-9 * a["F_n"].abs().max()
+        )
+    da, db, dc = (read_dump(x) for x in (w / "a.txt", w / "b.txt", tmp_path / "p" / "c.txt"))
+    for col in ("x", "y", "z"):
+        assert np.allclose(da[col], db[col], rtol=0, atol=1e-12)
+        assert np.allclose(da[col], dc[col], rtol=0, atol=1e-12)
+    # bonds across the x = 0 rank boundary of the np 2 run
+    parts = pd.read_csv(bonded_cluster / "agg_particles.csv").set_index("id")
+    across = np.sign(parts.loc[a["id1"], "x"].to_numpy()) != np.sign(parts.loc[a["id2"], "x"].to_numpy())
+    assert (across & broken.to_numpy()).sum() > 5
+
+
+def test_bonded_chain_deflects_as_a_cantilever(tmp_path: Path) -> None:
+    """Tip deflection of a clamped chain of 10 bonds under an end load at rest:
+    Euler-Bernoulli F l^3/(3 E I) (plus the Timoshenko shear term F l/(k G A)), within 2 %."""
+    deck = Path(__file__).resolve().parent / "decks" / "bpm_cantilever.in"
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    (tmp_path / "bonds.txt").write_text("".join(f"{k} {k + 1} {RB} 1 {L0!r}\n" for k in range(1, 11)))
+    force = 3e-6
+    run_deck(deck, tmp_path, {"F": force, "c": 5e-4, "beta": 0.2, "n": 150000}, timeout=120)
+    d = read_dump(tmp_path / "d.txt")
+    tip = d[d["id"] == 11].iloc[0]
+    ell = 10 * L0
+    bending = force * ell**3 / (3 * E1 * I)
+    shear = force * ell / (0.9 * G1 * A)
+    assert tip["y"] == pytest.approx(bending + shear, rel=0.02)
+    assert tip["y"] == pytest.approx(bending, rel=0.02)

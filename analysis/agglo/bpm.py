@@ -441,7 +441,7 @@ def write_bpm(
 
     lines = ["# fix bond/bpm bond list written by agglo.bpm: id1 id2 r_b material L0"]
     for (a, b), rb, mat, length in zip(bonds.pairs, bonds.radius, bonds.material, bonds.length):
-        lines.append(f"{a + 1} {b + 1} {rb!r} {int(mat)} {length!r}")
+        lines.append(f"{int(a) + 1} {int(b) + 1} {float(rb)!r} {int(mat)} {float(length)!r}")
     atomic_write_text(prefix.with_name(prefix.name + "_bonds.txt"), "\n".join(lines) + "\n")
     zmean, zsd = bonds.coordination(n)
     return {

@@ -417,11 +417,13 @@ void FixBondBPM::computeBonds(bool setup) {
     }
 }
 
+// LIGGGHTS' Comm::reverse_comm_fix takes the return value as the number of
+// datums per atom (it sizes the messages as that times the atom count)
 int FixBondBPM::pack_reverse_comm(int n, int first, double *buf) {
   int m = 0;
   for (int i = first; i < first + n; ++i)
     for (int d = 0; d < 6; ++d) buf[m++] = fb_[i][d];
-  return m;
+  return 6;
 }
 
 void FixBondBPM::unpack_reverse_comm(int n, int *list, double *buf) {
