@@ -192,7 +192,7 @@ def test_bond_beyond_the_ghost_cutoff_is_an_error(tmp_path: Path, mpi: None) -> 
     )
     deck.write_text(text + body)
     res = run_deck(deck, tmp_path, {}, nprocs=2, timeout=60, check=False)
-    assert "beyond the ghost cutoff" in liggghts_error(res) or "beyond the ghost cutoff" in res.output
+    assert "beyond the ghost cutoff" in res.output and "communicate single cutoff" in res.output
 
 
 @pytest.fixture(scope="module")
@@ -269,3 +269,30 @@ def test_bonded_chain_deflects_as_a_cantilever(tmp_path: Path) -> None:
     shear = force * ell / (0.9 * G1 * A)
     assert tip["y"] == pytest.approx(bending + shear, rel=0.02)
     assert tip["y"] == pytest.approx(bending, rel=0.02)
+
+
+def test_compression_scene_quasistatic_and_breaks(tmp_path: Path) -> None:
+    """A 144-sphere bonded agglomerate between plates: before breakage the plates carry equal
+    and opposite forces (quasi-static, within 3 %), the curve rises linearly, a primary
+    breakage is found and the bond table accounts for every bond."""
+    from agglo.scenes import compression as sc
+
+    sc.generate_agglomerate(
+        {"radius": 1.6e-3, "r1": 0.25e-3, "r2": 0.25e-3, "mixing": 1.0, "eta": 0.55}, tmp_path / "agg"
+    )
+    out = {k: str(tmp_path / "r" / f"{k}.csv") for k in ("summary", "curve", "bonds")}
+    out["params"] = str(tmp_path / "r" / "params.json")
+    s = sc.run_point({}, {"strain": 0.12}, {"timeout_s": 300}, tmp_path / "agg", out).iloc[0]
+    curve = pd.read_csv(out["curve"])
+    pre = curve[
+        (curve["displacement"] < 0.8 * s["breakage_displacement"]) & (curve["force"] > 0.2 * s["breakage_force"])
+    ]
+    assert len(pre) > 10
+    assert np.allclose(pre["force"], -pre["F_bottom"], rtol=0.03)
+    assert s["breakage_force"] > 0 and 0 < s["breakage_strain"] < 0.12
+    assert s["stiffness"] == pytest.approx(s["breakage_force"] / s["breakage_displacement"], rel=0.5)
+    bonds = pd.read_csv(out["bonds"])
+    assert len(bonds) == 475 and s["broken_fraction_final"] == pytest.approx(
+        float((bonds["broken_step"] >= 0).mean())
+    )
+    assert 0 < s["second_fragment"] <= s["largest_fragment"] <= 1

@@ -409,9 +409,11 @@ def write_bpm(
     )
     c = packing.container
     half_h = 0.5 * c.height if c.height is not None else c.radius
-    pad = 4.0 * float(packing.r.max())
-    box = (-c.radius - pad, c.radius + pad, -c.radius - pad, c.radius + pad, -half_h - pad, half_h + 3 * pad)
-    write_data(prefix.with_suffix(".data"), parts, box, density, ntypes=int(ptype.max()))
+    # room for the agglomerate to spread under compression (plates inside the box)
+    pad = max(4.0 * float(packing.r.max()), 0.6 * c.radius)
+    box = (-c.radius - pad, c.radius + pad, -c.radius - pad, c.radius + pad, -half_h - pad, half_h + pad)
+    # two particle materials (types 1, 2) always, so that decks can give both
+    write_data(prefix.with_suffix(".data"), parts, box, density, ntypes=max(2, int(ptype.max())))
     atomic_write_csv(
         prefix.with_name(prefix.name + "_particles.csv"),
         pd.DataFrame(

@@ -313,9 +313,19 @@ void FixBondBPM::computeBonds(bool setup) {
       int j = atom->map(partner_[i][k]);
       if (j < 0) {
         snprintf(msg, sizeof msg,
-                 "fix bond/bpm: bond %d-%d: atom %d is beyond the ghost cutoff of this rank (the bond is longer than "
-                 "the communication range allows); give 'communicate single cutoff <more than the longest bond> vel yes'",
+                 "fix bond/bpm: bond %d-%d: atom %d is not on this rank: it was lost (left the box) or is beyond "
+                 "the ghost cutoff (a bond longer than the communication range allows: give 'communicate single "
+                 "cutoff <more than the longest bond> vel yes')",
                  atom->tag[i], partner_[i][k], partner_[i][k]);
+        // error->one aborts at once: make sure the reason reaches the user
+        if (screen) {
+          fprintf(screen, "ERROR on proc %d: %s\n", comm->me, msg);
+          fflush(screen);
+        }
+        if (logfile) {
+          fprintf(logfile, "ERROR on proc %d: %s\n", comm->me, msg);
+          fflush(logfile);
+        }
         error->one(FLERR, msg);
       }
       j = domain->closest_image(i, j);
