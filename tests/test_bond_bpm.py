@@ -285,7 +285,8 @@ def test_compression_scene_quasistatic_and_breaks(tmp_path: Path) -> None:
     s = sc.run_point({}, {"strain": 0.12}, {"timeout_s": 300}, tmp_path / "agg", out).iloc[0]
     curve = pd.read_csv(out["curve"])
     pre = curve[
-        (curve["displacement"] < 0.8 * s["breakage_displacement"]) & (curve["force"] > 0.2 * s["breakage_force"])
+        (curve["displacement"] < 0.8 * s["breakage_displacement"])
+        & (curve["force"] > 0.2 * s["breakage_force"])
     ]
     assert len(pre) > 10
     assert np.allclose(pre["force"], -pre["F_bottom"], rtol=0.03)
@@ -296,3 +297,33 @@ def test_compression_scene_quasistatic_and_breaks(tmp_path: Path) -> None:
         float((bonds["broken_step"] >= 0).mean())
     )
     assert 0 < s["second_fragment"] <= s["largest_fragment"] <= 1
+
+
+def test_yade_compression_of_the_same_agglomerate(tmp_path: Path) -> None:
+    """YADE's CohFrict bonds on the generator's agglomerate: quasi-static plates, a primary
+    breakage, and an initial stiffness within 35 % of LIGGGHTS' (22 % lower measured: the
+    difference is written down in docs/scenes/compression.md)."""
+    from agglo.scenes import compression as sc
+
+    sc.generate_agglomerate(
+        {"radius": 1.6e-3, "r1": 0.25e-3, "r2": 0.25e-3, "mixing": 1.0, "eta": 0.55}, tmp_path / "agg"
+    )
+    res = {}
+    for eng in ("liggghts", "yade"):
+        out = {k: str(tmp_path / eng / f"{k}.csv") for k in ("summary", "curve", "bonds")}
+        out["params"] = str(tmp_path / eng / "params.json")
+        res[eng] = sc.run_point(
+            {}, {"strain": 0.1}, {"timeout_s": 300}, tmp_path / "agg", out, which=eng
+        ).iloc[0]
+        curve = pd.read_csv(out["curve"])
+        pre = curve[
+            (curve["displacement"] < 0.8 * res[eng]["breakage_displacement"])
+            & (curve["force"] > 0.2 * res[eng]["breakage_force"])
+        ]
+        assert len(pre) > 10
+        # quasi-static: the plates carry the same force (median over the loading, and at most 10 %)
+        rel = np.abs(pre["force"] + pre["F_bottom"]) / pre["force"]
+        assert float(np.median(rel)) < 0.01 and float(rel.max()) < 0.1
+    ratio = res["yade"]["stiffness"] / res["liggghts"]["stiffness"]
+    assert 0.65 < ratio < 1.35, ratio
+    assert res["yade"]["breakage_force"] == pytest.approx(res["liggghts"]["breakage_force"], rel=0.5)

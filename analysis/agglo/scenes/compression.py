@@ -128,14 +128,57 @@ def time_step(p: Mapping[str, float], agg: Mapping[str, float]) -> float:
     return p["dt_safety"] * min(t_bond, t_rayleigh)
 
 
+def _yade(
+    p: Mapping[str, float], prefix: Path, work: Path, dt: float, engine: Mapping[str, Any]
+) -> pd.DataFrame:
+    from ..yade import run_script
+
+    args = [
+        f"particles={Path(str(prefix) + '_particles.csv').resolve()}",
+        f"bonds={Path(str(prefix) + '_bonds.csv').resolve()}",
+        f"out={work.resolve()}",
+        f"dt={dt!r}",
+        f"Ep={max(p['Ep1'], p['Ep2'])!r}",
+        *[
+            f"{k}={p[k]!r}"
+            for k in (
+                "speed",
+                "strain",
+                "nup",
+                "mu",
+                "Eb1",
+                "Eb2",
+                "nub1",
+                "nub2",
+                "smax1",
+                "smax2",
+                "tmax1",
+                "tmax2",
+            )
+        ],
+        f"samples={int(p['samples'])}",
+    ]
+    timeout = float(engine.get("timeout_s", 1800))
+    run_script(repo_root() / "yade_scripts" / "compression.py", work, args, timeout=timeout)
+    return pd.read_csv(work / "curve.csv")
+
+
 def run_point(
     point: Mapping[str, float],
     fixed: Mapping[str, float],
     engine: Mapping[str, Any],
     prefix: str | Path,
     outputs: Mapping[str, str],
+    which: str = "liggghts",
 ) -> pd.DataFrame:
-    """One compression run: force-displacement curve, bond table and the breakage summary."""
+    """One compression run (LIGGGHTS or YADE): force-displacement curve and the breakage summary.
+
+    Both engines write the same curve table (``t displacement force F_bottom
+    intact broken``) and summary; LIGGGHTS also the bond table
+    (``outputs['bonds']``; YADE writes an empty one: it reports counts only).
+    """
+    if which not in ("liggghts", "yade"):
+        raise ValueError(f"compression run: engine {which!r} is not allowed (liggghts or yade)")
     p = {**FIXED_DEFAULTS, **dict(fixed), **{k: float(v) for k, v in point.items()}}
     for key in ("speed", "strain", "Ep1", "Ep2", "Eb1", "Eb2"):
         if not p[key] > 0:
@@ -183,8 +226,34 @@ def run_point(
         "cutoff": 1.2 * float(agg["longest_bond"]) + 2 * float(agg["r_max"]),
         "skin": 0.2 * float(agg["r_max"]),
     }
-    atomic_write_json(outputs["params"], {"parameters": p, "deck_variables": variables, "agglomerate": agg})
+    atomic_write_json(
+        outputs["params"], {"parameters": p, "deck_variables": variables, "agglomerate": agg, "engine": which}
+    )
     start = time.time()
+    if which == "yade":
+        curve = _yade(p, prefix, work, dt, engine)
+        wall = time.time() - start
+        summary = breakage.summarize(curve, height=h0, mass=float(agg["mass"]), bonds_total=int(agg["bonds"]))
+        summary["broken_fraction_final"] = float(curve["broken"].iloc[-1]) / int(agg["bonds"])
+        for key, value in point.items():
+            summary.insert(0, key, float(value))
+        summary.insert(0, "engine", which)
+        summary["wall_seconds"] = wall
+        summary["dt"] = dt
+        summary["steps"] = nsteps
+        atomic_write_csv(
+            outputs["curve"], curve[["t", "displacement", "force", "F_bottom", "intact", "broken"]]
+        )
+        if "bonds" in outputs:
+            atomic_write_csv(outputs["bonds"], pd.DataFrame(columns=["id1", "id2", "broken_step"]))
+        atomic_write_csv(outputs["summary"], summary)
+        shutil.rmtree(work, ignore_errors=True)
+        r = summary.iloc[0]
+        print(
+            f"compression run (yade): F_b = {r['breakage_force']:.3g} N at strain {r['breakage_strain']:.3g}, "
+            f"K = {r['stiffness']:.3g} N/m, {nsteps} steps in {wall:.1f} s"
+        )
+        return summary
     run_with_engine(repo_root() / DECK, work, variables, engine)
     wall = time.time() - start
     curve = pd.read_csv(
@@ -204,6 +273,7 @@ def run_point(
     summary["broken_fraction_final"] = float((bonds["broken_step"] >= 0).mean())
     for key, value in point.items():
         summary.insert(0, key, float(value))
+    summary.insert(0, "engine", which)
     summary["wall_seconds"] = wall
     summary["dt"] = dt
     summary["steps"] = nsteps
