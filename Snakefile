@@ -21,6 +21,7 @@ include: "workflows/rules/impact.smk"
 include: "workflows/rules/erosion.smk"
 include: "workflows/rules/shear_fragmentation.smk"
 include: "workflows/rules/raft.smk"
+include: "workflows/rules/compression.smk"
 
 
 rule all:

@@ -68,6 +68,14 @@ DEFAULTS = {
 }
 
 
+def _interaction(O, i: int, j: int):
+    """The interaction of bodies i, j, or None (YADE raises IndexError for a missing one)."""
+    try:
+        return O.interactions[i, j]
+    except IndexError:
+        return None
+
+
 def _read(path: str) -> list[dict]:
     with open(path) as handle:
         return [dict(r) for r in csv.DictReader(handle)]
@@ -183,7 +191,7 @@ def run(**kwargs) -> dict:
             O.interactions.erase(inter.id1, inter.id2)
     missing = 0
     for (i, j), b in listed.items():
-        inter = O.interactions[i, j]
+        inter = _interaction(O, i, j)
         if inter is None or not inter.isReal:
             missing += 1
             continue
@@ -219,7 +227,7 @@ def run(**kwargs) -> dict:
         O.run(every, True)
         intact = 0
         for i, j in listed:
-            inter = O.interactions[i, j]
+            inter = _interaction(O, i, j)
             if inter is not None and inter.isReal and not inter.phys.cohesionBroken:
                 intact += 1
         ft, fb = O.forces.f(top)[2], O.forces.f(bottom)[2]

@@ -100,3 +100,26 @@ scenes:
     sweep:
       gdot: [0.5, 1.0, 2.0]
       realization: [1]
+  compression:
+    # Scaled down from seed 004 (see docs/scenes/compression.md): a sphere of
+    # 1.6 mm with 144 equal particles (r = 0.25 mm) instead of the
+    # 7200-particle cylinder; half of the bonds of material 2 whose Young's
+    # modulus is swept against material 1 (seed Table 1: E_D/E_C).
+    engines: [liggghts, yade]
+    agglomerate:
+      shape: sphere
+      radius: 1.6e-3
+      eta: 0.55
+      r1: 2.5e-4
+      r2: 2.5e-4
+      mixing: 1.0
+      binder_fraction: 0.05
+      kb: 0.4
+      material_fraction: 0.5
+      seed: 1
+    fixed:
+      Eb1: 4.0e+7
+      strain: 0.12
+      speed: 0.02
+    sweep:
+      Eb_ratio: [0.25, 1.0, 4.0]

@@ -40,6 +40,8 @@ properties:
         $ref: "#/definitions/shear_fragmentation"
       raft:
         $ref: "#/definitions/raft"
+      compression:
+        $ref: "#/definitions/compression"
 definitions:
   axis:
     description: "a sweep axis: a list of values, or {log: [lo, hi, n]} / {lin: [lo, hi, n]}"
@@ -265,3 +267,65 @@ definitions:
           realization: {$ref: "#/definitions/axis"}
           rho: {$ref: "#/definitions/axis"}
           area_fraction: {$ref: "#/definitions/axis"}
+  compression:
+    type: object
+    additionalProperties: false
+    required: [agglomerate, fixed, sweep]
+    properties:
+      enabled: {type: boolean, default: true}
+      engines:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [liggghts, yade]}
+        default: [liggghts, yade]
+      agglomerate:
+        type: object
+        additionalProperties: false
+        properties:
+          shape: {enum: [sphere, cylinder], default: sphere}
+          radius: {type: number, exclusiveMinimum: 0, description: "[m]"}
+          height: {type: number, exclusiveMinimum: 0, description: "cylinder height [m]"}
+          eta: {type: number, exclusiveMinimum: 0, maximum: 0.66, description: packing density}
+          r1: {type: number, exclusiveMinimum: 0}
+          r2: {type: number, exclusiveMinimum: 0}
+          mixing: {type: number, minimum: 0, maximum: 1, description: "volume fraction a of r1 (Eq. 7)"}
+          binder_fraction: {type: number, exclusiveMinimum: 0}
+          kb: {type: number, exclusiveMinimum: 0, maximum: 1}
+          material_fraction: {type: number, minimum: 0, maximum: 1, description: "fraction of bonds of material 2"}
+          density: {type: number, exclusiveMinimum: 0}
+          seed: {type: integer, minimum: 1}
+      fixed:
+        type: object
+        additionalProperties: false
+        properties:
+          Ep1: {type: number, exclusiveMinimum: 0}
+          Ep2: {type: number, exclusiveMinimum: 0}
+          nup: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+          e: {type: number, exclusiveMinimum: 0, maximum: 1}
+          mu: {type: number, minimum: 0}
+          Eb1: {type: number, exclusiveMinimum: 0}
+          Eb2: {type: number, exclusiveMinimum: 0}
+          nub1: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+          nub2: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+          smax1: {type: number, minimum: 0}
+          smax2: {type: number, minimum: 0}
+          tmax1: {type: number, minimum: 0}
+          tmax2: {type: number, minimum: 0}
+          beta: {type: number, minimum: 0}
+          speed: {type: number, exclusiveMinimum: 0, description: "plate speed [m/s]"}
+          strain: {type: number, exclusiveMinimum: 0, description: "plate travel / height"}
+          dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1}
+          samples: {type: integer, minimum: 10}
+      sweep:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        properties:
+          mixing: {$ref: "#/definitions/axis"}
+          material_fraction: {$ref: "#/definitions/axis"}
+          Eb_ratio: {$ref: "#/definitions/axis"}
+          Eb1: {$ref: "#/definitions/axis"}
+          Ep1: {$ref: "#/definitions/axis"}
+          speed: {$ref: "#/definitions/axis"}
+          seed: {$ref: "#/definitions/axis"}

@@ -39,6 +39,8 @@ def scene_targets():
             f"{RESULTS}/figures/shear_fragmentation_master_curves.png",
             f"{RESULTS}/shear_fragmentation/fit.csv",
         ]
+    if scene_enabled("compression"):
+        targets += [f"{RESULTS}/figures/compression_breakage.png"]
     if scene_enabled("raft"):
         targets += [f"{RESULTS}/figures/raft_cluster_statistics.png", f"{RESULTS}/raft/fit.csv"]
     return targets

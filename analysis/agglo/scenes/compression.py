@@ -287,3 +287,116 @@ def run_point(
         f"K = {r['stiffness']:.3g} N/m, E_b = {r['breakage_energy']:.3g} J, {nsteps} steps in {wall:.1f} s"
     )
     return summary
+
+
+GENERATOR_KEYS = ("mixing", "material_fraction", "binder_fraction", "kb", "eta", "seed")
+
+
+def sweep_point(
+    point: Mapping[str, float],
+    agglomerate: Mapping[str, Any],
+    fixed: Mapping[str, float],
+    engine: Mapping[str, Any],
+    which: str,
+    outputs: Mapping[str, str],
+) -> pd.DataFrame:
+    """A sweep point: build its agglomerate (generator keys of the point override ``agglomerate``)
+    next to the outputs, then run it in ``which``.
+
+    ``Eb_ratio`` in the point sets ``Eb2 = Eb_ratio * Eb1`` (seed Table 1: E_D/E_C).
+    """
+    gen = {**dict(agglomerate), **{k: v for k, v in point.items() if k in GENERATOR_KEYS}}
+    run = {k: v for k, v in point.items() if k not in GENERATOR_KEYS}
+    fixed = dict(fixed)
+    if "Eb_ratio" in run:
+        fixed["Eb2"] = float(run.pop("Eb_ratio")) * float({**FIXED_DEFAULTS, **fixed}["Eb1"])
+    out_dir = Path(outputs["summary"]).parent
+    prefix = out_dir / ".agglomerate" / "agg"
+    prefix.parent.mkdir(parents=True, exist_ok=True)
+    generate_agglomerate(gen, prefix)
+    outs = dict(outputs)
+    outs.setdefault("bonds", str(out_dir / "bonds.csv"))
+    summary = run_point(run, fixed, engine, prefix, outs, which=which)
+    for key, value in point.items():
+        if key not in summary:
+            summary.insert(1, key, float(value))
+    atomic_write_csv(outputs["summary"], summary)
+    shutil.rmtree(prefix.parent, ignore_errors=True)
+    return summary
+
+
+def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
+    """Force-displacement curves of every run and the breakage quantities against the first sweep axis."""
+    from ..analysis.figures import new_figure
+
+    table = pd.read_csv(summary)
+    axes_names = [
+        c
+        for c in table.columns
+        if c not in ("engine",)
+        and c
+        not in (
+            "breakage_force",
+            "breakage_displacement",
+            "breakage_energy",
+            "breakage_energy_per_mass",
+            "stiffness",
+            "breakage_strain",
+            "broken_fraction_at_breakage",
+            "largest_fragment",
+            "second_fragment",
+            "broken_fraction_final",
+            "wall_seconds",
+            "dt",
+            "steps",
+        )
+    ]
+    xname = axes_names[0] if axes_names else None
+    fig, axes = new_figure(4, width=3.9)
+    for f in curves:
+        c = pd.read_csv(f)
+        s = pd.read_csv(Path(f).with_name("summary.csv")).iloc[0]
+        style = "-" if s["engine"] == "liggghts" else "--"
+        label = f"{s['engine']}" + (f" {xname}={s[xname]:g}" if xname else "")
+        axes[0].plot(c["displacement"] * 1e3, c["force"], style, lw=1, label=label)
+    axes[0].set_xlabel("plate displacement [mm]")
+    axes[0].set_ylabel("force [N]")
+    axes[0].legend(fontsize=6)
+    for ax, q, lab in zip(
+        axes[1:],
+        ("breakage_force", "stiffness", "breakage_energy_per_mass"),
+        ("breakage force [N]", "stiffness [N/m]", "breakage energy per mass [J/kg]"),
+    ):
+        for eng, part in table.groupby("engine"):
+            part = part.sort_values(xname) if xname else part
+            ax.plot(
+                part[xname] if xname else np.arange(len(part)),
+                part[q],
+                "o-" if eng == "liggghts" else "s--",
+                label=eng,
+            )
+        ax.set_xlabel(xname or "run")
+        ax.set_ylabel(lab)
+        ax.legend(fontsize=6)
+    if xname == "Eb_ratio":
+        axes[2].text(
+            0.02,
+            0.95,
+            "seed 004 (7200-sphere cylinder): K = 15.721 E_D^0.729",
+            transform=axes[2].transAxes,
+            fontsize=6,
+            va="top",
+        )
+    axes[1].text(
+        0.02,
+        0.95,
+        "seed 004 (7200-sphere cylinder): ~215 N",
+        transform=axes[1].transAxes,
+        fontsize=6,
+        va="top",
+    )
+    fig.suptitle(f"compression of bonded agglomerates (seed 004): {len(table)} runs")
+    fig.tight_layout()
+    Path(figure).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(figure)
+    print(f"compression figures: {figure}")

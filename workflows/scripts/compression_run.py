@@ -1,0 +1,15 @@
+"""Snakemake script: one compression run (one engine, one parameter point)."""
+
+# agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
+from agglo.scenes.compression import sweep_point
+from agglo.workflow import log_to
+
+with log_to(snakemake.log[0]):
+    sweep_point(
+        point=dict(snakemake.params.point),
+        agglomerate=dict(snakemake.params.agglomerate),
+        fixed=dict(snakemake.params.fixed),
+        engine=dict(snakemake.params.engine),
+        which=snakemake.wildcards.engine,
+        outputs=dict(snakemake.output),
+    )
