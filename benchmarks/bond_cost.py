@@ -54,7 +54,9 @@ def main() -> None:
         (Path(tmp) / "bonds.txt").write_text("\n".join(lines) + "\n")
         for _ in range(args.repeat):
             for bonded in (0, 1):
-                out = run_deck(DECK, tmp, {"n": n, "nsteps": args.steps, "bonded": bonded}, timeout=1800).output
+                out = run_deck(
+                    DECK, tmp, {"n": n, "nsteps": args.steps, "bonded": bonded}, timeout=1800
+                ).output
                 t = timers(out)
                 if t[0] < best[bonded][0]:
                     best[bonded] = t
@@ -63,13 +65,17 @@ def main() -> None:
     bonded = best[1][0]
     per_bond = (bonded - plain) / (nb * args.steps)
     per_contact = pair / (nb * args.steps)
-    print(f"{n ** 3} spheres, {nb} touching neighbour pairs (= bonds), {args.steps} steps, best of {args.repeat}")
+    print(
+        f"{n ** 3} spheres, {nb} touching neighbour pairs (= bonds), {args.steps} steps, best of {args.repeat}"
+    )
     print("| case | loop time [s] | ratio |")
     print("|---|---|---|")
     print(f"| plain hertz + history | {plain:.3f} | 1.00 |")
     print(f"| + bond/bpm on every contact | {bonded:.3f} | {bonded / plain:.2f} |")
-    print(f"\nper bond and step: {per_bond * 1e9:.0f} ns; plain contact per contact and step (Pair timer): "
-          f"{per_contact * 1e9:.0f} ns; ratio {per_bond / per_contact:.2f}")
+    print(
+        f"\nper bond and step: {per_bond * 1e9:.0f} ns; plain contact per contact and step (Pair timer): "
+        f"{per_contact * 1e9:.0f} ns; ratio {per_bond / per_contact:.2f}"
+    )
 
 
 if __name__ == "__main__":
