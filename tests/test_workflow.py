@@ -105,6 +105,8 @@ def test_shipped_configs_are_valid(tmp_path: Path) -> None:
         "paper_erosion.yaml",
         "paper_shear_fragmentation.yaml",
         "paper_raft.yaml",
+        "paper_compression_mixing.yaml",
+        "paper_compression_cylinder.yaml",
     ):
         proc = snakemake(None, tmp_path, "-n", "--quiet", configfile=ROOT / "workflows" / "config" / name)
         assert proc.returncode == 0, proc.stdout[-3000:]
