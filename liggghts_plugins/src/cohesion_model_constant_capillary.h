@@ -41,6 +41,8 @@ COHESION_MODEL(COHESION_CONSTANT_CAPILLARY,constant/capillary,50)
 #include "modify.h"
 #include "neighbor.h"
 
+#include "agglo_model_support.h"
+
 namespace LIGGGHTS {
 namespace ContactModels {
 
@@ -75,9 +77,10 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
                               "the plain contact only");
       return;
     }
-    const double sigma = scalarProperty("surfaceTension", "sigma, surface tension [N/m]", 0., true, ">= 0");
-    sstar_ = scalarProperty("bridgeRuptureDistance", "s*, surface gap at which a bridge breaks [m]", 0., false,
-                            "> 0");
+    const double sigma = agglo::scalarProperty(lmp, caller(), "surfaceTension", "sigma, surface tension [N/m]", 0.,
+                                               HUGE_VAL, true, false, ">= 0");
+    sstar_ = agglo::scalarProperty(lmp, caller(), "bridgeRuptureDistance",
+                                   "s*, surface gap at which a bridge breaks [m]", 0., HUGE_VAL, false, false, "> 0");
     twopisigma_ = 2. * M_PI * sigma;
     readWetTypes();
     ensureCountsFix();
@@ -129,93 +132,15 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
   static const char *caller() { return "cohesion model constant/capillary"; }
 
   inline void addForce(double Fn, const double *en, ForceData &i_forces, ForceData &j_forces) const {
-    const double fx = Fn * en[0], fy = Fn * en[1], fz = Fn * en[2];
-    i_forces.delta_F[0] += fx;
-    i_forces.delta_F[1] += fy;
-    i_forces.delta_F[2] += fz;
-    j_forces.delta_F[0] -= fx;
-    j_forces.delta_F[1] -= fy;
-    j_forces.delta_F[2] -= fz;
+    agglo::addNormalForce(Fn, en, i_forces, j_forces);
   }
-
   // the same per-atom counters as richefeu/capillary/viscous (compute bridges/atom)
-  void ensureCountsFix() {
-    Fix *existing = modify->find_fix_id("agglo_bridge_counts");
-    fix_counts_ = existing && std::strcmp(existing->style, "property/atom") == 0
-                      ? static_cast<FixPropertyAtom *>(existing)
-                      : 0;
-    if (!fix_counts_) {
-      const char *fixarg[11] = {"agglo_bridge_counts", "all", "property/atom", "agglo_bridge_counts", "vector",
-                                "yes", "yes", "no", "0", "0", "0"};
-      fix_counts_ = modify->add_fix_property_atom(11, const_cast<char **>(fixarg), caller());
-      fix_counts_->just_created = 0;
-    }
-  }
-  inline void countBridge(int i, int j) {
-    if (!fix_counts_) return;
-    double **c = fix_counts_->array_atom;
-    if (i < atom->nlocal) c[i][0] += 1.;
-    if (j < atom->nlocal) c[j][0] += 1.;
-  }
-  inline void countLost(int i, int j) {
-    if (!fix_counts_) return;
-    double **c = fix_counts_->array_atom;
-    if (i < atom->nlocal) c[i][1] += 1.;
-    if (j < atom->nlocal) c[j][1] += 1.;
-  }
-
-  double scalarProperty(const char *name, const char *meaning, double lo, bool lo_incl, const char *allowed) {
-    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
-        modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller(), false));
-    char msg[512];
-    if (!fix) {
-      snprintf(msg, sizeof msg,
-               "%s needs 'fix ID all property/global %s scalar <value>' (%s, allowed %s); no such fix is defined",
-               caller(), name, meaning, allowed);
-      error->all(FLERR, msg);
-    }
-    const double value = fix->compute_scalar();
-    const bool ok = (lo_incl ? value >= lo : value > lo) && !std::isinf(value) && value == value;
-    if (!ok) {
-      snprintf(msg, sizeof msg, "%s: property %s = %g is not allowed (%s must be %s)", caller(), name, value, meaning,
-               allowed);
-      error->all(FLERR, msg);
-    }
-    return value;
-  }
-
-  void readWetTypes() {
-    const int ntypes = atom->ntypes;
-    wet_.assign(ntypes + 1, 1);
-    wet_[0] = 0;
-    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
-        modify->find_fix_property("wetTypes", "property/global", "peratomtype", 0, 0, caller(), false));
-    if (!fix) return;
-    char msg[512];
-    if (fix->size_vector != ntypes) {
-      snprintf(msg, sizeof msg, "%s: property wetTypes has %d values, but there are %d atom types", caller(),
-               fix->size_vector, ntypes);
-      error->all(FLERR, msg);
-    }
-    for (int t = 1; t <= ntypes; ++t) {
-      const double w = fix->compute_vector(t - 1);
-      if (w != 0. && w != 1.) {
-        snprintf(msg, sizeof msg, "%s: property wetTypes value %g for atom type %d is not allowed (0 = dry, 1 = wet)",
-                 caller(), w, t);
-        error->all(FLERR, msg);
-      }
-      wet_[t] = w == 1.;
-    }
-  }
-
-  double minWetRadius() const {
-    double rmin = HUGE_VAL;
-    for (int k = 0; k < atom->nlocal; ++k)
-      if (wet_[atom->type[k]] && atom->radius[k] < rmin) rmin = atom->radius[k];
-    double all = rmin;
-    MPI_Allreduce(&rmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
-    return all < HUGE_VAL ? all : 0.;
-  }
+  void ensureCountsFix() { fix_counts_ = agglo::bridgeCountsFix(lmp, caller()); }
+  inline void countBridge(int i, int j) { agglo::countPair(fix_counts_, 0, i, j, atom->nlocal); }
+  inline void countLost(int i, int j) { agglo::countPair(fix_counts_, 1, i, j, atom->nlocal); }
+  // optional: without wetTypes every type is wet
+  void readWetTypes() { wet_ = agglo::readTypeFlags(lmp, caller(), "wetTypes", false); }
+  double minWetRadius() const { return agglo::minRadiusOfTypes(lmp, wet_); }
 
   const bool is_wall_;
   int state_offset_;

@@ -45,6 +45,8 @@ COHESION_MODEL(COHESION_HAMAKER,hamaker,49)
 #include "modify.h"
 #include "neighbor.h"
 
+#include "agglo_model_support.h"
+
 namespace LIGGGHTS {
 namespace ContactModels {
 
@@ -147,13 +149,7 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
   static const char *caller() { return "cohesion model hamaker"; }
 
   inline void addForce(double Fn, const double *en, ForceData &i_forces, ForceData &j_forces) const {
-    const double fx = Fn * en[0], fy = Fn * en[1], fz = Fn * en[2];
-    i_forces.delta_F[0] += fx;
-    i_forces.delta_F[1] += fy;
-    i_forces.delta_F[2] += fz;
-    j_forces.delta_F[0] -= fx;
-    j_forces.delta_F[1] -= fy;
-    j_forces.delta_F[2] -= fz;
+    agglo::addNormalForce(Fn, en, i_forces, j_forces);
   }
 
   /* A per pair of types, flattened (ntypes+1)^2, index itype*(ntypes+1)+jtype */
@@ -200,35 +196,14 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
   }
 
   double scalarProperty(const char *name, const char *meaning, double lo, const char *allowed) {
-    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
-        modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller(), false));
-    char msg[512];
-    if (!fix) {
-      snprintf(msg, sizeof msg,
-               "%s needs 'fix ID all property/global %s scalar <value>' (%s, allowed %s); no such fix is defined",
-               caller(), name, meaning, allowed);
-      error->all(FLERR, msg);
-    }
-    const double value = fix->compute_scalar();
-    if (!(value > lo) || std::isinf(value)) {
-      snprintf(msg, sizeof msg, "%s: property %s = %g is not allowed (%s must be %s)", caller(), name, value, meaning,
-               allowed);
-      error->all(FLERR, msg);
-    }
-    return value;
+    return agglo::scalarProperty(lmp, caller(), name, meaning, lo, HUGE_VAL, false, false, allowed);
   }
 
   double minAttractingRadius() const {
     std::vector<char> attracts(ntypes_ + 1, 0);
     for (int i = 1; i <= ntypes_; ++i)
       for (int j = 1; j <= ntypes_; ++j) attracts[i] = attracts[i] || a_[i * (ntypes_ + 1) + j] > 0.;
-    double rmin = HUGE_VAL;
-    const int nlocal = atom->nlocal;
-    for (int k = 0; k < nlocal; ++k)
-      if (attracts[atom->type[k]] && atom->radius[k] < rmin) rmin = atom->radius[k];
-    double all = rmin;
-    MPI_Allreduce(&rmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
-    return all < HUGE_VAL ? all : 0.;
+    return agglo::minRadiusOfTypes(lmp, attracts);
   }
 
   const bool is_wall_;

@@ -40,6 +40,7 @@ COHESION_MODEL(COHESION_RICHEFEU_CAPILLARY_VISCOUS,richefeu/capillary/viscous,48
 #include "neighbor.h"
 #include "update.h"
 
+#include "agglo_model_support.h"
 #include "agglo_settings.h"
 
 namespace LIGGGHTS {
@@ -212,26 +213,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
  private:
   static const char *caller() { return "cohesion model richefeu/capillary/viscous"; }
 
-  /* per-atom counters [active bridges, bridges lost]; they migrate with the
-   * atoms and go into restart files ("yes"); read by compute bridges/atom.
-   * When the fix is (re)created after read_restart, LIGGGHTS restores its
-   * per-atom values from the restart file. */
-  void ensureCountsFix() {
-    Fix *existing = modify->find_fix_id("agglo_bridge_counts");
-    fix_counts_ = existing && std::strcmp(existing->style, "property/atom") == 0
-                      ? static_cast<FixPropertyAtom *>(existing)
-                      : 0;
-    if (!fix_counts_) {
-      // [0] bridges now, [1] lost since start, [2] bridges at the previous
-      // step (for the stable lubrication; communicated to ghosts)
-      const char *fixarg[11] = {"agglo_bridge_counts", "all", "property/atom", "agglo_bridge_counts", "vector",
-                                "yes", "yes", "no", "0", "0", "0"};
-      fix_counts_ = modify->add_fix_property_atom(11, const_cast<char **>(fixarg), caller());
-      // the counters start at 0 anyway; without this the first run's setup
-      // would reset them after the setup force pass has filled them
-      fix_counts_->just_created = 0;
-    }
-  }
+  // per-atom bridge counters, shared with compute bridges/atom
+  void ensureCountsFix() { fix_counts_ = agglo::bridgeCountsFix(lmp, caller()); }
 
   int stateOf(double *hist) const { return static_cast<int>(hist[state_offset_] + 0.5); }
 
@@ -334,89 +317,17 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   }
 
   inline void addForce(double Fn, const double *en, ForceData &i_forces, ForceData &j_forces) const {
-    const double fx = Fn * en[0], fy = Fn * en[1], fz = Fn * en[2];
-    i_forces.delta_F[0] += fx;
-    i_forces.delta_F[1] += fy;
-    i_forces.delta_F[2] += fz;
-    j_forces.delta_F[0] -= fx;
-    j_forces.delta_F[1] -= fy;
-    j_forces.delta_F[2] -= fz;
+    agglo::addNormalForce(Fn, en, i_forces, j_forces);
   }
-
-  // newton off: a pair with a ghost j is computed on both ranks, each counts
-  // its own local atom
-  inline void countActive(int i, int j) {
-    double **c = fix_counts_->array_atom;
-    const int nlocal = atom->nlocal;
-    if (i < nlocal) c[i][0] += 1.;
-    if (j < nlocal) c[j][0] += 1.;
-  }
-  inline void countLost(int i, int j) {
-    double **c = fix_counts_->array_atom;
-    const int nlocal = atom->nlocal;
-    if (i < nlocal) c[i][1] += 1.;
-    if (j < nlocal) c[j][1] += 1.;
-  }
+  inline void countActive(int i, int j) { agglo::countPair(fix_counts_, 0, i, j, atom->nlocal); }
+  inline void countLost(int i, int j) { agglo::countPair(fix_counts_, 1, i, j, atom->nlocal); }
 
   double scalarProperty(const char *name, const char *meaning, double lo, double hi, bool lo_incl, bool hi_incl,
                         const char *allowed) {
-    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
-        modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller(), false));
-    char msg[512];
-    if (!fix) {
-      snprintf(msg, sizeof msg,
-               "%s needs 'fix ID all property/global %s scalar <value>' (%s, allowed %s); no such fix is defined",
-               caller(), name, meaning, allowed);
-      error->all(FLERR, msg);
-    }
-    const double value = fix->compute_scalar();
-    const bool ok = (lo_incl ? value >= lo : value > lo) && (hi_incl ? value <= hi : value < hi) && value == value;
-    if (!ok) {
-      snprintf(msg, sizeof msg, "%s: property %s = %g is not allowed (%s must be %s)", caller(), name, value,
-               meaning, allowed);
-      error->all(FLERR, msg);
-    }
-    return value;
+    return agglo::scalarProperty(lmp, caller(), name, meaning, lo, hi, lo_incl, hi_incl, allowed);
   }
-
-  void readWetTypes() {
-    char msg[512];
-    const int ntypes = atom->ntypes;
-    FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
-        modify->find_fix_property("wetTypes", "property/global", "peratomtype", 0, 0, caller(), false));
-    if (!fix) {
-      snprintf(msg, sizeof msg,
-               "%s needs 'fix ID all property/global wetTypes peratomtype <w1> ... <w%d>' (one 0/1 flag per atom "
-               "type, 1 = wet); no such fix is defined",
-               caller(), ntypes);
-      error->all(FLERR, msg);
-    }
-    if (fix->size_vector != ntypes) {
-      snprintf(msg, sizeof msg, "%s: property wetTypes has %d values, but there are %d atom types (need one 0/1 flag per type)",
-               caller(), fix->size_vector, ntypes);
-      error->all(FLERR, msg);
-    }
-    wet_.assign(ntypes + 1, 0);
-    for (int t = 1; t <= ntypes; ++t) {
-      const double w = fix->compute_vector(t - 1);
-      if (w != 0. && w != 1.) {
-        snprintf(msg, sizeof msg, "%s: property wetTypes value %g for atom type %d is not allowed (must be 0 = dry or 1 = wet)",
-                 caller(), w, t);
-        error->all(FLERR, msg);
-      }
-      wet_[t] = w == 1.;
-    }
-  }
-
-  double minWetRadius() const {
-    double rmin = HUGE_VAL;
-    const int nlocal = atom->nlocal;
-    for (int k = 0; k < nlocal; ++k)
-      if (wet_[atom->type[k]] && atom->radius[k] < rmin) rmin = atom->radius[k];
-    double all = rmin;
-    MPI_Allreduce(&rmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
-    return all < HUGE_VAL ? all : 0.;
-  }
+  void readWetTypes() { wet_ = agglo::readTypeFlags(lmp, caller(), "wetTypes", true); }
+  double minWetRadius() const { return agglo::minRadiusOfTypes(lmp, wet_); }
 
   const bool is_wall_;
   int formation_;
