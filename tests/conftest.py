@@ -5,7 +5,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
+import subprocess
+import sys
+
 import pandas as pd
+import yaml
 import pytest
 from agglo.io import read_dump
 from agglo.liggghts import RunResult, have_mpirun, run_deck
@@ -86,3 +90,30 @@ def liggghts_error(result: RunResult) -> str:
     message = result.error_message()
     assert message, f"expected an ERROR, got:\n{result.output[-2000:]}"
     return message
+
+
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+
+def snakemake(
+    config: dict | None, tmp: Path, *args: str, configfile: Path | None = None
+) -> subprocess.CompletedProcess:
+    if configfile is None:
+        configfile = tmp / "config.yaml"
+        configfile.write_text(yaml.safe_dump(config))
+    return subprocess.run(
+        [
+            *SNAKEMAKE,
+            "--snakefile",
+            str(ROOT / "Snakefile"),
+            "--directory",
+            str(ROOT),
+            "--configfile",
+            str(configfile),
+            *args,
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        timeout=900,
+    )

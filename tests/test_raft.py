@@ -21,7 +21,7 @@ from agglo.io import read_dump
 from agglo.liggghts import run_deck
 from agglo.scenes import raft as scene
 from agglo.yade import run_script
-from conftest import DECKS, ROOT, liggghts_error
+from conftest import DECKS, ROOT, liggghts_error, snakemake
 
 R1, R2 = 1.0 / 2.05, 1.05 / 2.05  # the seed's radii: R_>/R_< = 1.05, R_< + R_> = D = 1
 F0 = 2 * math.pi * math.sqrt(R1 * R2)
@@ -300,11 +300,6 @@ def test_yade_script_rejects_unsupported_sstar(tmp_path: Path) -> None:
 
 def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
     """A tiny sweep through Snakemake: both engines, two shear rates, pooled fits and the figure."""
-    import subprocess
-    import sys
-
-    import yaml
-
     config = {
         "results": str(tmp_path / "res"),
         "engine": {"mpi_ranks": 1, "timeout_s": 300},
@@ -316,27 +311,7 @@ def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
             }
         },
     }
-    cfg = tmp_path / "c.yaml"
-    cfg.write_text(yaml.safe_dump(config))
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "snakemake",
-            "--snakefile",
-            str(ROOT / "Snakefile"),
-            "--directory",
-            str(ROOT),
-            "--configfile",
-            str(cfg),
-            "--cores",
-            "2",
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-        timeout=600,
-    )
+    proc = snakemake(config, tmp_path, "--cores", "2")
     assert proc.returncode == 0, proc.stdout[-3000:]
     res = tmp_path / "res"
     assert (res / "figures" / "raft_cluster_statistics.png").stat().st_size > 10_000

@@ -3,18 +3,15 @@
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
 from agglo import cca
 from agglo.analysis import fragments as frag
 from agglo.scenes import shear_fragmentation as scene
-from conftest import ROOT
+from conftest import snakemake
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
@@ -224,27 +221,7 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
             }
         },
     }
-    cfg = tmp_path / "c.yaml"
-    cfg.write_text(yaml.safe_dump(config))
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "snakemake",
-            "--snakefile",
-            str(ROOT / "Snakefile"),
-            "--directory",
-            str(ROOT),
-            "--configfile",
-            str(cfg),
-            "--cores",
-            "2",
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-        timeout=600,
-    )
+    proc = snakemake(config, tmp_path, "--cores", "2")
     assert proc.returncode == 0, proc.stdout[-3000:]
     res = tmp_path / "res"
     assert (res / "figures" / "shear_fragmentation_master_curves.png").stat().st_size > 10_000

@@ -136,17 +136,9 @@ TAU = MASS / (6.0 * math.pi * ETA * D / 2)
 TAU_R = 0.4 * MASS * (D / 2) ** 2 / (8.0 * math.pi * ETA * (D / 2) ** 3)
 
 
-def stokes_run(
-    tmp: Path,
-    name: str,
-    integrate: str,
-    dt: float,
-    nsteps: int,
-    nprocs: int = 1,
-    check: bool = True,
-    **overrides: object,
-):
-    variables = {
+def stokes_vars(integrate: str, dt: float, nsteps: int) -> dict[str, object]:
+    """Variables of tests/decks/stokes_particles.in: two spheres in a fixed box, gdot = 100/s."""
+    return {
         "d": D,
         "eta": ETA,
         "gdot": 100.0,
@@ -172,8 +164,20 @@ def stokes_run(
         "vyb": 0.0,
         "dim": 3,
         "fz": 0.0,
-        **overrides,
     }
+
+
+def stokes_run(
+    tmp: Path,
+    name: str,
+    integrate: str,
+    dt: float,
+    nsteps: int,
+    nprocs: int = 1,
+    check: bool = True,
+    **overrides: object,
+):
+    variables = {**stokes_vars(integrate, dt, nsteps), **overrides}
     work = tmp / name
     result = run_deck(DECKS / "stokes_particles.in", work, variables, nprocs=nprocs, timeout=120, check=check)
     if not check:
@@ -299,7 +303,9 @@ def test_drag_unknown_axis_and_double_integration_rejected(tmp_path: Path) -> No
     deck = tmp_path / "axis.in"
     text = (DECKS / "stokes_particles.in").read_text()
     deck.write_text(text.replace("origin ${y0}", "origin ${y0} flow w"))
-    res = run_deck(deck, tmp_path / "a", _stokes_vars(), timeout=60, check=False)
+    res = run_deck(
+        deck, tmp_path / "a", {**stokes_vars("explicit", 1e-4 * TAU, 1), "gdot": 1.0}, timeout=60, check=False
+    )
     assert "flow axis 'w' is not allowed (x, y or z)" in liggghts_error(res)
     # exact integration and fix nve/sphere on the same atoms
     res = stokes_run(tmp_path, "twice", "exact", TAU, 1, check=False, nve=1)
@@ -307,33 +313,3 @@ def test_drag_unknown_axis_and_double_integration_rejected(tmp_path: Path) -> No
     # explicit drag above its stability limit
     res = stokes_run(tmp_path, "unstable", "explicit", 2.5 * TAU, 1, check=False)
     assert "explicit drag is unstable" in liggghts_error(res)
-
-
-def _stokes_vars() -> dict[str, object]:
-    return {
-        "d": D,
-        "eta": ETA,
-        "gdot": 1.0,
-        "k": 6,
-        "integrate": "explicit",
-        "nve": 1,
-        "torque": "yes",
-        "dt": 1e-4 * TAU,
-        "nsteps": 1,
-        "every": 1,
-        "out": "s.txt",
-        "L": 0.01,
-        "le": 0,
-        "y0": 0.0,
-        "xa": 0.005,
-        "ya": 0.003,
-        "vxa": 0.0,
-        "vya": 0.0,
-        "wza": 0.0,
-        "xb": 0.004,
-        "yb": 0.007,
-        "vxb": 0.0,
-        "vyb": 0.0,
-        "dim": 3,
-        "fz": 0.0,
-    }

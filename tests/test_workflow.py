@@ -5,15 +5,12 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
 import yaml
-from conftest import ROOT
-
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+from conftest import ROOT, snakemake
 
 
 def tiny_config(results: Path, **engine: object) -> dict:
@@ -42,30 +39,6 @@ def tiny_config(results: Path, **engine: object) -> dict:
             }
         },
     }
-
-
-def snakemake(
-    config: dict | None, tmp: Path, *args: str, configfile: Path | None = None
-) -> subprocess.CompletedProcess:
-    if configfile is None:
-        configfile = tmp / "config.yaml"
-        configfile.write_text(yaml.safe_dump(config))
-    return subprocess.run(
-        [
-            *SNAKEMAKE,
-            "--snakefile",
-            str(ROOT / "Snakefile"),
-            "--directory",
-            str(ROOT),
-            "--configfile",
-            str(configfile),
-            *args,
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-        timeout=900,
-    )
 
 
 def planned_jobs(output: str) -> dict[str, int]:

@@ -132,6 +132,56 @@ def _write_csv(path: str, header: str, rows) -> None:
     os.replace(tmp, path)
 
 
+def material(kn: float, density: float):
+    """The raft mapping's ViscElCapMat (linear repulsion kn, Soulie bridge with a constant force to s* = 0.1 D).
+
+    kn is doubled in the material: YADE combines the two particles' values in series.
+    """
+    from yade.wrapper import ViscElCapMat
+
+    return ViscElCapMat(
+        kn=2.0 * kn,
+        ks=0.0,
+        cn=0.0,
+        cs=0.0,
+        frictionAngle=0.0,
+        density=density,
+        Capillar=True,
+        CapillarType="Soulie",
+        Vb=124.8,
+        gamma=21.96,
+        theta=-113.445,
+    )
+
+
+def engines(mu: float, ids: list) -> list:
+    """Collider (range 1.2: bridges outlive contact), the capillary law, the drag of the bodies ids
+    (LinearDragEngine, relative to the cell's flow, nu = mu/2 for 3 pi mu R) and the integrator."""
+    from yade.wrapper import (
+        Bo1_Sphere_Aabb,
+        ForceResetter,
+        Ig2_Sphere_Sphere_ScGeom,
+        InsertionSortCollider,
+        InteractionLoop,
+        Ip2_ViscElCapMat_ViscElCapMat_ViscElCapPhys,
+        Law2_ScGeom_ViscElCapPhys_Basic,
+        LinearDragEngine,
+        NewtonIntegrator,
+    )
+
+    return [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=1.2)], verletDist=0.1),
+        InteractionLoop(
+            [Ig2_Sphere_Sphere_ScGeom(interactionDetectionFactor=1.2)],
+            [Ip2_ViscElCapMat_ViscElCapMat_ViscElCapPhys()],
+            [Law2_ScGeom_ViscElCapPhys_Basic()],
+        ),
+        LinearDragEngine(nu=0.5 * mu, ids=ids),
+        NewtonIntegrator(damping=0.0),
+    ]
+
+
 def run(**kwargs) -> dict:
     """Run the raft scene in YADE and write its samples; keyword parameters as in ``DEFAULTS``.
 
@@ -173,21 +223,7 @@ def run(**kwargs) -> dict:
     particles, box = _initial_state(p)
 
     O.reset()
-    mat = O.materials.append(
-        ViscElCapMat(
-            kn=2.0 * p["kn"],
-            ks=0.0,
-            cn=0.0,
-            cs=0.0,
-            frictionAngle=0.0,
-            density=rho,
-            Capillar=True,
-            CapillarType="Soulie",
-            Vb=124.8,
-            gamma=21.96,
-            theta=-113.445,
-        )
-    )
+    mat = O.materials.append(material(p["kn"], rho))
     O.periodic = True
     O.cell.setBox(box, box, 5.0)
     ids = []
@@ -222,17 +258,7 @@ def run(**kwargs) -> dict:
             if i.isReal and getattr(i.phys, "liqBridgeCreated", False):
                 pairs.append((int(step), pid_of[order[i.id1]], pid_of[order[i.id2]]))
 
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=1.2)], verletDist=0.1),
-        InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom(interactionDetectionFactor=1.2)],
-            [Ip2_ViscElCapMat_ViscElCapMat_ViscElCapPhys()],
-            [Law2_ScGeom_ViscElCapPhys_Basic()],
-        ),
-        LinearDragEngine(nu=0.5 * mu, ids=ids),
-        NewtonIntegrator(damping=0.0),
-    ]
+    O.engines = engines(mu, ids)
     O.cell.homoDeform = 1
     O.cell.flipFlippable = True
     O.cell.velGrad = Matrix3(0, gdot, 0, 0, 0, 0, 0, 0, 0)

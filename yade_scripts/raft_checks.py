@@ -15,6 +15,7 @@ import sys
 # under `yade -x` __file__ is /usr/bin/yade; the script is sys.argv[0]
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__ if __file__.endswith(".py") else sys.argv[0])))
 
+import raft2d  # noqa: E402
 from raft2d import DEFAULTS  # noqa: E402
 from yade import Matrix3, O, utils  # noqa: E402
 from yade.wrapper import (  # noqa: E402
@@ -36,34 +37,10 @@ R1, R2 = 1.0 / 2.05, 1.05 / 2.05
 def _setup(box: float, rho: float, gdot: float = 0.0, dt: float = DEFAULTS["dt"]) -> int:
     ts = DEFAULTS["time_scale"]
     O.reset()
-    mat = O.materials.append(
-        ViscElCapMat(
-            kn=2.0 * DEFAULTS["kn"],
-            ks=0.0,
-            cn=0.0,
-            cs=0.0,
-            frictionAngle=0.0,
-            density=rho * ts * ts,
-            Capillar=True,
-            CapillarType="Soulie",
-            Vb=124.8,
-            gamma=21.96,
-            theta=-113.445,
-        )
-    )
+    mat = O.materials.append(raft2d.material(DEFAULTS["kn"], rho * ts * ts))
     O.periodic = True
     O.cell.setBox(box, box, 5.0)
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=1.2)], verletDist=0.1),
-        InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom(interactionDetectionFactor=1.2)],
-            [Ip2_ViscElCapMat_ViscElCapMat_ViscElCapPhys()],
-            [Law2_ScGeom_ViscElCapPhys_Basic()],
-        ),
-        LinearDragEngine(nu=0.5 * DEFAULTS["mu"] * ts, ids=[]),
-        NewtonIntegrator(damping=0.0),
-    ]
+    O.engines = raft2d.engines(DEFAULTS["mu"] * ts, [])
     O.cell.homoDeform = 1
     O.cell.velGrad = Matrix3(0, gdot / ts, 0, 0, 0, 0, 0, 0, 0)
     O.dt = dt * ts

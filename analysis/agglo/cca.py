@@ -357,6 +357,30 @@ def make_cca(n: int, df: float, kf: float, radius: float = 1.0, seed: int = 1, t
     return CCAResult(positions * 1.0, float(radius), float(df), float(kf), clusters, clamped, int(seed))
 
 
+def write_agglomerate_data(
+    positions: np.ndarray,
+    radius: float,
+    data: str | Path,
+    density: float,
+    box_half: float | None = None,
+    n_types: int = 1,
+) -> float:
+    """Write equal spheres (centres ``positions``) as a LIGGGHTS data file, atomically.
+
+    The box is a cube of half edge ``box_half`` (default 1.5 times the largest
+    distance of a sphere surface from the origin).  Returns that distance.
+    """
+    p = np.asarray(positions, dtype=float)
+    extent = float(np.max(np.linalg.norm(p, axis=1))) + radius
+    half = box_half if box_half is not None else 1.5 * extent
+    parts = pd.DataFrame({"x": p[:, 0], "y": p[:, 1], "z": p[:, 2], "d": 2.0 * radius})
+    data = Path(data)
+    tmp = data.with_name(data.name + ".tmp")
+    write_data(tmp, parts, (-half, half, -half, half, -half, half), density, ntypes=n_types)
+    tmp.replace(data)
+    return extent
+
+
 def write_cca(
     result: CCAResult,
     data: str | Path,
@@ -391,15 +415,8 @@ def write_cca(
     """
     from .workflow import atomic_write_csv
 
-    p = result.positions
     a = result.radius
-    extent = float(np.max(np.linalg.norm(p, axis=1))) + a
-    half = box_half if box_half is not None else 1.5 * extent
-    parts = pd.DataFrame({"x": p[:, 0], "y": p[:, 1], "z": p[:, 2], "d": 2.0 * a})
-    data = Path(data)
-    tmp = data.with_name(data.name + ".tmp")
-    write_data(tmp, parts, (-half, half, -half, half, -half, half), density, ntypes=n_types)
-    tmp.replace(data)
+    extent = write_agglomerate_data(result.positions, a, data, density, box_half, n_types)
     report = result.report()
     report["extent_over_a"] = extent / a
     atomic_write_csv(table, pd.DataFrame([report]))

@@ -56,7 +56,7 @@ inline void rotate_between(double *v, const double *a, const double *b) {
 
 FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), nmat_(0), beta_(0.), nb_(0), partner_(0), state_(0), fb_(0), nmax_fb_(0),
-      restarted_(false), every_(0) {
+      every_(0) {
   char msg[640];
   if (!atom->sphere_flag || !atom->rmass || !atom->omega || !atom->torque)
     error->all(FLERR, "fix bond/bpm needs finite-size spheres with mass (atom_style granular or sphere)");
@@ -95,10 +95,10 @@ FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
   // after read_restart the bonds (with their state) come back from the
   // restart file's per-atom data, which LIGGGHTS unpacks after this
   // constructor and which replaces whatever a bond list gave
-  restarted_ = modify->nfix_restart_peratom > 0;
+  const bool restarted = modify->nfix_restart_peratom > 0;
   if (!file_.empty())
     readBonds();
-  else if (!restarted_)
+  else if (!restarted)
     error->all(FLERR, "fix bond/bpm needs 'file <bond list>' (lines: id1 id2 r_b material [L0])");
 }
 

@@ -90,7 +90,6 @@ class FixBondBPM : public Fix {
   double **state_;   // [atom][k*NS + slot]
   double **fb_;      // bond forces and torques of the step, local + ghost [6]
   int nmax_fb_;
-  bool restarted_;
   int every_;
 
   void readBonds();

@@ -170,8 +170,12 @@ def run_point(
     prefix: str | Path,
     outputs: Mapping[str, str],
     which: str = "liggghts",
+    labels: Mapping[str, float] | None = None,
 ) -> pd.DataFrame:
     """One compression run (LIGGGHTS or YADE): force-displacement curve and the breakage summary.
+
+    ``labels``: more parameter columns for the summary (a sweep point's
+    generator keys, which the run itself does not use).
 
     Both engines write the same curve table (``t displacement force F_bottom
     intact broken``) and summary; LIGGGHTS also the bond table
@@ -232,58 +236,43 @@ def run_point(
     start = time.time()
     if which == "yade":
         curve = _yade(p, prefix, work, dt, engine)
-        wall = time.time() - start
-        summary = breakage.summarize(curve, height=h0, mass=float(agg["mass"]), bonds_total=int(agg["bonds"]))
-        summary["broken_fraction_final"] = float(curve["broken"].iloc[-1]) / int(agg["bonds"])
-        for key, value in point.items():
-            summary.insert(0, key, float(value))
-        summary.insert(0, "engine", which)
-        summary["wall_seconds"] = wall
-        summary["dt"] = dt
-        summary["steps"] = nsteps
-        atomic_write_csv(
-            outputs["curve"], curve[["t", "displacement", "force", "F_bottom", "intact", "broken"]]
+        bonds = None  # YADE reports bond counts only
+    else:
+        run_with_engine(repo_root() / DECK, work, variables, engine)
+        curve = pd.read_csv(
+            work / "curve.txt", sep=r"\s+", skiprows=1, names=["t", "F_top", "F_bottom", "intact", "broken"]
         )
-        if "bonds" in outputs:
-            atomic_write_csv(outputs["bonds"], pd.DataFrame(columns=["id1", "id2", "broken_step"]))
-        atomic_write_csv(outputs["summary"], summary)
-        shutil.rmtree(work, ignore_errors=True)
-        r = summary.iloc[0]
-        print(
-            f"compression run (yade): F_b = {r['breakage_force']:.3g} N at strain {r['breakage_strain']:.3g}, "
-            f"K = {r['stiffness']:.3g} N/m, {nsteps} steps in {wall:.1f} s"
-        )
-        return summary
-    run_with_engine(repo_root() / DECK, work, variables, engine)
+        curve["displacement"] = p["speed"] * curve["t"]
+        curve["force"] = curve["F_top"].abs()
+        bonds = pd.read_csv(work / "bonds_final.txt", sep=r"\s+", comment="#")
     wall = time.time() - start
-    curve = pd.read_csv(
-        work / "curve.txt", sep=r"\s+", skiprows=1, names=["t", "F_top", "F_bottom", "intact", "broken"]
-    )
-    curve["displacement"] = p["speed"] * curve["t"]
-    curve["force"] = curve["F_top"].abs()
-    bonds = pd.read_csv(work / "bonds_final.txt", sep=r"\s+", comment="#")
     summary = breakage.summarize(curve, height=h0, mass=float(agg["mass"]), bonds_total=int(agg["bonds"]))
-    parts = pd.read_csv(Path(str(prefix) + "_particles.csv"))
-    intact = bonds[bonds["broken_step"] < 0]
-    frag = breakage.fragments(
-        len(parts), intact[["id1", "id2"]].to_numpy() - 1, (parts["radius"] ** 3).to_numpy()
-    )
-    summary["largest_fragment"] = frag["weight"].iloc[0] / frag["weight"].sum()
-    summary["second_fragment"] = frag["weight"].iloc[1] / frag["weight"].sum() if len(frag) > 1 else 0.0
-    summary["broken_fraction_final"] = float((bonds["broken_step"] >= 0).mean())
-    for key, value in point.items():
+    if bonds is not None:
+        parts = pd.read_csv(Path(str(prefix) + "_particles.csv"))
+        intact = bonds[bonds["broken_step"] < 0]
+        frag = breakage.fragments(
+            len(parts), intact[["id1", "id2"]].to_numpy() - 1, (parts["radius"] ** 3).to_numpy()
+        )
+        summary["largest_fragment"] = frag["weight"].iloc[0] / frag["weight"].sum()
+        summary["second_fragment"] = frag["weight"].iloc[1] / frag["weight"].sum() if len(frag) > 1 else 0.0
+        summary["broken_fraction_final"] = float((bonds["broken_step"] >= 0).mean())
+    else:
+        summary["broken_fraction_final"] = float(curve["broken"].iloc[-1]) / int(agg["bonds"])
+    for key, value in {**dict(labels or {}), **dict(point)}.items():
         summary.insert(0, key, float(value))
     summary.insert(0, "engine", which)
     summary["wall_seconds"] = wall
     summary["dt"] = dt
     summary["steps"] = nsteps
     atomic_write_csv(outputs["curve"], curve[["t", "displacement", "force", "F_bottom", "intact", "broken"]])
-    atomic_write_csv(outputs["bonds"], bonds)
+    if "bonds" in outputs:
+        empty = pd.DataFrame(columns=["id1", "id2", "broken_step"])
+        atomic_write_csv(outputs["bonds"], bonds if bonds is not None else empty)
     atomic_write_csv(outputs["summary"], summary)
     shutil.rmtree(work, ignore_errors=True)
     r = summary.iloc[0]
     print(
-        f"compression run: F_b = {r['breakage_force']:.3g} N at strain {r['breakage_strain']:.3g}, "
+        f"compression run ({which}): F_b = {r['breakage_force']:.3g} N at strain {r['breakage_strain']:.3g}, "
         f"K = {r['stiffness']:.3g} N/m, E_b = {r['breakage_energy']:.3g} J, {nsteps} steps in {wall:.1f} s"
     )
     return summary
@@ -316,11 +305,8 @@ def sweep_point(
     generate_agglomerate(gen, prefix)
     outs = dict(outputs)
     outs.setdefault("bonds", str(out_dir / "bonds.csv"))
-    summary = run_point(run, fixed, engine, prefix, outs, which=which)
-    for key, value in point.items():
-        if key not in summary:
-            summary.insert(1, key, float(value))
-    atomic_write_csv(outputs["summary"], summary)
+    labels = {k: v for k, v in point.items() if k not in run}
+    summary = run_point(run, fixed, engine, prefix, outs, which=which, labels=labels)
     shutil.rmtree(prefix.parent, ignore_errors=True)
     return summary
 

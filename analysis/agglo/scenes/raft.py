@@ -22,7 +22,6 @@ import pandas as pd
 
 from .. import raft
 from ..analysis import clusters2d as c2
-from ..analysis import fitting
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from ..workflow import atomic_write_csv, atomic_write_json
@@ -85,7 +84,10 @@ def sampling_steps(p: Mapping[str, float]) -> tuple[int, int, int]:
     return nskip, every * int(p["samples"]), every
 
 
-def _liggghts(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mapping[str, Any]) -> float:
+Samples = tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame, float]  # frames, pairs, boxes, steps/s
+
+
+def _liggghts(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mapping[str, Any]) -> Samples:
     box = float(state.attrs["box"])
     raft.write_raft_data(work / "raft.data", state[["x", "y"]].to_numpy(), state["radius"].to_numpy(), box)
     radii = np.sort(state["radius"].unique())
@@ -115,13 +117,10 @@ def _liggghts(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: M
     boxes["L"] = box
     for t in (frames, pairs, boxes):
         t["step"] -= nskip
-    atomic_write_csv(work / "frames.csv", frames)
-    atomic_write_csv(work / "pairs.csv", pairs)
-    atomic_write_csv(work / "box.csv", boxes[["step", "L", "shift"]])
-    return (nskip + nsample) / wall
+    return frames, pairs, boxes[["step", "L", "shift"]], (nskip + nsample) / wall
 
 
-def _yade(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mapping[str, Any]) -> float:
+def _yade(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mapping[str, Any]) -> Samples:
     from ..yade import run_script
 
     raft.write_initial_csv(work / "initial.csv", state)
@@ -142,7 +141,8 @@ def _yade(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mappi
     ]
     run_script(repo_root() / YADE_SCRIPT, work, args, timeout=float(engine.get("timeout_s", 1800)))
     info = json.loads((work / "run.json").read_text())
-    return float(info["steps_per_second"])
+    tables = [pd.read_csv(work / f) for f in ("frames.csv", "pairs.csv", "box.csv")]
+    return tables[0], tables[1], tables[2], float(info["steps_per_second"])
 
 
 def read_frames_dump(path: str | Path) -> pd.DataFrame:
@@ -254,11 +254,8 @@ def run_point(
     work.mkdir(parents=True)
     atomic_write_json(outputs["params"], {"parameters": p, "engine": which, "tau": relaxation_time(p)})
     start = time.time()
-    sps = _liggghts(p, state, work, engine) if which == "liggghts" else _yade(p, state, work, engine)
+    frames, pairs, boxes, sps = (_liggghts if which == "liggghts" else _yade)(p, state, work, engine)
     wall = time.time() - start
-    frames = pd.read_csv(work / "frames.csv")
-    pairs = pd.read_csv(work / "pairs.csv")
-    boxes = pd.read_csv(work / "box.csv")
     clusters, euler = analyse_samples(frames, pairs, boxes, p["disk_eps"])
     bridges = clusters[clusters["method"] == "bridges"]
     dist = c2.cumulative_distribution(bridges["n"])
@@ -470,6 +467,3 @@ def master_curves(
     fig.savefig(figure)
     print(f"raft figures: {figure}")
     return fits
-
-
-__all__ = ["run_point", "master_curves", "pooled_fits", "analyse_samples", "fitting"]

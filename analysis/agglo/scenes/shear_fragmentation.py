@@ -193,13 +193,7 @@ def deck_variables(params: Mapping[str, float], limits: Mapping[str, float], dat
 def write_scaled_data(table: str | Path, radius: float, density: float, path: str | Path) -> None:
     """Write the unit-radius CCA table as a LIGGGHTS data file of spheres of ``radius``."""
     units = pd.read_csv(table)
-    res = cca.CCAResult(units[["x", "y", "z"]].to_numpy() * radius, radius, math.nan, math.nan, [], 0, 0)
-    p = res.positions
-    half = 1.5 * (float(np.max(np.linalg.norm(p, axis=1))) + radius)
-    from ..generator import write_data
-
-    parts = pd.DataFrame({"x": p[:, 0], "y": p[:, 1], "z": p[:, 2], "d": 2.0 * radius})
-    write_data(path, parts, (-half, half, -half, half, -half, half), density)
+    cca.write_agglomerate_data(units[["x", "y", "z"]].to_numpy() * radius, radius, path, density)
 
 
 def read_checks(path: str | Path) -> tuple[pd.DataFrame, bool]:
