@@ -62,6 +62,35 @@ def test_packing_density_within_one_percent_all_inside(which: str, request: pyte
         assert np.all(np.abs(p.x[:, 2]) + p.r <= 0.5 * c.height * (1 + 1e-12))
 
 
+@pytest.mark.parametrize(
+    "container, r1, r2, a",
+    [
+        (bpm.Container(3e-3, 6e-3), 0.25e-3, 0.25e-3, 1.0),  # the seed's cylinder, scaled
+        (bpm.Container(3e-3), 0.3e-3, 0.15e-3, 0.5),  # bidisperse sphere, unequal radii
+    ],
+)
+def test_cut_packing_reaches_the_seed_density(
+    container: bpm.Container, r1: float, r2: float, a: float
+) -> None:
+    """0.63 (seed 004 §3), beyond a walled packing: count density and the bulk union density within 1 %."""
+    p = bpm.cut_packing(container, 0.63, r1, r2, a, seed=1)
+    assert p.max_overlap < 5e-3
+    assert p.packing_density == pytest.approx(0.63, rel=0.01)
+    # independent: Monte-Carlo coverage of the container shrunk by the largest diameter (no rough surface)
+    shrink = 4 * max(r1, r2)
+    inner = bpm.Container(
+        container.radius - shrink, None if container.height is None else container.height - shrink
+    )
+    f, err = union_density(bpm.Packing(p.x, p.r, inner, 0, 0.0, 0.63))
+    assert abs(f - 0.63) < 0.01 * 0.63 + 3 * err
+    # bonds from it as from a walled packing: connected, binder within 1 %
+    net = bpm.bond_network(p, 0.1, kb=0.5, seed=1)
+    n = len(p.r)
+    graph = coo_matrix((np.ones(len(net.pairs)), (net.pairs[:, 0], net.pairs[:, 1])), shape=(n, n))
+    assert connected_components(graph, directed=False)[0] == 1
+    assert net.volume.sum() / np.sum(4 / 3 * math.pi * p.r**3) == pytest.approx(0.1, rel=0.01)
+
+
 @pytest.mark.parametrize("b", [0.05, 0.1])
 def test_bonds_connected_binder_volume_and_radius(sphere_packing: bpm.Packing, b: float) -> None:
     net = bpm.bond_network(sphere_packing, b, kb=0.4, material_fraction=0.3, seed=4)
@@ -131,6 +160,8 @@ def test_mean_radius_follows_eq10(a: float) -> None:
         (lambda: bpm.bidisperse_radii(1e-8, 0.6, R1, R2, 1.5, np.random.default_rng(1)), "mixing = 1.5"),
         (lambda: bpm.bidisperse_radii(1e-8, 0.6, -R1, R2, 0.5, np.random.default_rng(1)), "r1 = -0.0005"),
         (lambda: bpm.force_biased_packing(np.full(100, 1e-4), bpm.Container(5e-4)), "packing density"),
+        (lambda: bpm.cut_packing(bpm.Container(3e-3), 0.7, R1, R2, 0.5), "eta = 0.7"),
+        (lambda: bpm.cut_packing(bpm.Container(1e-3), 0.6, R1, R2, 0.5), "at least 8 radii"),
     ],
 )
 def test_generator_bad_input(call, word: str) -> None:
@@ -186,6 +217,23 @@ def test_breakage_point_skips_noise_below_the_drop() -> None:
     assert k == 6
 
 
+def test_breakage_point_skips_the_start_up_spike() -> None:
+    """A plate started at full speed: a spike of 3 % of F_b, a dip to 1 %, then the real loading."""
+    import pandas as pd
+    from agglo.analysis import breakage
+
+    k, fb = 3.0e5, 75.0
+    curve = _curve(k, fb)
+    f = curve["force"].to_numpy().copy()
+    f[1], f[2], f[3] = 0.03 * fb, 0.01 * fb, 0.01 * fb
+    spiky = pd.DataFrame({"displacement": curve["displacement"], "force": f})
+    row = breakage.summarize(spiky, height=20e-3, mass=1e-3).iloc[0]
+    assert row["breakage_force"] == pytest.approx(fb, abs=k * 2 * (fb / k) / 399)
+    assert row["stiffness"] == pytest.approx(k, rel=1e-9)
+    # the old rule (no floor) takes the spike
+    assert breakage.breakage_point(spiky, floor=0.0) == 1
+
+
 def test_fragments_over_intact_bonds() -> None:
     from agglo.analysis import breakage
 
@@ -193,3 +241,37 @@ def test_fragments_over_intact_bonds() -> None:
     table = breakage.fragments(6, pairs, weights=np.array([1, 1, 1, 5, 5, 1.0]))
     assert list(table["particles"]) == [2, 3, 1]
     assert list(table["weight"]) == [10.0, 3.0, 1.0]
+
+
+def test_time_step_bound_covers_the_bond_network_eigenfrequency(sphere_packing: bpm.Packing) -> None:
+    """The compression scene's bond-frequency bound is >= the largest eigenvalue of M^-1 K of the
+    axial bond network (assembled in 3D); for a dimer of unequal spheres it is 2 k / m_min >= k / mu."""
+    from agglo.scenes.compression import bond_frequency_bound
+
+    rho, e = 2500.0, 4e7
+    net = bpm.bond_network(sphere_packing, 0.1, kb=0.4, seed=1)
+    x, r = sphere_packing.x, sphere_packing.r
+    n = len(r)
+    k_mat = np.zeros((3 * n, 3 * n))
+    for (i, j), rb, length in zip(net.pairs, net.radius, net.length):
+        nv = (x[j] - x[i]) / np.linalg.norm(x[j] - x[i])
+        blk = e * math.pi * rb**2 / length * np.outer(nv, nv)
+        for a, b, sign in ((i, i, 1), (j, j, 1), (i, j, -1), (j, i, -1)):
+            k_mat[3 * a : 3 * a + 3, 3 * b : 3 * b + 3] += sign * blk
+    m = np.repeat(rho * 4 / 3 * math.pi * r**3, 3)
+    omega2 = float(np.linalg.eigvalsh(k_mat / np.sqrt(np.outer(m, m))).max())
+    bound = e * bond_frequency_bound(sphere_packing, net, rho)
+    assert omega2 <= bound * (1 + 1e-12)
+    assert omega2 > bound / 4  # not uselessly loose
+    # dimer of unequal spheres: exact omega^2 = k / mu, the bound 2 k / m_min
+    pk = bpm.Packing(
+        np.array([[0, 0, 0], [0, 0, 7e-4]]), np.array([R1, 0.2e-3]), bpm.Container(1e-2), 0, 0.0, 0.1
+    )
+    dimer = bpm.BondNetwork(
+        np.array([[0, 1]]), np.array([1e-4]), np.array([1]), np.array([7e-4]), np.zeros(1), 0, 0
+    )
+    m1, m2 = (rho * 4 / 3 * math.pi * rr**3 for rr in (R1, 0.2e-3))
+    k = e * math.pi * 1e-8 / 7e-4
+    exact = k * (1 / m1 + 1 / m2)
+    assert e * bond_frequency_bound(pk, dimer, rho) >= exact
+    assert e * bond_frequency_bound(pk, dimer, rho) == pytest.approx(2 * k / m2, rel=1e-12)

@@ -71,16 +71,53 @@ def test_schema_rejects_bad_config_naming_the_key(tmp_path: Path, change, key: s
     assert key in proc.stdout, proc.stdout[-3000:]
 
 
+def _with_compression(config: dict) -> dict:
+    default = yaml.safe_load((ROOT / "workflows" / "config" / "default.yaml").read_text())
+    config["scenes"]["compression"] = default["scenes"]["compression"]
+    return config
+
+
+@pytest.mark.parametrize(
+    "change, where, value",
+    [
+        (
+            lambda c: c["scenes"]["impact"]["sweep"].update(gamma=[1.0, -1.0]),
+            "scenes.impact.sweep.gamma",
+            "-1.0",
+        ),
+        (
+            lambda c: c["scenes"]["impact"]["sweep"].update(drupt_over_dmin={"lin": [0.0, 0.2, 3]}),
+            "scenes.impact.sweep.drupt_over_dmin",
+            "0.0",
+        ),
+        (
+            lambda c: _with_compression(c)["scenes"]["compression"]["sweep"].update(Eb_ratio=[1.0, 0.0]),
+            "scenes.compression.sweep.Eb_ratio",
+            "0.0",
+        ),
+        (
+            lambda c: _with_compression(c)["scenes"]["compression"]["sweep"].update(mixing=[0.5, 1.5]),
+            "scenes.compression.sweep.mixing",
+            "1.5",
+        ),
+    ],
+)
+def test_sweep_axis_values_are_checked_against_their_parameter(
+    tmp_path: Path, change, where: str, value: str
+) -> None:
+    """A value outside the swept parameter's range fails before any job runs, naming the axis."""
+    config = tiny_config(tmp_path / "results")
+    change(config)
+    proc = snakemake(config, tmp_path, "--cores", "1")
+    assert proc.returncode != 0
+    assert f"{where} value {value} is not allowed" in proc.stdout, proc.stdout[-3000:]
+    assert not (tmp_path / "results").exists()
+
+
 def test_shipped_configs_are_valid(tmp_path: Path) -> None:
-    for name in (
-        "default.yaml",
-        "paper_impact.yaml",
-        "paper_erosion.yaml",
-        "paper_shear_fragmentation.yaml",
-        "paper_raft.yaml",
-        "paper_compression_mixing.yaml",
-        "paper_compression_cylinder.yaml",
-    ):
+    names = sorted(p.name for p in (ROOT / "workflows" / "config").glob("*.yaml") if p.name != "schema.yaml")
+    assert {"default.yaml", "paper_compression_stiffness.yaml", "paper_raft.yaml"} <= set(names)
+    for name in names:
         proc = snakemake(None, tmp_path, "-n", "--quiet", configfile=ROOT / "workflows" / "config" / name)
         assert proc.returncode == 0, proc.stdout[-3000:]
 

@@ -30,6 +30,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -145,6 +146,147 @@ class Packing:
         return float(np.sum(4.0 / 3.0 * math.pi * self.r**3) / self.container.volume)
 
 
+def _relax(
+    x: np.ndarray,
+    r: np.ndarray,
+    eta: float,
+    tol: float,
+    max_iter: int,
+    contraction_steps: int,
+    relax: float,
+    confine: Any = None,
+    box: np.ndarray | None = None,
+) -> tuple[np.ndarray, int, float]:
+    """The force-biased iteration: push overlapping outer spheres apart while s falls to 1.
+
+    ``confine(x, s)`` keeps the centres in a walled container; ``box`` (side
+    lengths) makes the space periodic instead.  Returns centres, iterations
+    and the last largest relative overlap.
+    """
+    s0 = s = eta ** (-1.0 / 3.0)
+    rmax = float(r.max())
+    max_ov = math.inf
+    it = 0
+    while it < max_iter:
+        it += 1
+        tree = cKDTree(x, boxsize=box) if box is not None else cKDTree(x)
+        pairs = tree.query_pairs(2.0 * rmax * s, output_type="ndarray")
+        if len(pairs):
+            i, j = pairs[:, 0], pairs[:, 1]
+            d = x[j] - x[i]
+            if box is not None:
+                d -= box * np.round(d / box)
+            dist = np.linalg.norm(d, axis=1)
+            reach = s * (r[i] + r[j])
+            hit = dist < reach
+            i, j, d, dist, reach = i[hit], j[hit], d[hit], dist[hit], reach[hit]
+            true_ov = (r[i] + r[j] - dist) / np.minimum(r[i], r[j])
+            max_ov = float(true_ov.max()) if len(true_ov) else 0.0
+            n = d / np.maximum(dist, 1e-300)[:, None]
+            push = 0.5 * relax * (reach - dist)
+            disp = np.zeros_like(x)
+            np.add.at(disp, i, -push[:, None] * n)
+            np.add.at(disp, j, push[:, None] * n)
+            x = x + disp
+        else:
+            max_ov = 0.0
+        if box is not None:
+            x = np.mod(x, box)
+        if confine is not None:
+            x = confine(x, s)
+        if s <= 1.0 + 1e-12 and max_ov < tol:
+            break
+        s = max(1.0, s - (s0 - 1.0) / contraction_steps)
+    return x, it, max_ov
+
+
+def cut_packing(
+    container: Container,
+    eta: float,
+    r1: float,
+    r2: float,
+    mixing: float,
+    seed: int = 1,
+    tol: float = 5e-3,
+    max_iter: int = 20000,
+    contraction_steps: int = 500,
+    relax: float = 0.8,
+) -> Packing:
+    """A container-shaped piece cut from a periodic force-biased packing (no wall layer).
+
+    Spheres with the bidisperse radii of :func:`bidisperse_radii` fill the
+    container's bounding box, made periodic, at packing density ``eta``; the
+    force-biased iteration runs without walls, and the spheres whose
+    *centres* lie in the container are kept.  The piece has the bulk density
+    of the packing (up to the number fluctuation of a dense packing, well
+    below 1 % for thousands of spheres), which a walled packing cannot reach
+    near random close packing (its wall layer is looser); its surface is
+    rough: spheres stick out of the container by up to their radius, and
+    ``packing_density`` counts them whole.
+
+    Parameters
+    ----------
+    container : Container
+        Sphere or cylinder; its bounding box is the periodic cell.
+    eta : float
+        Packing density of the periodic packing, in (0, 0.66].
+    r1, r2, mixing : float
+        Radii [m] and the volume fraction a of r1 (seed Eq. 7).
+    seed : int
+        Random seed of the radii and the initial placement.
+    tol, max_iter, contraction_steps, relax
+        As in :func:`force_biased_packing`.
+
+    Returns
+    -------
+    Packing
+        ``info`` holds the cell and the number of spheres in it.
+
+    Raises
+    ------
+    ValueError
+        For eta outside (0, 0.66], or a cell smaller than four of the largest spheres.
+    """
+    if not 0 < eta <= 0.66:
+        raise ValueError(f"eta = {eta!r} is not allowed: the packing density must be in (0, 0.66]")
+    half_h = 0.5 * container.height if container.height is not None else container.radius
+    box = np.array([2 * container.radius, 2 * container.radius, 2 * half_h])
+    if box.min() < 8.0 * max(r1, r2):
+        raise ValueError(
+            f"the container ({box.min():.3g} m across) is not allowed: it must be at least 8 radii across"
+        )
+    rng = np.random.default_rng(seed)
+    r = bidisperse_radii(float(np.prod(box)), eta, r1, r2, mixing, rng)
+    eta_box = float(np.sum(4.0 / 3.0 * math.pi * r**3) / np.prod(box))
+    x = rng.uniform(0.0, 1.0, (len(r), 3)) * box
+    x, it, _ = _relax(x, r, eta_box, tol, max_iter, contraction_steps, relax, box=box)
+    c = x - 0.5 * box
+    if container.height is None:
+        keep = np.linalg.norm(c, axis=1) <= container.radius
+    else:
+        keep = (np.linalg.norm(c[:, :2], axis=1) <= container.radius) & (np.abs(c[:, 2]) <= half_h)
+    xk, rk = c[keep], r[keep]
+    return Packing(
+        xk,
+        rk,
+        container,
+        it,
+        _max_overlap(xk, rk),
+        eta,
+        info={"boundary": "cut", "cell": box.tolist(), "cell_spheres": len(r), "cell_density": eta_box},
+    )
+
+
+def _max_overlap(x: np.ndarray, r: np.ndarray) -> float:
+    """Largest overlap of two spheres relative to the smaller radius (0 when none touch)."""
+    pairs = cKDTree(x).query_pairs(2.0 * float(r.max()), output_type="ndarray")
+    if not len(pairs):
+        return 0.0
+    dist = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1)
+    ov = (r[pairs[:, 0]] + r[pairs[:, 1]] - dist) / np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
+    return max(0.0, float(ov.max()))
+
+
 def force_biased_packing(
     radii: np.ndarray,
     container: Container,
@@ -194,42 +336,18 @@ def force_biased_packing(
         raise ValueError("the cylinder is lower than the largest sphere")
     rng = np.random.default_rng(seed)
     x = container.random_points(len(r), r, rng)
-    s0 = s = eta ** (-1.0 / 3.0)
-    rmax = float(r.max())
-    max_ov = math.inf
-    it = 0
-    while it < max_iter:
-        it += 1
-        tree = cKDTree(x)
-        pairs = tree.query_pairs(2.0 * rmax * s, output_type="ndarray")
-        if len(pairs):
-            i, j = pairs[:, 0], pairs[:, 1]
-            d = x[j] - x[i]
-            dist = np.linalg.norm(d, axis=1)
-            reach = s * (r[i] + r[j])
-            hit = dist < reach
-            i, j, d, dist, reach = i[hit], j[hit], d[hit], dist[hit], reach[hit]
-            true_ov = (r[i] + r[j] - dist) / np.minimum(r[i], r[j])
-            max_ov = float(true_ov.max()) if len(true_ov) else 0.0
-            n = d / np.maximum(dist, 1e-300)[:, None]
-            push = 0.5 * relax * (reach - dist)
-            disp = np.zeros_like(x)
-            np.add.at(disp, i, -push[:, None] * n)
-            np.add.at(disp, j, push[:, None] * n)
-            x = x + disp
-        else:
-            max_ov = 0.0
-        x = container.push_inside(x, s * r if s > 1.0 else r)
-        if s <= 1.0 + 1e-12 and max_ov < tol:
-            break
-        s = max(1.0, s - (s0 - 1.0) / contraction_steps)
+    x, it, _ = _relax(
+        x,
+        r,
+        eta,
+        tol,
+        max_iter,
+        contraction_steps,
+        relax,
+        confine=lambda y, s: container.push_inside(y, s * r if s > 1.0 else r),
+    )
     x = container.push_inside(x, r)
-    # final overlap of the true spheres
-    pairs = cKDTree(x).query_pairs(2.0 * rmax, output_type="ndarray")
-    if len(pairs):
-        dist = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1)
-        ov = (r[pairs[:, 0]] + r[pairs[:, 1]] - dist) / np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
-        max_ov = max(0.0, float(ov.max()))
+    max_ov = _max_overlap(x, r)
     return Packing(x, r, container, it, max_ov, eta)
 
 

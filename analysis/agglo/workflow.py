@@ -48,6 +48,72 @@ def expand_axis(axis: Any) -> list[float]:
     )
 
 
+def axis_parameter_schema(scene_schema: Mapping[str, Any], axis: str) -> tuple[str, dict[str, Any]] | None:
+    """The schema of the parameter a sweep axis sets: the property ``axis`` of one of the
+    scene's parameter sections (``fixed``, ``agglomerate``, ``bed``), and that section's name."""
+    for section in ("fixed", "agglomerate", "bed"):
+        props = scene_schema.get("properties", {}).get(section, {}).get("properties", {})
+        if axis in props:
+            return section, dict(props[axis])
+    return None
+
+
+def validate_sweep_axes(config: Mapping[str, Any], schema: Mapping[str, Any]) -> None:
+    """Check every value of every sweep axis against the schema of the parameter it sweeps.
+
+    One schema definition per parameter serves both places: a value in a
+    sweep axis must be allowed where the parameter is given once (``fixed``,
+    ``agglomerate`` or ``bed``).  Runs before any job (the Snakefile calls it
+    after the schema validation), so a bad value fails the dry run.
+
+    Raises
+    ------
+    ValueError
+        Naming the axis (``scenes.<scene>.sweep.<axis>``), the value and the
+        allowed range; also for an axis without a parameter schema.
+    """
+    import jsonschema
+
+    scenes_schema = schema["properties"]["scenes"]["properties"]
+    for scene, cfg in (config.get("scenes") or {}).items():
+        if scene not in scenes_schema or not isinstance(cfg, Mapping):
+            continue
+        scene_schema = schema.get("definitions", {}).get(scene) or scenes_schema[scene]
+        if "$ref" in scene_schema:
+            scene_schema = schema["definitions"][scene_schema["$ref"].rsplit("/", 1)[-1]]
+        for axis, spec in (cfg.get("sweep") or {}).items():
+            found = axis_parameter_schema(scene_schema, axis)
+            where = f"scenes.{scene}.sweep.{axis}"
+            if found is None:
+                raise ValueError(f"config: {where} sweeps no known parameter of scene {scene!r}")
+            section, pschema = found
+            pschema.pop("default", None)
+            what = pschema.pop("description", None)
+            for value in expand_axis(spec):
+                v: float | int = (
+                    int(value) if pschema.get("type") == "integer" and float(value).is_integer() else value
+                )
+                try:
+                    jsonschema.validate(v, pschema)
+                except jsonschema.ValidationError as err:
+                    allowed = ", ".join(
+                        f"{k} {pschema[k]!r}"
+                        for k in (
+                            "type",
+                            "minimum",
+                            "exclusiveMinimum",
+                            "maximum",
+                            "exclusiveMaximum",
+                            "enum",
+                        )
+                        if k in pschema
+                    )
+                    raise ValueError(
+                        f"config: {where} value {value!r} is not allowed: {err.message}; "
+                        f"{axis} ({what or section + '.' + axis}) allows {allowed}"
+                    ) from None
+
+
 def sweep_table(sweep: Mapping[str, Any]) -> pd.DataFrame:
     """Cartesian product of the sweep axes, one row per parameter point.
 

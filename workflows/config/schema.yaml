@@ -284,6 +284,7 @@ definitions:
         additionalProperties: false
         properties:
           shape: {enum: [sphere, cylinder], default: sphere}
+          packing: {enum: [walls, cut], default: walls, description: "walls: packed inside the container; cut: cut from a periodic packing (bulk density, rough surface)"}
           radius: {type: number, exclusiveMinimum: 0, description: "[m]"}
           height: {type: number, exclusiveMinimum: 0, description: "cylinder height [m]"}
           eta: {type: number, exclusiveMinimum: 0, maximum: 0.66, description: packing density}
@@ -313,6 +314,7 @@ definitions:
           tmax1: {type: number, minimum: 0}
           tmax2: {type: number, minimum: 0}
           beta: {type: number, minimum: 0}
+          Eb_ratio: {type: number, exclusiveMinimum: 0, description: "E_D/E_C: sets Eb2 = Eb_ratio Eb1"}
           speed: {type: number, exclusiveMinimum: 0, description: "plate speed [m/s]"}
           strain: {type: number, exclusiveMinimum: 0, description: "plate travel / height"}
           dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1}

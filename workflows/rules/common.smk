@@ -10,9 +10,13 @@ from snakemake.utils import Paramspace, validate
 AGGLO_ANALYSIS = str(Path(workflow.basedir) / "analysis")
 sys.path.insert(0, AGGLO_ANALYSIS)
 os.environ.update(PYTHONPATH=os.pathsep.join(p for p in (AGGLO_ANALYSIS, os.getenv("PYTHONPATH")) if p))
-from agglo.workflow import sweep_table  # noqa: E402
+from agglo.workflow import sweep_table, validate_sweep_axes  # noqa: E402
 
 validate(config, "../config/schema.yaml")
+import yaml  # noqa: E402
+
+with open(Path(workflow.basedir) / "workflows" / "config" / "schema.yaml") as _schema:
+    validate_sweep_axes(config, yaml.safe_load(_schema))
 
 RESULTS = config.get("results", "results")
 ENGINE = config.get("engine", {})

@@ -7,10 +7,13 @@ bond tables; output: DataFrames.
 Definitions
 -----------
 breakage point
-    The first local maximum of the force after which the force drops by at
+    The first local maximum of the force, of at least ``floor`` (default
+    20 %) of the curve's largest force, after which the force drops by at
     least ``drop`` (default 10 %) of that maximum before it rises above it
     again; if none, the global maximum.  Breakage force ``F_b`` and
-    displacement ``s_b`` there.
+    displacement ``s_b`` there.  The floor skips the start-up transient of a
+    plate set moving at full speed (a force spike of a few % of F_b at the
+    seed's scale, followed by a dip while the plate seats).
 breakage energy
     Work of the plate up to the breakage point, the trapezoidal integral of
     F ds from 0 to s_b; also per mass of the agglomerate.
@@ -32,14 +35,15 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 
-def breakage_point(curve: pd.DataFrame, drop: float = 0.1) -> int:
+def breakage_point(curve: pd.DataFrame, drop: float = 0.1, floor: float = 0.2) -> int:
     """Row position (0-based, in displacement order) of the breakage point; see the module doc."""
     c = curve.sort_values("displacement")
     f = c["force"].to_numpy(dtype=float)
     if len(f) == 0:
         raise ValueError("breakage_point: the force-displacement curve is empty")
+    least = floor * float(np.max(f))
     for k in range(1, len(f) - 1):
-        if f[k] >= f[k - 1] and f[k] > f[k + 1]:
+        if f[k] >= least and f[k] >= f[k - 1] and f[k] > f[k + 1]:
             after = f[k + 1 :]
             above = np.flatnonzero(after > f[k])
             window = after[: above[0]] if len(above) else after
@@ -55,6 +59,7 @@ def summarize(
     drop: float = 0.1,
     fit_range: tuple[float, float] = (0.1, 0.5),
     bonds_total: int | None = None,
+    floor: float = 0.2,
 ) -> pd.DataFrame:
     """Breakage force, energy (and per mass), stiffness, strain and broken fraction of one test.
 
@@ -70,6 +75,8 @@ def summarize(
         Relative drop after a maximum that marks breakage.
     fit_range : tuple of float
         Force range (fractions of F_b) of the stiffness fit.
+    floor : float
+        Smallest maximum (fraction of the largest force) that can be the breakage point.
     bonds_total : int, optional
         Bonds at the start (for the broken fraction at breakage).
 
@@ -83,7 +90,7 @@ def summarize(
     if not height > 0 or not mass > 0:
         raise ValueError(f"height = {height!r} and mass = {mass!r} must be > 0")
     c = curve.sort_values("displacement").reset_index(drop=True)
-    k = breakage_point(c, drop)
+    k = breakage_point(c, drop, floor)
     s = c["displacement"].to_numpy(float)
     f = c["force"].to_numpy(float)
     fb, sb = float(f[k]), float(s[k])

@@ -41,6 +41,7 @@ AGGLOMERATE_DEFAULTS: dict[str, Any] = {
     "material_fraction": 0.0,
     "density": 2500.0,
     "seed": 1,
+    "packing": "walls",
 }
 
 FIXED_DEFAULTS: dict[str, float] = {
@@ -71,10 +72,14 @@ def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str
     start = time.time()
     rng = np.random.default_rng(int(c["seed"]))
     cont = bpm.Container(float(c["radius"]), float(c["height"]) if c["shape"] == "cylinder" else None)
-    radii = bpm.bidisperse_radii(
-        cont.volume, float(c["eta"]), float(c["r1"]), float(c["r2"]), float(c["mixing"]), rng
-    )
-    packing = bpm.force_biased_packing(radii, cont, seed=int(c["seed"]))
+    sizes = (float(c["eta"]), float(c["r1"]), float(c["r2"]), float(c["mixing"]))
+    if c["packing"] == "cut":
+        packing = bpm.cut_packing(cont, *sizes, seed=int(c["seed"]))
+    elif c["packing"] == "walls":
+        radii = bpm.bidisperse_radii(cont.volume, *sizes, rng)
+        packing = bpm.force_biased_packing(radii, cont, seed=int(c["seed"]))
+    else:
+        raise ValueError(f"packing = {c['packing']!r} is not allowed: use 'walls' or 'cut'")
     net = bpm.bond_network(
         packing,
         float(c["binder_fraction"]),
@@ -91,6 +96,9 @@ def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str
             "z_min": float(np.min(packing.x[:, 2] - packing.r)),
             "z_max": float(np.max(packing.x[:, 2] + packing.r)),
             "r_max": float(packing.r.max()),
+            "r_min": float(packing.r.min()),
+            "density": float(c["density"]),
+            "bond_frequency_bound": bond_frequency_bound(packing, net, float(c["density"])),
             "longest_bond": float(net.length.max()),
             "extent": float(cont.radius),
         }
@@ -115,14 +123,40 @@ def _plate(path: Path, z: float, half: float) -> None:
     path.write_text("\n".join(lines + ["endsolid plate"]) + "\n")
 
 
+def bond_frequency_bound(packing: bpm.Packing, bonds: bpm.BondNetwork, density: float) -> float:
+    """``max_i 2 sum_j (A_b/L0)_ij / m_i`` [1/(kg m)]: times the largest bond modulus, an upper
+    bound of the bond network's squared angular frequency (Gershgorin's circle theorem for
+    M^-1 K with axial bond stiffnesses E A_b / L0)."""
+    m = density * 4.0 / 3.0 * math.pi * packing.r**3
+    a_over_l = math.pi * bonds.radius**2 / np.maximum(bonds.length, 1e-300)
+    s = np.zeros(len(m))
+    np.add.at(s, bonds.pairs[:, 0], a_over_l)
+    np.add.at(s, bonds.pairs[:, 1], a_over_l)
+    return float(np.max(2.0 * s / m))
+
+
 def time_step(p: Mapping[str, float], agg: Mapping[str, float]) -> float:
-    """``dt_safety`` times the smallest of the bond axial period 2 pi (m/k)^1/2 and the Rayleigh time."""
-    rmin = float(agg["mean_radius"]) * 0.5 if "mean_radius" in agg else 1e-4
+    """``dt_safety`` times the smaller of the bond network's shortest period and the Rayleigh time.
+
+    The period is ``2 pi / omega_max`` with ``omega_max^2 = max(Eb) w`` from
+    the agglomerate's :func:`bond_frequency_bound` ``w`` (times
+    ``max(1, 1.25/(1+nu_b))``: a bond's shear stiffness G A/L0 acting on a
+    sphere's rotation, lever r and inertia 0.4 m r^2, can be the faster
+    mode); the Rayleigh time ``pi r_min (rho/G)^1/2 / (0.1631 nu + 0.8766)``
+    of the smallest sphere.  Agglomerates written before ``r_min`` and ``w``
+    were recorded fall back to a conservative guess from the mean radius.
+    """
     rho = float(agg.get("density", 2500.0))
-    m = rho * 4 / 3 * math.pi * rmin**3
-    rb = 0.4 * rmin
-    k_bond = max(p["Eb1"], p["Eb2"]) * math.pi * rb * rb / (2 * rmin)
-    t_bond = 2 * math.pi * math.sqrt(m / k_bond)
+    eb = max(p["Eb1"], p["Eb2"])
+    if "bond_frequency_bound" in agg and "r_min" in agg:
+        rmin = float(agg["r_min"])
+        shear = max(1.0, 1.25 / (1.0 + min(p["nub1"], p["nub2"])))
+        t_bond = 2 * math.pi / math.sqrt(eb * shear * float(agg["bond_frequency_bound"]))
+    else:
+        rmin = float(agg["mean_radius"]) * 0.5 if "mean_radius" in agg else 1e-4
+        m = rho * 4 / 3 * math.pi * rmin**3
+        rb = 0.4 * rmin
+        t_bond = 2 * math.pi * math.sqrt(m / (eb * math.pi * rb * rb / (2 * rmin)))
     g = max(p["Ep1"], p["Ep2"]) / (2 * (1 + p["nup"]))
     t_rayleigh = math.pi * rmin * math.sqrt(rho / g) / (0.1631 * p["nup"] + 0.8766)
     return p["dt_safety"] * min(t_bond, t_rayleigh)
@@ -261,6 +295,8 @@ def run_point(
     for key, value in {**dict(labels or {}), **dict(point)}.items():
         summary.insert(0, key, float(value))
     summary.insert(0, "engine", which)
+    for key in ("particles", "bonds", "coordination_mean", "coordination_sd", "packing_density"):
+        summary[key] = float(agg[key])
     summary["wall_seconds"] = wall
     summary["dt"] = dt
     summary["steps"] = nsteps
@@ -297,8 +333,10 @@ def sweep_point(
     gen = {**dict(agglomerate), **{k: v for k, v in point.items() if k in GENERATOR_KEYS}}
     run = {k: v for k, v in point.items() if k not in GENERATOR_KEYS}
     fixed = dict(fixed)
-    if "Eb_ratio" in run:
-        fixed["Eb2"] = float(run.pop("Eb_ratio")) * float({**FIXED_DEFAULTS, **fixed}["Eb1"])
+    ratio = run.pop("Eb_ratio", fixed.pop("Eb_ratio", None))
+    if ratio is not None:
+        eb1 = float(run.get("Eb1", {**FIXED_DEFAULTS, **fixed}["Eb1"]))
+        fixed["Eb2"] = float(ratio) * eb1
     out_dir = Path(outputs["summary"]).parent
     prefix = out_dir / ".agglomerate" / "agg"
     prefix.parent.mkdir(parents=True, exist_ok=True)
@@ -311,78 +349,168 @@ def sweep_point(
     return summary
 
 
-def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
-    """Force-displacement curves of every run and the breakage quantities against the first sweep axis."""
-    from ..analysis.figures import new_figure
+SWEEP_AXES = ("mixing", "material_fraction", "Eb_ratio", "Eb1", "Ep1", "speed", "seed")
+"""Sweep axes of the schema, in the order their panels are drawn."""
 
-    table = pd.read_csv(summary)
-    axes_names = [
-        c
-        for c in table.columns
-        if c not in ("engine",)
-        and c
-        not in (
-            "breakage_force",
-            "breakage_displacement",
-            "breakage_energy",
-            "breakage_energy_per_mass",
-            "stiffness",
-            "breakage_strain",
-            "broken_fraction_at_breakage",
-            "largest_fragment",
-            "second_fragment",
-            "broken_fraction_final",
-            "wall_seconds",
-            "dt",
-            "steps",
-        )
+AXIS_LABELS = {
+    "mixing": "mixing ratio a (volume fraction of r1)",
+    "material_fraction": "bond fraction of material 2, K_DC,N",
+    "Eb_ratio": "bond modulus ratio E_D/E_C, K_DC,E",
+    "Eb1": "bond Young's modulus E_D [Pa]",
+    "Ep1": "particle Young's modulus E_A [Pa]",
+    "speed": "plate speed [m/s]",
+}
+
+QUANTITIES = (
+    ("breakage_force", "breakage force [N]"),
+    ("stiffness", "stiffness [N/m]"),
+    ("breakage_strain", "strain at breakage"),
+    ("breakage_energy_per_mass", "breakage energy per mass [J/kg]"),
+)
+
+
+def seed_reference(axis: str, quantity: str) -> tuple[Any, str] | None:
+    """The seed's published relation for a (sweep axis, quantity) panel, or None.
+
+    Seed 004 §3 (cylinder of 10 mm x 20 mm, 7200 spheres of 0.5 mm):
+    Eq. 13 ``K = 15.721 E_D^0.729`` and Eq. 14 ``eps = 2078.5 E_D^-0.789``
+    (printed with exponent +0.789, which would make the strain grow with E_D
+    against the text and Fig. 11; the sign is read as negative), both for E_D
+    in Pa; the breakage force ~215 N for one bond material at any E_D and
+    183 N at the minimum (K_DC,E = 4, K_DC,N = 0.5, §3.2).
+    Returns ``(callable or constant, label)``.
+    """
+    if axis == "Eb1" and quantity == "stiffness":
+        return (lambda e: 15.721 * np.asarray(e) ** 0.729), "seed Eq. 13: 15.721 E_D^0.729"
+    if axis == "Eb1" and quantity == "breakage_strain":
+        return (lambda e: 2078.5 * np.asarray(e) ** -0.789), "seed Eq. 14: 2078.5 E_D^-0.789"
+    if axis in ("Eb_ratio", "material_fraction", "Eb1") and quantity == "breakage_force":
+        return 215.0, "seed §3: ~215 N (one bond material)"
+    return None
+
+
+def sweep_means(table: pd.DataFrame, axis: str) -> pd.DataFrame:
+    """Mean and standard deviation of the breakage quantities over realizations (``seed``)
+    for each engine, value of ``axis`` and combination of the other varying axes.
+
+    Returns a DataFrame with the group columns, ``<q>`` and ``<q>_sd`` for
+    each quantity, and ``n`` (runs in the group).
+    """
+    others = [
+        a for a in SWEEP_AXES if a in table.columns and a not in (axis, "seed") and table[a].nunique() > 1
     ]
-    xname = axes_names[0] if axes_names else None
-    fig, axes = new_figure(4, width=3.9)
+    keys = ["engine", *others, axis]
+    rows = []
+    for key, part in table.groupby(keys):
+        row = dict(zip(keys, key if isinstance(key, tuple) else (key,)))
+        for q, _ in QUANTITIES:
+            if q in part:
+                row[q] = float(part[q].mean())
+                row[q + "_sd"] = float(part[q].std(ddof=1)) if len(part) > 1 else 0.0
+        for q in ("coordination_mean", "coordination_sd"):
+            if q in part:
+                row[q] = float(part[q].mean())
+        row["n"] = len(part)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
+    """Force-displacement curves, then one row per sweep axis: breakage force, stiffness,
+    strain and energy per mass against it (means over realizations with their SD;
+    one line per engine and value of the other axes), with the seed's relations
+    (:func:`seed_reference`) where the seed gives them.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..analysis.figures import STYLE
+
+    plt.rcParams.update(STYLE)
+    table = pd.read_csv(summary)
+    axes_names = [a for a in SWEEP_AXES if a in table.columns and (table[a].nunique() > 1 or a == "seed")]
+    rows = [a for a in axes_names if a != "seed" and table[a].nunique() > 1] or axes_names[:1]
+    ncols = len(QUANTITIES)
+    fig, grid = plt.subplots(
+        1 + len(rows), ncols, figsize=(3.9 * ncols, 3.3 * (1 + len(rows))), squeeze=False
+    )
+    top = grid[0]
+    label_axes = [a for a in axes_names if a != "seed"]
     for f in curves:
         c = pd.read_csv(f)
-        s = pd.read_csv(Path(f).with_name("summary.csv")).iloc[0]
-        style = "-" if s["engine"] == "liggghts" else "--"
-        label = f"{s['engine']}" + (f" {xname}={s[xname]:g}" if xname else "")
-        axes[0].plot(c["displacement"] * 1e3, c["force"], style, lw=1, label=label)
-    axes[0].set_xlabel("plate displacement [mm]")
-    axes[0].set_ylabel("force [N]")
-    axes[0].legend(fontsize=6)
-    for ax, q, lab in zip(
-        axes[1:],
-        ("breakage_force", "stiffness", "breakage_energy_per_mass"),
-        ("breakage force [N]", "stiffness [N/m]", "breakage energy per mass [J/kg]"),
-    ):
-        for eng, part in table.groupby("engine"):
-            part = part.sort_values(xname) if xname else part
-            ax.plot(
-                part[xname] if xname else np.arange(len(part)),
-                part[q],
-                "o-" if eng == "liggghts" else "s--",
-                label=eng,
-            )
-        ax.set_xlabel(xname or "run")
-        ax.set_ylabel(lab)
-        ax.legend(fontsize=6)
-    if xname == "Eb_ratio":
-        axes[2].text(
-            0.02,
-            0.95,
-            "seed 004 (7200-sphere cylinder): K = 15.721 E_D^0.729",
-            transform=axes[2].transAxes,
-            fontsize=6,
-            va="top",
-        )
-    axes[1].text(
-        0.02,
-        0.95,
-        "seed 004 (7200-sphere cylinder): ~215 N",
-        transform=axes[1].transAxes,
-        fontsize=6,
-        va="top",
+        srow = pd.read_csv(Path(f).with_name("summary.csv")).iloc[0]
+        style = "-" if srow["engine"] == "liggghts" else "--"
+        label = srow["engine"] + "".join(f" {a}={srow[a]:g}" for a in label_axes if a in srow)
+        top[0].plot(c["displacement"] * 1e3, c["force"], style, lw=1, label=label)
+    top[0].set_xlabel("plate displacement [mm]")
+    top[0].set_ylabel("force [N]")
+    if len(curves) <= 12:
+        top[0].legend(fontsize=6)
+    # the generator's coordination (seed Fig. 5) against the first axis
+    if rows and "coordination_mean" in table:
+        m = sweep_means(table[table["engine"] == table["engine"].iloc[0]], rows[0])
+        if rows[0] in m:
+            m = m.groupby(rows[0], as_index=False)[["coordination_mean", "coordination_sd"]].mean()
+            top[1].plot(m[rows[0]], m["coordination_mean"], "o-", label="mean")
+            top[1].plot(m[rows[0]], m["coordination_sd"], "s--", label="SD")
+            top[1].set_xlabel(AXIS_LABELS.get(rows[0], rows[0]))
+            top[1].set_ylabel("bonds per particle")
+            top[1].legend(fontsize=6)
+    for ax in top[2:] if "coordination_mean" in table else top[1:]:
+        ax.axis("off")
+    for axis, panels in zip(rows, grid[1:]):
+        means = sweep_means(table, axis)
+        others = [c for c in means.columns if c in SWEEP_AXES and c != axis]
+        logx = axis in ("Eb1", "Ep1", "Eb_ratio", "speed") and (means[axis] > 0).all()
+        for ax, (q, qlabel) in zip(panels, QUANTITIES):
+            for key, part in means.groupby(["engine", *others]):
+                key = key if isinstance(key, tuple) else (key,)
+                part = part.sort_values(axis)
+                lab = key[0] + "".join(f" {o}={v:g}" for o, v in zip(others, key[1:]))
+                ax.errorbar(
+                    part[axis],
+                    part[q],
+                    yerr=part[q + "_sd"] if part["n"].max() > 1 else None,
+                    fmt="o-" if key[0] == "liggghts" else "s--",
+                    ms=4,
+                    capsize=2,
+                    lw=1,
+                    label=lab,
+                )
+            ref = seed_reference(axis, q)
+            if ref is not None:
+                rel, rlab = ref
+                lo, hi = float(means[axis].min()), float(means[axis].max())
+                xs = np.geomspace(lo, hi, 50) if logx else np.linspace(lo, hi, 50)
+                ys = rel(xs) if callable(rel) else np.full_like(xs, rel)
+                data = means[q].to_numpy(dtype=float)
+                data = data[np.isfinite(data) & (data > 0)]
+                # the seed's numbers are for its 7200-sphere cylinder: drawn where they are
+                # within a factor 10 of the data, else named
+                if len(data) and ys.max() > data.min() / 10 and ys.min() < data.max() * 10:
+                    ax.plot(xs, ys, "k:", lw=1.2, label=rlab)
+                else:
+                    ax.text(
+                        0.02, 0.02, rlab + " (seed scale, off this axis)", transform=ax.transAxes, fontsize=5
+                    )
+            if logx:
+                from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
+
+                ax.set_xscale("log")
+                ax.xaxis.set_minor_formatter(NullFormatter())
+                values = np.unique(means[axis])
+                if len(values) <= 8:
+                    ax.xaxis.set_major_locator(FixedLocator(values))
+                    ax.xaxis.set_minor_locator(FixedLocator([]))
+                    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.set_xlabel(AXIS_LABELS.get(axis, axis))
+            ax.set_ylabel(qlabel)
+            ax.legend(fontsize=5)
+    fig.suptitle(
+        f"compression of bonded agglomerates (seed 004): {len(table)} runs, "
+        f"{int(table['particles'].iloc[0]) if 'particles' in table else '?'} particles"
     )
-    fig.suptitle(f"compression of bonded agglomerates (seed 004): {len(table)} runs")
     fig.tight_layout()
     Path(figure).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(figure)
+    plt.close(fig)
     print(f"compression figures: {figure}")
