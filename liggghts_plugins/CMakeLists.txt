@@ -51,6 +51,8 @@ target_compile_options(agglo_liggghts_headers INTERFACE -Wno-deprecated-declarat
 add_library(agglo_liggghts SHARED
   src/agglo_access.cpp
   src/agglo_interpose.cpp
+  src/agglo_restart_interpose.cpp
+  src/agglo_restart_settings.cpp
   src/agglo_register.cpp
   src/compute_bridges_atom.cpp
   src/fix_stokes_flow.cpp

@@ -54,7 +54,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   enum { FORM_INITIAL = 0, FORM_CONTACT = 1 };
   enum { LUB_EXPLICIT = 0, LUB_STABLE = 1 };
   // bridge_state history value; STATE_BRIDGE_GAP: a bridge whose
-  // bridge_gap_prev holds the gap of the previous step (stable lubrication)
+  // bridge_gap_prev and bridge_lub_force hold the gap and the lubrication
+  // force of the last updating pass
   enum { STATE_UNSEEN = 0, STATE_BRIDGE = 1, STATE_NONE = 2, STATE_BRIDGE_GAP = 3 };
 
   CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb)
@@ -77,8 +78,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       // both are symmetric in i, j: newton flag "0"
       state_offset_ = hsetup->add_history_value("bridge_state", "0");
       gap_offset_ = hsetup->add_history_value("bridge_gap_prev", "0");
-      // the stable lubrication force of the last updating pass, reported by
-      // passes that do not update history (compute pair/gran/local)
+      // the lubrication force of the last updating pass, reported by passes
+      // that do not update history (setup, compute pair/gran/local)
       lubforce_offset_ = hsetup->add_history_value("bridge_lub_force", "0");
     }
   }
@@ -267,7 +268,18 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (do_lub_) {
       const double cprime = lub_pref_ * R2;
       if (lubrication_ == LUB_EXPLICIT) {
-        F += cprime * vclose / ((gap > 0. ? gap : 0.) + delta0_);
+        // a pass that does not update history (the setup pass of a run, a
+        // compute pair/gran/local) reports the force the integrator used at
+        // this step: after a restart the setup pass would otherwise evaluate
+        // the law with full-step instead of half-step velocities
+        if (!store && stateOf(hist) == STATE_BRIDGE_GAP) return F + hist[lubforce_offset_];
+        const double Flub = cprime * vclose / ((gap > 0. ? gap : 0.) + delta0_);
+        F += Flub;
+        if (store) {
+          hist[gap_offset_] = gap;
+          hist[lubforce_offset_] = Flub;
+          hist[state_offset_] = STATE_BRIDGE_GAP;
+        }
       } else {
         const double dt = update->dt;
         if (!store && stateOf(hist) == STATE_BRIDGE_GAP) return F + hist[lubforce_offset_];

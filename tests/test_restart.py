@@ -1,0 +1,78 @@
+"""Restart continuation with a stock-style deck (read_restart, properties, pair_coeff; no pair_style).
+
+LIGGGHTS 3.8 writes only the contact models' hash code into a restart file
+and rebuilds them without their settings; the plugin writes the pair style's
+arguments after it and restores them (docs/restart.md).  Independent
+reference: the same run without the restart, compared in its thermo output.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+from agglo.liggghts import LiggghtsError, run_deck
+from conftest import DECKS
+
+DECK = DECKS / "restart_continuation.in"
+
+
+def _thermo(output: str) -> dict[int, str]:
+    """step -> kinetic energy as printed (15 significant digits)."""
+    rows = {}
+    for line in output.splitlines():
+        m = re.match(r"^\s*(\d+)\s+(\d+)\s+(\S+)\s+\S+\s+\S+\s*$", line)
+        if m:
+            rows[int(m.group(1))] = m.group(3)
+    return rows
+
+
+@pytest.mark.parametrize("lubrication", ["explicit", "stable"])
+@pytest.mark.parametrize("ranks", [(1, 1), (2, 2), (2, 1)])
+def test_stock_style_continuation_equals_the_straight_run(
+    tmp_path: Path, agglo_launcher: Path, mpi: None, lubrication: str, ranks: tuple[int, int]
+) -> None:
+    """1000 + restart + 1000 steps of a wet cluster (bridges forming and rupturing) equal 2000
+    straight steps to 12 significant digits of the kinetic energy at every thermo line, with
+    the second part on the same or another rank count."""
+    before, after = ranks
+    base = {"n1": 1000, "n2": 1000, "lubrication": lubrication}
+    straight = run_deck(DECK, tmp_path / "straight", {**base, "phase": 0}, nprocs=before, timeout=120)
+    run_deck(DECK, tmp_path / "part", {**base, "phase": 1}, nprocs=before, timeout=120)
+    second = run_deck(DECK, tmp_path / "part", {**base, "phase": 2}, nprocs=after, timeout=120)
+    assert "pair_style gran restored from the restart file: model hertz tangential history" in second.output
+    assert f"lubrication {lubrication}" in second.output
+    a, b = _thermo(straight.output), _thermo(second.output)
+    steps = [k for k in sorted(b) if k > 1000]
+    assert steps and steps[-1] == 2000
+    for k in steps:
+        assert float(b[k]) == pytest.approx(float(a[k]), rel=1e-12), k
+
+
+def test_restart_file_of_a_stock_liggghts_needs_the_pair_style(
+    tmp_path: Path, agglo_launcher: Path
+) -> None:
+    """A restart file without the plugin's settings block: an error that says what to do; with
+    pair_style given again the run continues."""
+    stock = shutil.which("liggghts")
+    if stock is None:
+        pytest.fail("liggghts not found: apt-get install liggghts")
+    deck = DECKS / "restart_stock.in"
+    base = {"n1": 500, "n2": 500}
+    run_deck(deck, tmp_path, {**base, "phase": 1, "again": 1}, executable=stock, timeout=120)
+    with pytest.raises(LiggghtsError) as err:
+        run_deck(deck, tmp_path, {**base, "phase": 2, "again": 0}, timeout=120)
+    assert "written by a stock LIGGGHTS" in str(err.value) and "give the pair_style command again" in str(err.value)
+    ok = run_deck(deck, tmp_path, {**base, "phase": 2, "again": 1}, timeout=120)
+    assert max(_thermo_dry(ok.output)) == 1000
+
+
+def _thermo_dry(output: str) -> dict[int, str]:
+    rows = {}
+    for line in output.splitlines():
+        m = re.match(r"^\s*(\d+)\s+(\d+)\s+(\S+)\s*$", line)
+        if m:
+            rows[int(m.group(1))] = m.group(3)
+    return rows
