@@ -28,3 +28,10 @@ rule all:
     input:
         scene_targets(),
     default_target: True
+
+
+onerror:
+    # the points that failed, each with the reason from its log
+    from agglo.workflow import failed_points, format_failed_points
+
+    print(format_failed_points(failed_points(RESULTS)) or "no run failed (see Snakemake's log above)")

@@ -117,3 +117,20 @@ def snakemake(
         text=True,
         timeout=900,
     )
+
+
+@pytest.fixture(scope="session")
+def bonded_cluster(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """131 spheres of r = 0.25 mm in a 1.6 mm sphere with 339 BPM bonds (agglo.bpm): ``agg.data``,
+    ``agg_bonds.txt`` and the CSV tables in the returned folder."""
+    import numpy as np
+    from agglo import bpm
+
+    out = tmp_path_factory.mktemp("cluster")
+    rng = np.random.default_rng(3)
+    c = bpm.Container(1.6e-3)
+    r = bpm.bidisperse_radii(c.volume, 0.5, 0.25e-3, 0.25e-3, 1.0, rng)
+    p = bpm.force_biased_packing(r, c, seed=3)
+    net = bpm.bond_network(p, 0.05, 0.4)
+    bpm.write_bpm(p, net, out / "agg", 2500.0)
+    return out

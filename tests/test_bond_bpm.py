@@ -195,20 +195,6 @@ def test_bond_beyond_the_ghost_cutoff_is_an_error(tmp_path: Path, mpi: None) -> 
     assert "beyond the ghost cutoff" in res.output and "communicate single cutoff" in res.output
 
 
-@pytest.fixture(scope="module")
-def bonded_cluster(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    from agglo import bpm
-
-    out = tmp_path_factory.mktemp("cluster")
-    rng = np.random.default_rng(3)
-    c = bpm.Container(1.6e-3)
-    r = bpm.bidisperse_radii(c.volume, 0.5, 0.25e-3, 0.25e-3, 1.0, rng)
-    p = bpm.force_biased_packing(r, c, seed=3)
-    net = bpm.bond_network(p, 0.05, 0.4)
-    bpm.write_bpm(p, net, out / "agg", 2500.0)
-    return out
-
-
 def test_bonds_break_alike_under_np2_and_through_a_restart(
     bonded_cluster: Path, tmp_path: Path, mpi: None
 ) -> None:

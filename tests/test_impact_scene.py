@@ -144,7 +144,8 @@ def test_impact_velocity_is_the_free_fall_velocity(
 
 
 def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path) -> None:
-    """Seed 001 bed: exactly n_wet particles per agglomerate; the bottom wall carries sigma_p."""
+    """Seed 001 bed: exactly n_wet particles per agglomerate; the bottom wall carries sigma_p,
+    and so does the bed's contact stress from the integrated forces."""
     from agglo.scenes.erosion import build_bed, run_point
 
     info = build_bed(
@@ -183,6 +184,10 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
     )
     row = summary.iloc[0]
     assert row["sigma_zz"] == pytest.approx(100.0, rel=0.1)
+    # the bed's contact stress from the integrated forces carries the same load (no gravity:
+    # momentum balance makes the time-averaged sigma_zz uniform across the gap)
+    assert row["sigma_zz_bed"] == pytest.approx(100.0, rel=0.15)
+    assert row["sigma_xz_bed"] == pytest.approx(row["sigma_xz"], rel=0.2)
     assert 0 <= row["C_e_final_A"] <= 1 and 0 <= row["C_e_final_B"] <= 1
     assert row["gdot"] > 0 and row["I"] > 0
 

@@ -51,9 +51,7 @@ def test_stock_style_continuation_equals_the_straight_run(
         assert float(b[k]) == pytest.approx(float(a[k]), rel=1e-12), k
 
 
-def test_restart_file_of_a_stock_liggghts_needs_the_pair_style(
-    tmp_path: Path, agglo_launcher: Path
-) -> None:
+def test_restart_file_of_a_stock_liggghts_needs_the_pair_style(tmp_path: Path, agglo_launcher: Path) -> None:
     """A restart file without the plugin's settings block: an error that says what to do; with
     pair_style given again the run continues."""
     stock = shutil.which("liggghts")
@@ -64,7 +62,9 @@ def test_restart_file_of_a_stock_liggghts_needs_the_pair_style(
     run_deck(deck, tmp_path, {**base, "phase": 1, "again": 1}, executable=stock, timeout=120)
     with pytest.raises(LiggghtsError) as err:
         run_deck(deck, tmp_path, {**base, "phase": 2, "again": 0}, timeout=120)
-    assert "written by a stock LIGGGHTS" in str(err.value) and "give the pair_style command again" in str(err.value)
+    assert "written by a stock LIGGGHTS" in str(err.value) and "give the pair_style command again" in str(
+        err.value
+    )
     ok = run_deck(deck, tmp_path, {**base, "phase": 2, "again": 1}, timeout=120)
     assert max(_thermo_dry(ok.output)) == 1000
 

@@ -180,11 +180,107 @@ def test_killed_run_leaves_no_complete_output(tmp_path: Path, finished_sweep: tu
     assert proc.returncode != 0
     logs = list((results / "logs" / "impact_run").glob("*.log"))
     assert len(logs) == 4 and all("timed out" in log.read_text() for log in logs)
+    # listed at the end, each with its reason
+    assert "failed points (4):" in proc.stdout
+    for point in ("gamma~1.0_v0~1.0", "gamma~14.4_v0~4.0"):
+        assert re.search(rf"impact {re.escape(point)}: .*timed out", proc.stdout), proc.stdout[-3000:]
     for run in (results / "impact" / "runs").iterdir():
         assert not any(run.glob("*.csv")), f"complete-looking output left in {run}"
         assert not (run / "params.json").exists() or not (run / "summary.csv").exists()
     jobs = planned_jobs(snakemake(tiny_config(results), tmp_path, "-n").stdout)
     assert jobs.get("impact_run") == 4 and "impact_agglomerate" not in jobs
+
+
+RUN_OUTPUTS = ("summary.csv", "timeseries.csv", "sigma_zz.csv", "params.json")
+
+
+def _slow_config(results: Path) -> dict:
+    """The tiny sweep with runs long enough (~4 s each) to be killed in the middle."""
+    config = tiny_config(results)
+    config["scenes"]["impact"]["fixed"]["impact_time"] = 0.06
+    return config
+
+
+@pytest.fixture(scope="module")
+def slow_sweep(tmp_path_factory: pytest.TempPathFactory, finished_sweep: tuple[Path, dict]) -> Path:
+    """The uninterrupted reference of the kill tests: its impact/summary.csv."""
+    tmp = tmp_path_factory.mktemp("slow")
+    results = tmp / "results"
+    shutil.copytree(
+        Path(finished_sweep[1]["results"]) / "impact" / "agglomerate", results / "impact" / "agglomerate"
+    )
+    proc = snakemake(_slow_config(results), tmp, "--cores", "2")
+    assert proc.returncode == 0, proc.stdout[-4000:]
+    return results / "impact" / "summary.csv"
+
+
+def _comparable(summary: Path) -> pd.DataFrame:
+    table = pd.read_csv(summary).drop(columns=["wall_seconds"])
+    return table.sort_values(list(table.columns[:2])).reset_index(drop=True)
+
+
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM", "SIGKILL"])
+def test_killed_sweep_resumes_to_the_same_results(
+    tmp_path: Path, finished_sweep: tuple[Path, dict], slow_sweep: Path, sig: str
+) -> None:
+    """Snakemake killed while runs are going (SIGINT, SIGTERM, SIGKILL): no run folder holds a
+    partial set of outputs, no engine process is left behind, and the rerun (after --unlock)
+    finishes only what is missing, with the results of the uninterrupted sweep."""
+    import os
+    import signal
+    import time
+
+    _, done = finished_sweep
+    results = tmp_path / "results"
+    shutil.copytree(Path(done["results"]) / "impact" / "agglomerate", results / "impact" / "agglomerate")
+    config = _slow_config(results)
+    configfile = tmp_path / "config.yaml"
+    configfile.write_text(yaml.safe_dump(config))
+    from conftest import SNAKEMAKE
+
+    cmd = [*SNAKEMAKE, "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT)]
+    cmd += ["--configfile", str(configfile), "--cores", "2"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    runs = results / "impact" / "runs"
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(runs.glob("*/summary.csv")):
+        time.sleep(0.05)
+    assert list(runs.glob("*/summary.csv")), "no run finished within 120 s"
+    time.sleep(0.5)  # others are running now
+    os.kill(proc.pid, getattr(signal, sig))
+    proc.wait(timeout=120)
+    engines = ["pgrep", "-f", f"liggghts-agglo.*{results}"]
+    # after SIGKILL its jobs go on (nobody tells them): wait for them as a user would; after
+    # SIGINT/SIGTERM the engines must be gone within seconds
+    deadline = time.time() + (120 if sig == "SIGKILL" else 5)
+    while time.time() < deadline and subprocess.run(engines, stdout=subprocess.DEVNULL).returncode == 0:
+        time.sleep(0.2)
+    if sig == "SIGKILL":
+        time.sleep(2)  # the drivers write their tables after the engine exits
+    for run in runs.iterdir():
+        present = {name for name in RUN_OUTPUTS if (run / name).exists()}
+        assert not (present - {"params.json"}) or present == set(
+            RUN_OUTPUTS
+        ), f"partial outputs in {run}: {present}"
+    leftover = subprocess.run(engines, stdout=subprocess.PIPE, text=True)
+    assert leftover.returncode != 0, f"engine processes left: {leftover.stdout}"
+    finished_before = len(list(runs.glob("*/summary.csv")))
+    assert finished_before < 4 or sig == "SIGKILL"
+    subprocess.run([*cmd, "--unlock"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    dry = subprocess.run(
+        [*cmd, "-n", "--rerun-incomplete"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+    )
+    # the missing points, plus those Snakemake saw start but not end (their outputs are
+    # complete, being written atomically, but it has no record of them); never all four
+    planned = planned_jobs(dry.stdout).get("impact_run", 0)
+    assert 4 - finished_before <= planned < 4, dry.stdout[-3000:]
+    rerun = subprocess.run(
+        [*cmd, "--rerun-incomplete"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+    )
+    assert rerun.returncode == 0, rerun.stdout[-3000:]
+    a = _comparable(slow_sweep)
+    b = _comparable(results / "impact" / "summary.csv")
+    pd.testing.assert_frame_equal(a, b, check_exact=False, rtol=1e-12)
 
 
 DEBIAN_SNAKEMAKE = Path("/usr/bin/snakemake")

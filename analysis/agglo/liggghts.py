@@ -43,7 +43,7 @@ class RunResult:
 
     def failure(self, timeout: float) -> str:
         """'timed out (limit ...)' or 'failed (exit N)', for error messages."""
-        # timeout -s KILL: 137, or -9 when the signal reaches timeout itself
+        # run_bounded's limit: 137 (also -9 and 124 of earlier versions)
         if self.returncode in (124, 137, -9):
             return f"timed out (limit {timeout:g} s)"
         return f"failed (exit {self.returncode})"
@@ -158,24 +158,64 @@ def run_with_engine(
     )
 
 
+def _die_with_parent() -> None:  # pragma: no cover - runs in the child before exec
+    """Child side of :func:`run_bounded`: SIGKILL when the parent (the Python driver) dies."""
+    import ctypes
+    import signal
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 def run_bounded(cmd: Sequence[str], workdir: str | Path, timeout: float) -> RunResult:
     """Run a command in ``workdir`` (created if missing), killed with SIGKILL after ``timeout`` s.
 
-    LIGGGHTS ignores SIGTERM, so the limit uses ``timeout -s KILL``; stdout
-    and stderr are captured together.
+    The command runs in its own process group (LIGGGHTS ignores SIGTERM, and
+    ``mpirun`` has children): on the time limit, and whenever this process
+    is interrupted (SIGINT, or SIGTERM once :class:`agglo.workflow.log_to`
+    has turned it into an exception), the whole group gets SIGKILL; if this
+    process itself is killed, the kernel sends SIGKILL to the command
+    (``PR_SET_PDEATHSIG``).  Nothing of a run outlives its driver.  stdout
+    and stderr are captured together; a run past its limit returns code 137.
     """
+    import os
+    import signal
+
     work = Path(workdir)
     work.mkdir(parents=True, exist_ok=True)
-    proc = subprocess.run(
-        ["timeout", "-s", "KILL", str(int(timeout) + 1), *cmd],
+    proc = subprocess.Popen(
+        list(cmd),
         cwd=work,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
         errors="replace",
         stdin=subprocess.DEVNULL,
+        start_new_session=True,
+        preexec_fn=_die_with_parent,
     )
-    return RunResult(proc.returncode, proc.stdout, work)
+
+    def kill_group() -> None:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+
+    try:
+        output, _ = proc.communicate(timeout=timeout + 1)
+        code = proc.returncode
+    except subprocess.TimeoutExpired:
+        kill_group()
+        output, _ = proc.communicate()
+        code = 137
+    except BaseException:
+        kill_group()
+        proc.wait()
+        raise
+    kill_group()  # stray children of mpirun, if any
+    return RunResult(code, output, work)
 
 
 def have_mpirun() -> bool:

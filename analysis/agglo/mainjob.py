@@ -44,8 +44,11 @@ def main_job(out: str = "results/main-job", cores: int | None = None) -> int:
         "--configfile",
         str(root / "workflows" / "config" / "default.yaml"),
         # a failed point does not stop the others (its outputs are absent,
-        # never partial); Snakemake lists it and exits non-zero
+        # never partial); the failed points are listed at the end with the
+        # reason from their logs, and Snakemake exits non-zero
         "--keep-going",
+        # after an interrupted main job, the same command finishes what is missing
+        "--rerun-incomplete",
     ]
     status = subprocess.call(cmd, cwd=root)
     if status != 0:

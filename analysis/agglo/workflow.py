@@ -155,16 +155,44 @@ class log_to:
     """Send stdout and stderr to a log file (and keep a copy on the terminal).
 
     Used by the Snakemake scripts so that each job has its log; a line per
-    finished run goes to both.
+    finished run goes to both.  Also:
+
+    - an exclusive lock on ``<log>.lock`` for the job's lifetime: a job of
+      the same output whose Snakemake was killed (SIGKILL leaves its jobs
+      running) finishes before a rerun's job of it starts, so two never
+      write one run's files at the same time (the kernel drops the lock when
+      a process dies);
+    - SIGTERM becomes an exception (exit status 143), so that the run's
+      cleanup — killing the engine's process group, removing temporary files —
+      happens as on SIGINT.
     """
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
 
     def __enter__(self) -> log_to:
+        import fcntl
+        import signal
         import sys
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._lock = open(self.path.with_name(self.path.name + ".lock"), "a+")
+        try:
+            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            print(
+                f"{self.path}: an earlier job of this output is still running; waiting for it",
+                file=sys.stderr,
+            )
+            fcntl.flock(self._lock, fcntl.LOCK_EX)
+
+        def terminate(signum: int, frame: object) -> None:
+            raise SystemExit(128 + signum)
+
+        try:
+            signal.signal(signal.SIGTERM, terminate)
+        except ValueError:  # not the main thread
+            pass
         self._file = open(self.path, "w")
         self._saved = (sys.stdout, sys.stderr)
         sys.stdout = _Tee(self._file, self._saved[0])
@@ -179,6 +207,7 @@ class log_to:
             traceback.print_exception(*exc, file=self._file)  # type: ignore[arg-type]
         sys.stdout, sys.stderr = self._saved
         self._file.close()
+        self._lock.close()  # releases the lock
 
 
 class _Tee:
@@ -220,3 +249,49 @@ def collect_summaries(paths: list[str], output: str | Path) -> pd.DataFrame:
     atomic_write_csv(output, table)
     print(f"collected {len(table)} runs into {output}")
     return table
+
+
+def failed_points(results: str | Path) -> pd.DataFrame:
+    """Sweep points whose run has a log but no summary, with the reason from the log.
+
+    Run jobs log to ``logs/<scene>_run/[<engine>/]<point>.log`` and write
+    ``<scene>/[<engine>/]runs/<point>/summary.csv`` last; a point with the
+    first and without the second failed (or was interrupted).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``scene engine point reason log`` (engine empty for
+        single-engine scenes), one row per failed point.
+    """
+    import re
+
+    results = Path(results)
+    rows = []
+    for log in sorted((results / "logs").glob("*_run/**/*.log")):
+        rel = log.relative_to(results / "logs")
+        scene = rel.parts[0][: -len("_run")]
+        engine = rel.parts[1] if len(rel.parts) == 3 else ""
+        run = results / scene / engine / "runs" / log.stem if engine else results / scene / "runs" / log.stem
+        if (run / "summary.csv").exists():
+            continue
+        lines = [ln.strip() for ln in log.read_text(errors="replace").splitlines() if ln.strip()]
+        hits = [
+            ln for ln in lines if re.search(r"error|timed out|failed|exception|killed", ln, re.IGNORECASE)
+        ]
+        reason = (hits[-1] if hits else lines[-1] if lines else "no output (interrupted before it started)")[
+            :300
+        ]
+        rows.append({"scene": scene, "engine": engine, "point": log.stem, "reason": reason, "log": str(log)})
+    return pd.DataFrame(rows, columns=["scene", "engine", "point", "reason", "log"])
+
+
+def format_failed_points(table: pd.DataFrame) -> str:
+    """The failed points as lines for the end of a sweep (empty string when none)."""
+    if table.empty:
+        return ""
+    lines = [f"failed points ({len(table)}):"]
+    for r in table.itertuples():
+        where = f"{r.scene}" + (f" [{r.engine}]" if r.engine else "")
+        lines.append(f"  {where} {r.point}: {r.reason}  (log: {r.log})")
+    return "\n".join(lines)

@@ -87,7 +87,8 @@ FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
   size_vector = 2;
   global_freq = 1;
   extvector = 0;
-  comm_reverse = 6;
+  comm_reverse = 12;  // forces, torques and (on virial steps) the per-atom virial
+  virial_flag = 1;    // bonds enter compute pressure and compute stress/atom (keyword virial or fix)
   grow_arrays(atom->nmax);
   atom->add_callback(0);
   atom->add_callback(1);
@@ -285,9 +286,24 @@ void FixBondBPM::readProperties() {
 
 void FixBondBPM::init() { readProperties(); }
 
-void FixBondBPM::setup(int) { computeBonds(true); }
+void FixBondBPM::setup(int vflag) {
+  virialSetup(vflag);
+  computeBonds(true);
+}
 
-void FixBondBPM::post_force(int) { computeBonds(false); }
+void FixBondBPM::post_force(int vflag) {
+  virialSetup(vflag);
+  computeBonds(false);
+}
+
+/* The virial of the bonds on the steps that ask for it (vflag from the
+ * integrator: compute pressure or stress/atom due on this step). */
+void FixBondBPM::virialSetup(int vflag) {
+  if (vflag)
+    v_setup(vflag);
+  else
+    evflag = vflag_global = vflag_atom = 0;
+}
 
 /* The bond forces of this step.  `setup`: forces from the stored state and
  * the present positions, no increments and no breakage (as contact history
@@ -298,10 +314,10 @@ void FixBondBPM::computeBonds(bool setup) {
   if (atom->nmax > nmax_fb_) {
     memory->destroy(fb_);
     nmax_fb_ = atom->nmax;
-    memory->create(fb_, nmax_fb_, 6, "bond/bpm:fb");
+    memory->create(fb_, nmax_fb_, 12, "bond/bpm:fb");
   }
   for (int i = 0; i < nall; ++i)
-    for (int d = 0; d < 6; ++d) fb_[i][d] = 0.;
+    for (int d = 0; d < 12; ++d) fb_[i][d] = 0.;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *rmass = atom->rmass;
   const double dt = update->dt;
@@ -416,6 +432,17 @@ void FixBondBPM::computeBonds(bool setup) {
         fb_[i][3 + q] += M + arm[q];
         fb_[j][3 + q] += -M + arm[q];
       }
+      if (evflag) {
+        // r_ij (x_i - x_j = -d) times the force on i, as pair styles' ev_tally_xyz
+        const double w[6] = {-d[0] * F[0], -d[1] * F[1], -d[2] * F[2], -d[0] * F[1], -d[0] * F[2], -d[1] * F[2]};
+        for (int q = 0; q < 6; ++q) {
+          if (vflag_global) virial[q] += w[q];
+          if (vflag_atom) {
+            fb_[i][6 + q] += 0.5 * w[q];
+            fb_[j][6 + q] += 0.5 * w[q];
+          }
+        }
+      }
     }
   }
   comm->reverse_comm_fix(this);
@@ -425,21 +452,26 @@ void FixBondBPM::computeBonds(bool setup) {
       f[i][q] += fb_[i][q];
       torque[i][q] += fb_[i][3 + q];
     }
+  if (evflag && vflag_atom)
+    for (int i = 0; i < nlocal; ++i)
+      for (int q = 0; q < 6; ++q) vatom[i][q] += fb_[i][6 + q];
 }
 
 // LIGGGHTS' Comm::reverse_comm_fix takes the return value as the number of
 // datums per atom (it sizes the messages as that times the atom count)
 int FixBondBPM::pack_reverse_comm(int n, int first, double *buf) {
+  const int w = (evflag && vflag_atom) ? 12 : 6;
   int m = 0;
   for (int i = first; i < first + n; ++i)
-    for (int d = 0; d < 6; ++d) buf[m++] = fb_[i][d];
-  return 6;
+    for (int d = 0; d < w; ++d) buf[m++] = fb_[i][d];
+  return w;
 }
 
 void FixBondBPM::unpack_reverse_comm(int n, int *list, double *buf) {
+  const int w = (evflag && vflag_atom) ? 12 : 6;
   int m = 0;
   for (int k = 0; k < n; ++k)
-    for (int d = 0; d < 6; ++d) fb_[list[k]][d] += buf[m++];
+    for (int d = 0; d < w; ++d) fb_[list[k]][d] += buf[m++];
 }
 
 void FixBondBPM::countBonds(double &intact, double &broken) {
@@ -583,5 +615,5 @@ int FixBondBPM::size_restart(int nlocal) { return 2 + nb_[nlocal] * (1 + NS); }
 int FixBondBPM::maxsize_restart() { return 2 + MAXB * (1 + NS); }
 
 double FixBondBPM::memory_usage() {
-  return double(atom->nmax) * (sizeof(int) * (1 + MAXB) + sizeof(double) * MAXB * NS) + 6. * nmax_fb_ * sizeof(double);
+  return double(atom->nmax) * (sizeof(int) * (1 + MAXB) + sizeof(double) * MAXB * NS) + 12. * nmax_fb_ * sizeof(double);
 }

@@ -88,13 +88,14 @@ class FixBondBPM : public Fix {
   int *nb_;          // bonds owned by each atom
   int **partner_;    // [atom][k] partner atom id
   double **state_;   // [atom][k*NS + slot]
-  double **fb_;      // bond forces and torques of the step, local + ghost [6]
+  double **fb_;      // bond forces, torques [6] and per-atom virial [6] of the step, local + ghost
   int nmax_fb_;
   int every_;
 
   void readBonds();
   void readProperties();
   void computeBonds(bool count_only);
+  void virialSetup(int vflag);
   void writeTable();
   void countBonds(double &intact, double &broken);
 };

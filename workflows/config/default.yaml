@@ -25,7 +25,7 @@ scenes:
       relax_steps: 5000
       impact_time: 0.01
       every: 20
-      pair_every: 100
+      pair_every: 0
     sweep:
       gamma: [1.0, 4.0, 14.4]
       eta: [0.01, 1.0]

@@ -30,7 +30,7 @@ scenes:
       relax_steps: 200000
       impact_time: 0.03
       every: 200
-      pair_every: 2000
+      pair_every: 0
     sweep:
       gamma: [1.0, 2.0, 4.0, 8.0, 14.4]
       eta: {log: [0.001, 3.0, 6]}

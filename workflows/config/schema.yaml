@@ -105,7 +105,7 @@ definitions:
           relax_steps: {type: integer, minimum: 0, default: 5000}
           impact_time: {type: number, exclusiveMinimum: 0, description: "time after release [s]"}
           every: {type: integer, minimum: 1, default: 20}
-          pair_every: {type: integer, minimum: 1, default: 200}
+          pair_every: {type: integer, minimum: 0, default: 0, description: "steps between pair dumps of compute pair/gran/local (0: none; sigma_zz comes from the integrated forces)"}
       sweep:
         type: object
         minProperties: 1

@@ -9,12 +9,25 @@ import pandas as pd
 
 from .dimensionless import cohesion_index, inertial_number, stokes_number
 
-TIMESERIES_COLUMNS = ["t", "eroded_A", "eroded_B", "fx_bottom", "fz_bottom", "z_top", "v_top"]
+TIMESERIES_COLUMNS = [
+    "t",
+    "eroded_A",
+    "eroded_B",
+    "fx_bottom",
+    "fz_bottom",
+    "z_top",
+    "v_top",
+    "W_zz_bed",
+    "W_xz_bed",
+]
 
 
 def read_timeseries(path: str | Path) -> pd.DataFrame:
-    """Time series of the erosion deck (``fix print`` file ``timeseries.txt``)."""
-    return pd.read_csv(path, sep=r"\s+", names=TIMESERIES_COLUMNS, skiprows=1).astype(float)
+    """Time series of the erosion deck (``fix print`` file ``timeseries.txt``; columns from its
+    title line, ``TIMESERIES_COLUMNS``; files written before ``W_*_bed`` existed lack them)."""
+    with open(path) as handle:
+        names = handle.readline().lstrip("#").split()
+    return pd.read_csv(path, sep=r"\s+", names=names, skiprows=1).astype(float)
 
 
 def eroded(active: np.ndarray | pd.Series, lost: np.ndarray | pd.Series) -> np.ndarray:
@@ -133,7 +146,10 @@ def summarize(
     Columns: ``K_e`` (mean over the agglomerates) and ``K_e_<name>``,
     ``C_e_final``, ``gdot`` (measured), ``gdot_nominal`` (v/h), ``I``,
     ``St``, ``xi``, ``sigma_zz``, ``sigma_xz`` (on the bottom wall, time
-    averaged over the steady part), ``mu_eff``.  The steady flow is taken as
+    averaged over the steady part), ``mu_eff``; ``sigma_zz_bed``,
+    ``sigma_xz_bed``, ``mu_bed``: the bed's contact stress from the
+    integrated forces (``W_*_bed`` of the series, stress/atom virial) over
+    the volume between the plates, time averaged over the steady part.  The steady flow is taken as
     the part after ``steady_fraction`` of the run; the erosion rate uses it
     up to ``C_e = 0.6`` (before the agglomerate is used up).
     """
@@ -158,6 +174,14 @@ def summarize(
     row["sigma_zz"] = float(-steady["fz_bottom"].mean() / area)
     row["sigma_xz"] = float(steady["fx_bottom"].mean() / area)
     row["mu_eff"] = row["sigma_xz"] / row["sigma_zz"] if row["sigma_zz"] else float("nan")
+    if "W_zz_bed" in steady:
+        # the bed's contact stress from the integrated forces over the volume between the
+        # plates' faces (it breathes with the pressure-controlled plate)
+        volume = area * (steady["z_top"] - 0.855 * wall_diameter - z_bot_face)
+        row["sigma_zz_bed"] = float((steady["W_zz_bed"] / volume).mean())
+        # sign of the wall's sigma_xz: the shear stress carried along the top plate's motion
+        row["sigma_xz_bed"] = float(-(steady["W_xz_bed"] / volume).mean())
+        row["mu_bed"] = row["sigma_xz_bed"] / row["sigma_zz_bed"] if row["sigma_zz_bed"] else float("nan")
     gdot = row["gdot"] if np.isfinite(row["gdot"]) and row["gdot"] > 0 else row["gdot_nominal"]
     row["I"] = float(inertial_number(gdot, d_mean, rho, sigma_p))
     row["St"] = float(stokes_number(rho, gdot, d_mean, eta)) if eta > 0 else float("inf")

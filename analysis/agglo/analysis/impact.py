@@ -13,14 +13,36 @@ import pandas as pd
 
 from .dimensionless import capillary_number, capillary_stokes_number, cohesive_stress, stokes_number
 
-TIMESERIES_COLUMNS = ["t", "vz_cm", "z_cm", "z_low", "z_top", "bonds", "lost", "v_mean"]
+TIMESERIES_COLUMNS = ["t", "vz_cm", "z_cm", "z_low", "z_top", "bonds", "lost", "v_mean", "W_zz"]
 PAIR_COLUMNS = ["z_i", "z_j", "id_i", "id_j", "fz"]
 
 
 def read_timeseries(path: str | Path) -> pd.DataFrame:
-    """Time series of the impact deck (``fix print`` file ``timeseries.txt``)."""
-    table = pd.read_csv(path, sep=r"\s+", comment="#", names=TIMESERIES_COLUMNS, skiprows=1)
+    """Time series of the impact deck (``fix print`` file ``timeseries.txt``, columns from its
+    title line: ``TIMESERIES_COLUMNS``; files written before ``W_zz`` existed lack it)."""
+    with open(path) as handle:
+        names = handle.readline().lstrip("#").split()
+    table = pd.read_csv(path, sep=r"\s+", comment="#", names=names, skiprows=1)
     return table.astype(float)
+
+
+def sigma_zz_series(series: pd.DataFrame, volume: float) -> pd.DataFrame:
+    """Vertical stress of the pair network (seed 003 Eq. 11) from the integrated forces.
+
+    ``sigma_zz = W_zz / V_a`` with ``W_zz = sum_k l_z^k f_z^k`` tallied by
+    LIGGGHTS in the force pass that moves the particles (``compute
+    stress/atom virial`` of the impact deck); positive in compression.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``t sigma_zz``.
+    """
+    if volume <= 0:
+        raise ValueError(f"volume = {volume!r} m^3 is not allowed: it must be > 0")
+    if "W_zz" not in series:
+        raise ValueError("the time series has no W_zz column (written by an impact deck before it existed)")
+    return pd.DataFrame({"t": series["t"], "sigma_zz": series["W_zz"] / volume})
 
 
 def read_pairs(path: str | Path) -> pd.DataFrame:
@@ -171,7 +193,7 @@ def impact_velocity(series: pd.DataFrame, g: float, rtol: float = 1e-6) -> tuple
 
 def summarize(
     series: pd.DataFrame,
-    pairs: pd.DataFrame,
+    pairs: pd.DataFrame | None,
     release: pd.DataFrame,
     final: pd.DataFrame,
     *,
@@ -188,13 +210,15 @@ def summarize(
     Columns: ``v_i t_i D0 D_stop_over_D0 Z_lost sigma_p sigma_p_std sigma_c
     sigma_p_over_sigma_c gdot Ca St I_CS``.  ``Z_lost`` counts the bridges
     lost since the drop started, per particle (each lost bridge counts for
-    both particles, as a lost coordination); ``gdot = v_i / D0``.
+    both particles, as a lost coordination); ``gdot = v_i / D0``.  sigma_zz
+    comes from the integrated forces (``W_zz`` of the series) where the
+    series has it, else from ``pairs`` (an end-of-step pair pass).
     """
     v_i, t_i = impact_velocity(series, g)
     d0 = float(series["z_top"].iloc[0] - series["z_low"].iloc[0])
     d_stop = float(series["z_top"].iloc[-1] - series["z_low"].iloc[-1])
     z_lost = float((series["lost"].iloc[-1] - series["lost"].iloc[0]) / n_particles)
-    stress = sigma_zz(pairs, volume)
+    stress = sigma_zz_series(series, volume) if "W_zz" in series else sigma_zz(pairs, volume)
     s_p, s_p_std = peak_strength(stress)
     s_c = float(cohesive_stress(gamma, d_mean))
     gdot = v_i / d0

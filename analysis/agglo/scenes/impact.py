@@ -33,7 +33,7 @@ FIXED_DEFAULTS: dict[str, float] = {
     "dt": 2e-7,
     "relax_steps": 5000,
     "every": 20,
-    "pair_every": 200,
+    "pair_every": 0,
 }
 AGGLOMERATE_DEFAULTS: dict[str, float] = {
     "density": 2600.0,
@@ -180,7 +180,7 @@ def run_point(
     start = time.time()
     run_with_engine(repo_root() / DECK, work, variables, engine)
     series = obs.read_timeseries(work / "timeseries.txt")
-    pairs = obs.read_pairs(work / "pairs.dump")
+    pairs = obs.read_pairs(work / "pairs.dump") if (work / "pairs.dump").exists() else None
     release = read_dump(work / "release.dump")
     final = read_dump(work / "final.dump")
     summary = obs.summarize(
@@ -199,8 +199,12 @@ def run_point(
     for key, value in point.items():
         summary.insert(0, key, float(value))
     summary["wall_seconds"] = time.time() - start
-    stress = obs.sigma_zz(pairs, float(agg["volume"]))
-    stress.insert(1, "t", stress["step"] * params["dt"])
+    stress = obs.sigma_zz_series(series, float(agg["volume"]))
+    stress.insert(0, "step", np.rint(stress["t"] / params["dt"]).astype(int))
+    if pairs is not None:  # the end-of-step pass, for comparison
+        from_pairs = obs.sigma_zz(pairs, float(agg["volume"])).rename(columns={"sigma_zz": "sigma_zz_pairs"})
+        stress = pd.merge(stress, from_pairs, on="step", how="outer").sort_values("step")
+        stress["t"] = stress["step"] * params["dt"]
     atomic_write_csv(outputs["series"], series)
     atomic_write_csv(outputs["stress"], stress)
     atomic_write_csv(outputs["summary"], summary)
