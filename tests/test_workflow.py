@@ -191,6 +191,67 @@ def test_killed_run_leaves_no_complete_output(tmp_path: Path, finished_sweep: tu
     assert jobs.get("impact_run") == 4 and "impact_agglomerate" not in jobs
 
 
+def _agglo(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    import sys
+
+    return subprocess.run(
+        [sys.executable, "-m", "agglo", *args],
+        cwd=cwd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+
+
+def test_agglo_make_run_analyse_figure_match_the_workflow(
+    tmp_path: Path, finished_sweep: tuple[Path, dict]
+) -> None:
+    """The hand-run subcommands give what the Snakemake rules gave for the same config."""
+    tmp, config = finished_sweep
+    results = Path(config["results"])
+    configfile = tmp_path / "config.yaml"
+    configfile.write_text(yaml.safe_dump(config))
+    # make: the same agglomerate, byte for byte
+    made = _agglo(
+        "make", "impact-agglomerate", "--config", str(configfile), str(tmp_path / "agg.data"), cwd=tmp_path
+    )
+    assert made.returncode == 0, made.stdout
+    assert (tmp_path / "agg.data").read_text() == (
+        results / "impact" / "agglomerate" / "agglomerate.data"
+    ).read_text()
+    # run: one point, the same summary
+    run = _agglo(
+        "run", "impact", str(tmp_path / "run"), "--config", str(configfile), "--data", str(tmp_path / "agg.data"),
+        "--gamma", "14.4", "--v0", "4.0", cwd=tmp_path,
+    )  # fmt: skip
+    assert run.returncode == 0, run.stdout[-3000:]
+    mine = pd.read_csv(tmp_path / "run" / "summary.csv").drop(columns=["wall_seconds"])
+    theirs = pd.read_csv(results / "impact" / "runs" / "gamma~14.4_v0~4.0" / "summary.csv").drop(
+        columns=["wall_seconds"]
+    )
+    pd.testing.assert_frame_equal(mine, theirs, check_exact=False, rtol=1e-12)
+    assert {p.name for p in (tmp_path / "run").iterdir()} >= set(RUN_OUTPUTS)
+    # analyse + figure on a copy of the finished results: the same collected table
+    copy = tmp_path / "results"
+    shutil.copytree(results / "impact" / "runs", copy / "impact" / "runs")
+    done = _agglo("analyse", "impact", str(copy), cwd=tmp_path)
+    assert done.returncode == 0, done.stdout[-3000:]
+    ours = _comparable(copy / "impact" / "summary.csv")
+    pd.testing.assert_frame_equal(
+        ours, _comparable(results / "impact" / "summary.csv"), check_exact=False, rtol=1e-12
+    )
+    fit = pd.read_csv(copy / "impact" / "fit.csv").select_dtypes("number")
+    pd.testing.assert_frame_equal(
+        fit, pd.read_csv(results / "impact" / "fit.csv").select_dtypes("number"), rtol=1e-9
+    )
+    (copy / "figures" / "impact_master_curves.png").unlink()
+    drawn = _agglo("figure", "impact", str(copy), cwd=tmp_path)
+    assert drawn.returncode == 0 and (copy / "figures" / "impact_master_curves.png").stat().st_size > 10_000
+    # --help lists the parameters with units and defaults from the schema and the config
+    helptext = _agglo("run", "impact", "--help", "--config", str(configfile), cwd=tmp_path).stdout
+    assert "surface tension [N/m] (default 1.0)" in helptext and "--agglomerate-n" in helptext
+
+
 RUN_OUTPUTS = ("summary.csv", "timeseries.csv", "sigma_zz.csv", "params.json")
 
 

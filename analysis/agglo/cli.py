@@ -1,12 +1,161 @@
-"""Command line: ``agglo doctor``, ``agglo main-job``."""
+"""Command line: ``agglo doctor | main-job | make | run | analyse | figure``."""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from . import __version__
+
+SCENES = ("impact", "erosion", "shear_fragmentation", "raft", "compression")
+INPUT_SECTION = {
+    "impact": "agglomerate",
+    "erosion": "bed",
+    "shear_fragmentation": "agglomerate",
+    "compression": "agglomerate",
+}
+
+
+def _config_path(argv: Sequence[str]) -> str | None:
+    for k, word in enumerate(argv):
+        if word == "--config" and k + 1 < len(argv):
+            return argv[k + 1]
+        if word.startswith("--config="):
+            return word.split("=", 1)[1]
+    return None
+
+
+def _make_parser(kind: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParser, list[str]]:
+    from .commands import MAKERS, add_section_options, load_config
+
+    maker = MAKERS[kind]
+    cfg = (load_config(_config_path(argv)).get("scenes", {}).get(maker.scene) or {}).get(maker.section, {})
+    parser = argparse.ArgumentParser(
+        prog=f"agglo make {kind}",
+        description=f"Make the {maker.help}. Parameters from the config schema; unset ones from "
+        f"the {maker.scene} scene's {maker.section} section of the config, then the schema.",
+    )
+    parser.add_argument("out", type=Path, help="output file (or prefix)")
+    parser.add_argument("--config", help="a sweep config (default: workflows/config/default.yaml)")
+    names = add_section_options(parser, maker.scene, maker.section, cfg, f"{maker.section} parameters")
+    return parser, names
+
+
+def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParser, list[str], list[str]]:
+    from .commands import RUNNERS, add_section_options, load_config
+
+    cfg = load_config(_config_path(argv)).get("scenes", {}).get(scene) or {}
+    sweep = cfg.get("sweep", {})
+    parser = argparse.ArgumentParser(
+        prog=f"agglo run {scene}",
+        description=f"Run one {scene} point into OUTDIR exactly as the Snakemake rule {scene}_run does "
+        "(same function, same output files). Unset parameters come from the config's "
+        f"scenes.{scene} (fixed values; a swept parameter takes its first value), then the schema.",
+    )
+    parser.add_argument("outdir", type=Path, help="folder for the run's tables")
+    parser.add_argument("--config", help="a sweep config (default: workflows/config/default.yaml)")
+    engines = RUNNERS[scene].engines
+    parser.add_argument("--engine", choices=engines, default=engines[0], help="default: %(default)s")
+    parser.add_argument("--mpi-ranks", type=int, default=None, help="MPI ranks of a LIGGGHTS run")
+    parser.add_argument("--timeout", type=float, default=None, help="wall-clock limit of the run [s]")
+    if RUNNERS[scene].maker:
+        parser.add_argument("--data", type=Path, help="an input made before by `agglo make` (else made here)")
+    from .workflow import expand_axis
+
+    defaults = dict(cfg.get("fixed", {}))
+    for axis, spec in sweep.items():
+        defaults[axis] = expand_axis(spec)[0]  # as a point of the sweep
+    fixed_names = add_section_options(parser, scene, "fixed", defaults, "run parameters (fixed section)")
+    input_names: list[str] = []
+    section = INPUT_SECTION.get(scene)
+    if section:
+        group_defaults = dict(cfg.get(section, {}))
+        for axis, spec in sweep.items():
+            group_defaults[axis] = expand_axis(spec)[0]
+        sub = argparse.ArgumentParser(add_help=False)
+        names = add_section_options(sub, scene, section, group_defaults, "x")
+        group = parser.add_argument_group(f"{section} parameters (the input the run makes)")
+        for action in sub._actions:
+            if action.dest in names:
+                group.add_argument(
+                    f"--{section}-{action.dest}",
+                    dest=f"{section}_{action.dest}",
+                    type=action.type,
+                    choices=action.choices,
+                    metavar=action.metavar,
+                    help=action.help,
+                )
+        input_names = names
+    return parser, fixed_names, input_names
+
+
+def _cmd_make(argv: list[str]) -> int:
+    from .commands import MAKERS, given, load_config
+
+    if not argv or argv[0] in ("-h", "--help") or argv[0] not in MAKERS:
+        print("usage: agglo make {" + ",".join(MAKERS) + "} OUT [--PARAM VALUE ...]")
+        for kind, maker in MAKERS.items():
+            print(f"  {kind:20s} {maker.help}")
+        print("`agglo make KIND --help` lists the parameters, units and defaults.")
+        return 0 if argv and argv[0] in ("-h", "--help") else 2
+    kind = argv[0]
+    parser, names = _make_parser(kind, argv[1:])
+    args = parser.parse_args(argv[1:])
+    maker = MAKERS[kind]
+    cfg = dict((load_config(args.config).get("scenes", {}).get(maker.scene) or {}).get(maker.section, {}))
+    cfg.update(given(args, names))
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    maker.make(cfg, args.out)
+    return 0
+
+
+def _cmd_run(argv: list[str]) -> int:
+    from .commands import given, load_config, run_scene_point
+
+    if not argv or argv[0] in ("-h", "--help") or argv[0] not in SCENES:
+        print("usage: agglo run {" + ",".join(SCENES) + "} OUTDIR [--PARAM VALUE ...]")
+        print("`agglo run SCENE --help` lists the parameters, units and defaults.")
+        return 0 if argv and argv[0] in ("-h", "--help") else 2
+    scene = argv[0]
+    parser, fixed_names, input_names = _run_parser(scene, argv[1:])
+    args = parser.parse_args(argv[1:])
+    config = load_config(args.config)
+    cfg = config.get("scenes", {}).get(scene) or {}
+    from .workflow import expand_axis
+
+    sweep = cfg.get("sweep", {})
+    fixed = dict(cfg.get("fixed", {}))
+    fixed.update(given(args, fixed_names))
+    section = INPUT_SECTION.get(scene)
+    inputs = dict(cfg.get(section, {})) if section else {}
+    inputs.update(
+        {
+            n: getattr(args, f"{section}_{n}")
+            for n in input_names
+            if getattr(args, f"{section}_{n}") is not None
+        }
+    )
+    point = {}
+    for axis, spec in sweep.items():
+        if axis in fixed and axis in given(args, fixed_names):
+            point[axis] = fixed.pop(axis)
+        elif section and axis in inputs and getattr(args, f"{section}_{axis}", None) is not None:
+            point[axis] = inputs[axis]
+        else:
+            point[axis] = expand_axis(spec)[0]
+            print(f"agglo run: {axis} = {point[axis]!r} (first value of the config's sweep axis)")
+            fixed.pop(axis, None)
+    engine = dict(config.get("engine", {}))
+    if args.mpi_ranks is not None:
+        engine["mpi_ranks"] = args.mpi_ranks
+    if args.timeout is not None:
+        engine["timeout_s"] = args.timeout
+    args.outdir.mkdir(parents=True, exist_ok=True)
+    data = getattr(args, "data", None)
+    run_scene_point(scene, point, fixed, inputs, engine, args.outdir, which=args.engine, data=data)
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -22,14 +171,35 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         Exit status.
     """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    # the subcommands with schema-generated options parse their own arguments
+    if argv and argv[0] == "make":
+        return _cmd_make(argv[1:])
+    if argv and argv[0] == "run":
+        return _cmd_run(argv[1:])
     parser = argparse.ArgumentParser(prog="agglo", description="agglo: DEM studies of particle agglomerates")
     parser.add_argument("--version", action="version", version=f"agglo {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser(
         "doctor", help="report LIGGGHTS, YADE, MPI, Snakemake and the plugin; say how to fix what is missing"
     )
-    job = sub.add_parser("main-job", help="the README's main job (demo run through liggghts-agglo)")
+    job = sub.add_parser("main-job", help="the README's main job (the default sweep of every scene)")
     job.add_argument("--out", default="results/main-job", help="output folder (default: %(default)s)")
+    sub.add_parser("make", help="make an agglomerate or bed (`agglo make --help`)", add_help=False)
+    sub.add_parser("run", help="run one scene point (`agglo run --help`)", add_help=False)
+    for name, what in (
+        ("analyse", "collect a scene's finished runs into its summary table and redraw its figure"),
+        ("figure", "redraw a scene's figure from its summary table"),
+    ):
+        p = sub.add_parser(name, help=what)
+        p.add_argument("scene", choices=SCENES)
+        p.add_argument(
+            "results",
+            type=Path,
+            nargs="?",
+            default=Path("results"),
+            help="results folder (default: %(default)s)",
+        )
     args = parser.parse_args(argv)
     if args.command == "doctor":
         from .doctor import report
@@ -39,6 +209,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .mainjob import main_job
 
         return main_job(args.out)
+    if args.command == "analyse":
+        from .commands import analyse
+
+        analyse(args.scene, args.results)
+        return 0
+    if args.command == "figure":
+        from .commands import figure
+
+        for f in figure(args.scene, args.results):
+            print(f"figure: {f}")
+        return 0
     parser.error(f"unknown command {args.command}")
     return 2
 

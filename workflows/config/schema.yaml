@@ -80,11 +80,11 @@ definitions:
         properties:
           n: {type: integer, minimum: 30, description: particles of the agglomerate}
           d_min: {type: number, exclusiveMinimum: 0, description: "smallest diameter [m]; d in [d_min, 2 d_min]"}
-          density: {type: number, exclusiveMinimum: 0, default: 2600.0}
-          phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.66, default: 0.62}
-          seed: {type: integer, minimum: 1, default: 1}
-          compaction_steps: {type: integer, minimum: 100, default: 20000}
-          compaction_relax_steps: {type: integer, minimum: 0, default: 5000}
+          density: {type: number, exclusiveMinimum: 0, default: 2600.0, description: "particle density [kg/m^3]"}
+          phi: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.66, default: 0.62, description: "packing fraction of the compacted agglomerate"}
+          seed: {type: integer, minimum: 1, default: 1, description: "random seed of the generator"}
+          compaction_steps: {type: integer, minimum: 100, default: 20000, description: "steps of the compaction run"}
+          compaction_relax_steps: {type: integer, minimum: 0, default: 5000, description: "steps of relaxation after compaction"}
       fixed:
         type: object
         additionalProperties: false
@@ -94,17 +94,17 @@ definitions:
           eta: {type: number, minimum: 0, description: "viscosity [Pa s]"}
           v0: {type: number, minimum: 0, description: "initial speed toward the plane [m/s]"}
           drupt_over_dmin: {type: number, exclusiveMinimum: 0, description: "liquid content as d_rupt/d_min"}
-          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.0005}
-          kn: {type: number, exclusiveMinimum: 0, default: 1.0e+6}
-          kt: {type: number, exclusiveMinimum: 0, default: 8.0e+5}
-          gn: {type: number, minimum: 0, default: 0.5}
-          gt: {type: number, minimum: 0, default: 0.5}
-          mu: {type: number, minimum: 0, default: 0.5}
-          g: {type: number, minimum: 0, default: 9.81}
-          dt: {type: number, exclusiveMinimum: 0, default: 2.0e-7}
-          relax_steps: {type: integer, minimum: 0, default: 5000}
+          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.0005, description: "lubrication roughness delta0 / d_min"}
+          kn: {type: number, exclusiveMinimum: 0, default: 1.0e+6, description: "normal contact stiffness [N/m]"}
+          kt: {type: number, exclusiveMinimum: 0, default: 8.0e+5, description: "tangential contact stiffness [N/m]"}
+          gn: {type: number, minimum: 0, default: 0.5, description: "normal damping coefficient [kg/s]"}
+          gt: {type: number, minimum: 0, default: 0.5, description: "tangential damping coefficient [kg/s]"}
+          mu: {type: number, minimum: 0, default: 0.5, description: "friction coefficient"}
+          g: {type: number, minimum: 0, default: 9.81, description: "gravity [m/s^2]"}
+          dt: {type: number, exclusiveMinimum: 0, default: 2.0e-7, description: "time step [s]"}
+          relax_steps: {type: integer, minimum: 0, default: 5000, description: "steps of bridge relaxation before the drop"}
           impact_time: {type: number, exclusiveMinimum: 0, description: "time after release [s]"}
-          every: {type: integer, minimum: 1, default: 20}
+          every: {type: integer, minimum: 1, default: 20, description: "steps between time-series samples (and sigma_zz)"}
           pair_every: {type: integer, minimum: 0, default: 0, description: "steps between pair dumps of compute pair/gran/local (0: none; sigma_zz comes from the integrated forces)"}
       sweep:
         type: object
@@ -127,13 +127,13 @@ definitions:
         required: [d_min]
         properties:
           d_min: {type: number, exclusiveMinimum: 0, description: "smallest diameter [m]"}
-          density: {type: number, exclusiveMinimum: 0, default: 2600.0}
+          density: {type: number, exclusiveMinimum: 0, default: 2600.0, description: "particle density [kg/m^3]"}
           cell_over_dmin: {type: number, minimum: 6, default: 10.0, description: periodic cell edge / d_min}
           height_over_dmin: {type: number, minimum: 8, default: 20.0, description: loose bed height / d_min}
           sigma_p: {type: number, exclusiveMinimum: 0, default: 100.0, description: "normal stress on the top wall [Pa]"}
-          kn: {type: number, exclusiveMinimum: 0, default: 1000.0}
-          gn: {type: number, minimum: 0, default: 0.05}
-          prepare_steps: {type: integer, minimum: 100, default: 30000}
+          kn: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "normal contact stiffness of the preparation [N/m]"}
+          gn: {type: number, minimum: 0, default: 0.05, description: "normal damping of the preparation [kg/s]"}
+          prepare_steps: {type: integer, minimum: 100, default: 30000, description: "steps of the bed preparation"}
           heights:
             type: array
             minItems: 2
@@ -141,27 +141,27 @@ definitions:
             items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
             description: heights of agglomerates A and B as fractions of the gap
           n_wet: {type: integer, minimum: 2, default: 80, description: particles per agglomerate}
-          seed: {type: integer, minimum: 1, default: 1}
+          seed: {type: integer, minimum: 1, default: 1, description: "random seed of the bed"}
       fixed:
         type: object
         additionalProperties: false
         properties:
-          gamma: {type: number, minimum: 0}
-          eta: {type: number, minimum: 0}
+          gamma: {type: number, minimum: 0, description: "surface tension [N/m]"}
+          eta: {type: number, minimum: 0, description: "viscosity [Pa s]"}
           shear_velocity: {type: number, exclusiveMinimum: 0, description: "top wall velocity [m/s]"}
-          drupt_over_dmin: {type: number, exclusiveMinimum: 0}
+          drupt_over_dmin: {type: number, exclusiveMinimum: 0, description: "liquid content as d_rupt/d_min"}
           density_ratio: {type: number, exclusiveMinimum: 0, default: 1.0, description: "alpha_r = rho_dry / rho_wet"}
-          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.0005}
-          kn: {type: number, exclusiveMinimum: 0}
-          kt_over_kn: {type: number, exclusiveMinimum: 0, default: 0.8}
-          gn: {type: number, minimum: 0}
-          gt_over_gn: {type: number, minimum: 0, default: 1.0}
-          mu: {type: number, minimum: 0, default: 0.3}
-          dt: {type: number, exclusiveMinimum: 0}
-          relax_steps: {type: integer, minimum: 0, default: 5000}
-          shear_time: {type: number, exclusiveMinimum: 0}
-          every: {type: integer, minimum: 1, default: 200}
-          snap_every: {type: integer, minimum: 1, default: 5000}
+          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.0005, description: "lubrication roughness delta0 / d_min"}
+          kn: {type: number, exclusiveMinimum: 0, description: "normal contact stiffness [N/m]"}
+          kt_over_kn: {type: number, exclusiveMinimum: 0, default: 0.8, description: "tangential / normal stiffness"}
+          gn: {type: number, minimum: 0, description: "normal damping coefficient [kg/s]"}
+          gt_over_gn: {type: number, minimum: 0, default: 1.0, description: "tangential / normal damping"}
+          mu: {type: number, minimum: 0, default: 0.3, description: "friction coefficient"}
+          dt: {type: number, exclusiveMinimum: 0, description: "time step [s]"}
+          relax_steps: {type: integer, minimum: 0, default: 5000, description: "steps of bridge relaxation before the shear"}
+          shear_time: {type: number, exclusiveMinimum: 0, description: "duration of the shear [s]"}
+          every: {type: integer, minimum: 1, default: 200, description: "steps between time-series samples"}
+          snap_every: {type: integer, minimum: 1, default: 5000, description: "steps between particle snapshots"}
       sweep:
         type: object
         minProperties: 1
@@ -185,7 +185,7 @@ definitions:
           n: {type: integer, minimum: 2, default: 256, description: spheres of the CCA agglomerate}
           df: {type: number, exclusiveMinimum: 1, exclusiveMaximum: 3, default: 1.8, description: fractal dimension D_f}
           kf: {type: number, exclusiveMinimum: 0, default: 1.3, description: fractal prefactor k_f}
-          seed: {type: integer, minimum: 1, default: 1}
+          seed: {type: integer, minimum: 1, default: 1, description: "random seed of the CCA generator"}
       fixed:
         type: object
         additionalProperties: false
@@ -199,18 +199,18 @@ definitions:
           eta: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "viscosity [Pa s]"}
           gdot: {type: number, exclusiveMinimum: 0, description: "shear rate [1/s]"}
           Fa: {type: number, exclusiveMinimum: 0, description: "fragmentation number (sets gdot when gdot is not given)"}
-          poisson: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, default: 0.3}
-          restitution: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5}
-          friction: {type: number, minimum: 0, default: 0.3}
+          poisson: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, default: 0.3, description: "Poisson's ratio"}
+          restitution: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, description: "coefficient of restitution"}
+          friction: {type: number, minimum: 0, default: 0.3, description: "friction coefficient"}
           youngs_modulus: {type: number, exclusiveMinimum: 0, description: "[Pa]; default: from overlap_at_fmax"}
           overlap_at_fmax: {type: number, exclusiveMinimum: 0, maximum: 0.2, default: 0.02, description: "overlap/a under F_max (sets E)"}
           dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "dt / stability limit"}
           check_strain: {type: number, exclusiveMinimum: 0, default: 1.0, description: "strain between checks"}
-          min_strain: {type: number, minimum: 0, default: 10.0}
+          min_strain: {type: number, minimum: 0, default: 10.0, description: "strain before the steady state may be declared"}
           window: {type: integer, minimum: 1, default: 5, description: "checks of the steady-state window"}
-          max_strain: {type: number, exclusiveMinimum: 0, default: 40.0}
+          max_strain: {type: number, exclusiveMinimum: 0, default: 40.0, description: "strain at most"}
           ztol: {type: number, exclusiveMinimum: 0, default: 0.02, description: "relative coordination tolerance"}
-          skin_over_a: {type: number, exclusiveMinimum: 0, default: 0.5}
+          skin_over_a: {type: number, exclusiveMinimum: 0, default: 0.5, description: "neighbour skin / a"}
       sweep:
         type: object
         minProperties: 1
@@ -240,24 +240,24 @@ definitions:
         additionalProperties: false
         description: "raft units: D = sigma = mu = 1, T0 = mu D/sigma"
         properties:
-          n: {type: integer, minimum: 2, default: 1304}
-          area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.16}
+          n: {type: integer, minimum: 2, default: 1304, description: "disks of the raft"}
+          area_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.16, description: "area fraction of the disks"}
           ratio: {type: number, minimum: 1, default: 1.05, description: "R_> / R_<"}
           sstar: {type: number, exclusiveMinimum: 0, default: 0.1, description: "rupture gap s* [D] (YADE: 0.1 only)"}
           A: {type: number, exclusiveMinimum: 0, default: 100.0, description: "soft-core prefactor [sigma D^1/2]"}
-          sigma: {type: number, exclusiveMinimum: 0, default: 1.0}
-          mu: {type: number, exclusiveMinimum: 0, default: 1.0}
+          sigma: {type: number, exclusiveMinimum: 0, default: 1.0, description: "surface tension unit"}
+          mu: {type: number, exclusiveMinimum: 0, default: 1.0, description: "viscosity unit"}
           rho: {type: number, exclusiveMinimum: 0, default: 0.2, description: "sphere density [mu^2/(sigma D)]"}
           dt: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "[T0]"}
           gdot: {type: number, exclusiveMinimum: 0, description: "[1/T0]"}
-          realization: {type: integer, minimum: 1, default: 1}
-          strain_skip: {type: number, minimum: 0, default: 100.0}
-          strain_sample: {type: number, exclusiveMinimum: 0, default: 100.0}
-          samples: {type: integer, minimum: 1, default: 20}
+          realization: {type: integer, minimum: 1, default: 1, description: "random realization"}
+          strain_skip: {type: number, minimum: 0, default: 100.0, description: "strain before sampling"}
+          strain_sample: {type: number, exclusiveMinimum: 0, default: 100.0, description: "strain of sampling"}
+          samples: {type: integer, minimum: 1, default: 20, description: "snapshots sampled"}
           kn_yade: {type: number, exclusiveMinimum: 0, default: 7000.0, description: "YADE linear repulsion [sigma]"}
           time_scale: {type: number, exclusiveMinimum: 0, default: 100.0, description: "YADE time-unit rescale"}
           disk_eps: {type: number, exclusiveMinimum: 0, default: 1.7320508075688772, description: "disk diameter [D] of the experiment's clusters"}
-          n_min_delta: {type: integer, minimum: 2, default: 5}
+          n_min_delta: {type: integer, minimum: 2, default: 5, description: "smallest cluster of the fractal-dimension fit"}
       sweep:
         type: object
         minProperties: 1
@@ -283,42 +283,42 @@ definitions:
         type: object
         additionalProperties: false
         properties:
-          shape: {enum: [sphere, cylinder], default: sphere}
+          shape: {enum: [sphere, cylinder], default: sphere, description: "sphere or cylinder"}
           packing: {enum: [walls, cut], default: walls, description: "walls: packed inside the container; cut: cut from a periodic packing (bulk density, rough surface)"}
           radius: {type: number, exclusiveMinimum: 0, description: "[m]"}
           height: {type: number, exclusiveMinimum: 0, description: "cylinder height [m]"}
           eta: {type: number, exclusiveMinimum: 0, maximum: 0.66, description: packing density}
-          r1: {type: number, exclusiveMinimum: 0}
-          r2: {type: number, exclusiveMinimum: 0}
+          r1: {type: number, exclusiveMinimum: 0, description: "radius of the large spheres [m]"}
+          r2: {type: number, exclusiveMinimum: 0, description: "radius of the small spheres [m]"}
           mixing: {type: number, minimum: 0, maximum: 1, description: "volume fraction a of r1 (Eq. 7)"}
-          binder_fraction: {type: number, exclusiveMinimum: 0}
-          kb: {type: number, exclusiveMinimum: 0, maximum: 1}
+          binder_fraction: {type: number, exclusiveMinimum: 0, description: "binder volume / particle volume, b (Eq. 2)"}
+          kb: {type: number, exclusiveMinimum: 0, maximum: 1, description: "bond radius factor, r_b = kb min(r, r')"}
           material_fraction: {type: number, minimum: 0, maximum: 1, description: "fraction of bonds of material 2"}
-          density: {type: number, exclusiveMinimum: 0}
-          seed: {type: integer, minimum: 1}
+          density: {type: number, exclusiveMinimum: 0, description: "particle density [kg/m^3]"}
+          seed: {type: integer, minimum: 1, description: "random seed of the packing and the bond materials"}
       fixed:
         type: object
         additionalProperties: false
         properties:
-          Ep1: {type: number, exclusiveMinimum: 0}
-          Ep2: {type: number, exclusiveMinimum: 0}
-          nup: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
-          e: {type: number, exclusiveMinimum: 0, maximum: 1}
-          mu: {type: number, minimum: 0}
-          Eb1: {type: number, exclusiveMinimum: 0}
-          Eb2: {type: number, exclusiveMinimum: 0}
-          nub1: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
-          nub2: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
-          smax1: {type: number, minimum: 0}
-          smax2: {type: number, minimum: 0}
-          tmax1: {type: number, minimum: 0}
-          tmax2: {type: number, minimum: 0}
-          beta: {type: number, minimum: 0}
+          Ep1: {type: number, exclusiveMinimum: 0, description: "Young's modulus of particle material 1 [Pa]"}
+          Ep2: {type: number, exclusiveMinimum: 0, description: "Young's modulus of particle material 2 [Pa]"}
+          nup: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio of the particles"}
+          e: {type: number, exclusiveMinimum: 0, maximum: 1, description: "coefficient of restitution"}
+          mu: {type: number, minimum: 0, description: "friction coefficient"}
+          Eb1: {type: number, exclusiveMinimum: 0, description: "Young's modulus of bond material 1 [Pa]"}
+          Eb2: {type: number, exclusiveMinimum: 0, description: "Young's modulus of bond material 2 [Pa]"}
+          nub1: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio of bond material 1"}
+          nub2: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio of bond material 2"}
+          smax1: {type: number, minimum: 0, description: "tensile strength of bond material 1 [Pa]"}
+          smax2: {type: number, minimum: 0, description: "tensile strength of bond material 2 [Pa]"}
+          tmax1: {type: number, minimum: 0, description: "shear strength of bond material 1 [Pa]"}
+          tmax2: {type: number, minimum: 0, description: "shear strength of bond material 2 [Pa]"}
+          beta: {type: number, minimum: 0, description: "bond damping ratio"}
           Eb_ratio: {type: number, exclusiveMinimum: 0, description: "E_D/E_C: sets Eb2 = Eb_ratio Eb1"}
           speed: {type: number, exclusiveMinimum: 0, description: "plate speed [m/s]"}
           strain: {type: number, exclusiveMinimum: 0, description: "plate travel / height"}
-          dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1}
-          samples: {type: integer, minimum: 10}
+          dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1, description: "dt / the bond and Rayleigh limit"}
+          samples: {type: integer, minimum: 10, description: "force-displacement samples"}
       sweep:
         type: object
         minProperties: 1
