@@ -252,6 +252,38 @@ def test_agglo_make_run_analyse_figure_match_the_workflow(
     assert "surface tension [N/m] (default 1.0)" in helptext and "--agglomerate-n" in helptext
 
 
+def test_readme_hand_run_works_as_written(tmp_path: Path) -> None:
+    """The README's hand-run block, command by command, in an empty folder with the repository's
+    tools on PATH (as after ``source .venv/bin/activate``)."""
+    import os
+    import sys
+
+    text = (ROOT / "README.md").read_text()
+    block = text.split("<!-- hand-run:", 1)[1].split("```", 2)[1]
+    commands = [ln for ln in block.splitlines()[1:] if ln.strip()]
+    assert commands[0].startswith("agglo make") and any(c.startswith("liggghts-agglo") for c in commands)
+    env = dict(
+        os.environ,
+        PATH=os.pathsep.join([str(Path(sys.executable).parent), str(ROOT / "build"), os.environ["PATH"]]),
+    )
+    for cmd in commands:
+        cmd = cmd.replace("workflows/decks/", str(ROOT / "workflows" / "decks") + "/")
+        proc = subprocess.run(
+            cmd,
+            shell=True,
+            cwd=tmp_path,
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            timeout=600,
+        )
+        assert proc.returncode == 0, f"{cmd}\n{proc.stdout[-3000:]}"
+    assert (tmp_path / "timeseries.txt").exists() and (tmp_path / "final.dump").exists()
+    assert (tmp_path / "results" / "impact" / "runs" / "point1" / "summary.csv").exists()
+    assert (tmp_path / "results" / "figures" / "impact_master_curves.png").stat().st_size > 10_000
+
+
 RUN_OUTPUTS = ("summary.csv", "timeseries.csv", "sigma_zz.csv", "params.json")
 
 

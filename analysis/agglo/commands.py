@@ -106,9 +106,16 @@ def _make_bed(cfg: dict[str, Any], out: Path) -> Any:
 
 
 def _make_cca(cfg: dict[str, Any], out: Path) -> Any:
-    from .scenes.shear_fragmentation import generate_agglomerate
+    """OUT.csv: the unit-radius table (what the rule makes); OUT.data: also the LIGGGHTS data file
+    of spheres of the default sweep's radius and density (``fixed.radius``, ``fixed.density``)."""
+    from .scenes.shear_fragmentation import FIXED_DEFAULTS, generate_agglomerate, write_scaled_data
 
-    return generate_agglomerate(cfg, table=out, info=out.with_suffix(".json"))
+    table = out if out.suffix == ".csv" else out.with_suffix(".csv")
+    report = generate_agglomerate(cfg, table=table, info=out.with_suffix(".json"))
+    if out.suffix == ".data":
+        fixed = {**FIXED_DEFAULTS, **(load_config(None)["scenes"]["shear_fragmentation"].get("fixed") or {})}
+        write_scaled_data(table, float(fixed["radius"]), float(fixed["density"]), out)
+    return report
 
 
 def _make_bonded(cfg: dict[str, Any], out: Path) -> Any:
@@ -133,7 +140,7 @@ MAKERS: dict[str, Maker] = {
     "cca-agglomerate": Maker(
         "shear_fragmentation",
         "agglomerate",
-        "CCA fractal agglomerate of seed 000, unit radius (CSV table OUT and .json)",
+        "CCA fractal agglomerate of seed 000 (OUT.csv: unit radius; OUT.data: also the data file for the default radius)",
         _make_cca,
     ),
     "bonded-agglomerate": Maker(

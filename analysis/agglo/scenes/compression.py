@@ -104,6 +104,10 @@ def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str
         }
     )
     atomic_write_json(Path(str(prefix) + ".json"), report)
+    # the plates a hand run of the deck reads (the driver writes its own)
+    half = 1.3 * float(report["extent"])
+    _plate(Path(str(prefix) + "_bottom.stl"), report["z_min"], half)
+    _plate(Path(str(prefix) + "_top.stl"), report["z_max"], half)
     print(
         f"bonded agglomerate: {int(report['particles'])} particles, {int(report['bonds'])} bonds, "
         f"Z = {report['coordination_mean']:.2f} +- {report['coordination_sd']:.2f}, b = {report['binder_fraction']:.4f}, "
@@ -237,6 +241,8 @@ def run_point(
     nsteps = int(math.ceil(travel / (p["speed"] * dt)))
     variables = {
         "data": str(prefix.with_suffix(".data").resolve()),
+        "bottom": "bottom.stl",
+        "top": "top.stl",
         "bonds": str(Path(str(prefix) + "_bonds.txt").resolve()),
         **{
             k: p[k]
