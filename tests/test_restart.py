@@ -76,3 +76,42 @@ def _thermo_dry(output: str) -> dict[int, str]:
         if m:
             rows[int(m.group(1))] = m.group(3)
     return rows
+
+
+def test_progress_of_a_run_has_a_finite_estimate_and_does_not_flood(
+    tmp_path: Path, agglo_launcher: Path
+) -> None:
+    """Progress lines from the thermo output of an 8000-step run: steps/s and a finite time left,
+    at most one line per interval (plus the closing one)."""
+    import io
+    import time
+
+    from agglo.liggghts import Progress
+
+    log = io.StringIO()
+    progress = Progress(8000, "wet cluster", interval=0.05, stream=log)
+    start = time.time()
+    run_deck(DECK, tmp_path, {"n1": 4000, "n2": 4000, "lubrication": "stable", "phase": 0}, progress=progress)
+    wall = time.time() - start
+    lines = log.getvalue().splitlines()
+    assert lines and lines[-1].startswith("progress: wet cluster: 8000 steps in")
+    estimates = [ln for ln in lines if "steps/s" in ln]
+    assert estimates, lines
+    for ln in estimates:
+        m = re.search(r"step (\d+)/8000 \((\d+) %\), (\d+) steps/s, ~(\d+) s left", ln)
+        assert m, ln
+        assert 0 < int(m.group(1)) <= 8000 and int(m.group(3)) > 0
+    assert len(lines) <= wall / 0.05 + 2
+    # the same run, steps counted across runs that reset the step (restart phases)
+    p2 = Progress(2000, "parts", interval=1e9, stream=io.StringIO())
+    for text in (
+        "Step Atoms KinEng",
+        "0 65 1.0",
+        "1000 65 1.0",
+        "Loop time",
+        "Step Atoms KinEng",
+        "0 65 1.0",
+        "500 65 1.0",
+    ):
+        p2.feed(text)
+    assert p2.done() == 1500

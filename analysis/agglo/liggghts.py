@@ -11,6 +11,7 @@ import subprocess
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from .paths import launcher
 
@@ -56,6 +57,104 @@ class RunResult:
         return None
 
 
+class Progress:
+    """Progress of a LIGGGHTS run from its thermo output: steps done, steps/s, time left.
+
+    Thermo lines are the lines of numbers after a ``Step ...`` header; their
+    first number is the step.  A step that goes down (``reset_timestep``)
+    starts a new run whose steps add to those before.  On a terminal a bar
+    is redrawn at most every 0.5 s; otherwise (a log) a line is written at
+    most every ``interval`` seconds, and one at the end.
+
+    Parameters
+    ----------
+    total : int
+        Steps of all runs of the deck together (an upper bound is fine).
+    label : str
+        What runs (e.g. ``impact run gamma=1, v0=4``).
+    interval : float
+        Seconds between two log lines.
+    stream : file, optional
+        Where to write (default: ``sys.stderr``).
+    """
+
+    def __init__(self, total: int, label: str = "", interval: float = 30.0, stream: Any = None) -> None:
+        import sys
+        import time
+
+        self.total = max(1, int(total))
+        self.label = label
+        self.interval = interval
+        self.stream = stream if stream is not None else sys.stderr
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.start = time.time()
+        self.last = self.start
+        self.offset = 0
+        self.step = 0
+        self.previous = -1
+        self.in_thermo = False
+        self.lines = 0
+
+    def done(self) -> int:
+        """Steps done so far, over all runs."""
+        return self.offset + self.step
+
+    def feed(self, line: str) -> None:
+        """One line of the run's output."""
+        import time
+
+        words = line.split()
+        if words[:1] == ["Step"]:
+            self.in_thermo = True
+            return
+        if not self.in_thermo or not words:
+            return
+        try:
+            step = int(words[0])
+        except ValueError:
+            self.in_thermo = False
+            return
+        if step < self.previous:
+            self.offset += self.previous
+        self.previous = step
+        self.step = step
+        now = time.time()
+        if self.done() > 0 and now - self.last >= (0.5 if self.tty else self.interval):
+            self.last = now
+            self.report(now)
+
+    def text(self, now: float) -> str:
+        """The progress line: steps, per cent, steps/s and the estimated time left."""
+        done = min(self.done(), self.total)
+        elapsed = max(now - self.start, 1e-9)
+        rate = done / elapsed
+        left = (self.total - done) / rate if rate > 0 else float("inf")
+        eta = f"~{left:.0f} s left" if left != float("inf") else "time left unknown"
+        return f"{self.label}: step {done}/{self.total} ({100 * done / self.total:.0f} %), {rate:.0f} steps/s, {eta}"
+
+    def report(self, now: float) -> None:
+        """Write the line (redraw the bar on a terminal)."""
+        if self.tty:
+            self.stream.write("\r" + self.text(now)[:150])
+        else:
+            self.stream.write("progress: " + self.text(now) + "\n")
+        self.stream.flush()
+        self.lines += 1
+
+    def finish(self) -> None:
+        """The closing line."""
+        import time
+
+        now = time.time()
+        self.step = max(self.step, 0)
+        if self.tty:
+            self.stream.write("\r" + self.text(now)[:150] + "\n")
+        else:
+            self.stream.write(f"progress: {self.label}: {self.done()} steps in {now - self.start:.1f} s\n")
+        self.stream.flush()
+        self.lines += 1
+
+
 def mpirun_prefix(nprocs: int) -> list[str]:
     """Return the ``mpirun`` words for ``nprocs`` ranks (empty for serial).
 
@@ -81,6 +180,7 @@ def run_deck(
     extra_args: Sequence[str] = (),
     check: bool = True,
     executable: str | Path | None = None,
+    progress: Progress | None = None,
 ) -> RunResult:
     """Run a LIGGGHTS input deck.
 
@@ -103,6 +203,8 @@ def run_deck(
         Raise :class:`LiggghtsError` if the run fails.
     executable : str or pathlib.Path, optional
         Program to run instead of ``liggghts-agglo`` (e.g. ``/usr/bin/liggghts``).
+    progress : Progress, optional
+        Fed with the run's output as it comes.
 
     Returns
     -------
@@ -116,14 +218,19 @@ def run_deck(
         text = repr(float(value)) if isinstance(value, float) else str(value)
         cmd += ["-var", name, text]
     cmd += list(extra_args)
-    result = run_bounded(cmd, workdir, timeout)
+    result = run_bounded(cmd, workdir, timeout, progress=progress)
     if check and (result.returncode != 0 or result.error_message()):
         raise LiggghtsError(f"LIGGGHTS run of {deck} {result.failure(timeout)}", result.output[-4000:])
     return result
 
 
 def run_with_engine(
-    deck: str | Path, workdir: str | Path, variables: Mapping[str, object], engine: Mapping[str, object]
+    deck: str | Path,
+    workdir: str | Path,
+    variables: Mapping[str, object],
+    engine: Mapping[str, object],
+    total_steps: int | None = None,
+    label: str = "",
 ) -> RunResult:
     """Run a deck as a workflow config's ``engine`` section says.
 
@@ -138,7 +245,13 @@ def run_with_engine(
     engine : mapping
         ``liggghts`` (launcher, relative to the repository root unless
         absolute; default ``build/liggghts-agglo``), ``mpi_ranks`` (default 1),
-        ``timeout_s`` (default 1800).
+        ``timeout_s`` (default 1800), ``progress_s`` (seconds between two
+        progress lines in a log, default 30).
+    total_steps : int, optional
+        Steps of the deck's runs together: with it, progress (steps/s, time
+        left) is shown while the run goes (:class:`Progress`).
+    label : str
+        The run's name in the progress lines.
 
     Returns
     -------
@@ -155,6 +268,11 @@ def run_with_engine(
         nprocs=int(engine.get("mpi_ranks", 1)),  # type: ignore[arg-type]
         timeout=float(engine.get("timeout_s", 1800)),  # type: ignore[arg-type]
         executable=exe if exe.is_absolute() else repo_root() / exe,
+        progress=(
+            Progress(total_steps, label or Path(deck).stem, float(engine.get("progress_s", 30.0)))  # type: ignore[arg-type]
+            if total_steps
+            else None
+        ),
     )
 
 
@@ -169,7 +287,9 @@ def _die_with_parent() -> None:  # pragma: no cover - runs in the child before e
         pass
 
 
-def run_bounded(cmd: Sequence[str], workdir: str | Path, timeout: float) -> RunResult:
+def run_bounded(
+    cmd: Sequence[str], workdir: str | Path, timeout: float, progress: Progress | None = None
+) -> RunResult:
     """Run a command in ``workdir`` (created if missing), killed with SIGKILL after ``timeout`` s.
 
     The command runs in its own process group (LIGGGHTS ignores SIGTERM, and
@@ -178,10 +298,12 @@ def run_bounded(cmd: Sequence[str], workdir: str | Path, timeout: float) -> RunR
     has turned it into an exception), the whole group gets SIGKILL; if this
     process itself is killed, the kernel sends SIGKILL to the command
     (``PR_SET_PDEATHSIG``).  Nothing of a run outlives its driver.  stdout
-    and stderr are captured together; a run past its limit returns code 137.
+    and stderr are captured together (and fed line by line to ``progress``);
+    a run past its limit returns code 137.
     """
     import os
     import signal
+    import threading
 
     work = Path(workdir)
     work.mkdir(parents=True, exist_ok=True)
@@ -196,6 +318,17 @@ def run_bounded(cmd: Sequence[str], workdir: str | Path, timeout: float) -> RunR
         start_new_session=True,
         preexec_fn=_die_with_parent,
     )
+    chunks: list[str] = []
+
+    def read() -> None:
+        assert proc.stdout is not None
+        for line in proc.stdout:
+            chunks.append(line)
+            if progress is not None:
+                progress.feed(line)
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
 
     def kill_group() -> None:
         try:
@@ -204,18 +337,21 @@ def run_bounded(cmd: Sequence[str], workdir: str | Path, timeout: float) -> RunR
             pass
 
     try:
-        output, _ = proc.communicate(timeout=timeout + 1)
-        code = proc.returncode
-    except subprocess.TimeoutExpired:
-        kill_group()
-        output, _ = proc.communicate()
-        code = 137
+        try:
+            code = proc.wait(timeout=timeout + 1)
+        except subprocess.TimeoutExpired:
+            kill_group()
+            proc.wait()
+            code = 137
     except BaseException:
         kill_group()
         proc.wait()
         raise
     kill_group()  # stray children of mpirun, if any
-    return RunResult(code, output, work)
+    reader.join(timeout=10)
+    if progress is not None:
+        progress.finish()
+    return RunResult(code, "".join(chunks), work)
 
 
 def have_mpirun() -> bool:

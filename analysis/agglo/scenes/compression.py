@@ -278,7 +278,15 @@ def run_point(
         curve = _yade(p, prefix, work, dt, engine)
         bonds = None  # YADE reports bond counts only
     else:
-        run_with_engine(repo_root() / DECK, work, variables, engine)
+        run_with_engine(
+            repo_root() / DECK,
+            work,
+            variables,
+            engine,
+            total_steps=nsteps,
+            label="compression run "
+            + ", ".join(f"{k}={float(v):g}" for k, v in {**dict(labels or {}), **dict(point)}.items()),
+        )
         curve = pd.read_csv(
             work / "curve.txt", sep=r"\s+", skiprows=1, names=["t", "F_top", "F_bottom", "intact", "broken"]
         )

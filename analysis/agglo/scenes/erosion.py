@@ -277,7 +277,14 @@ def run_point(
     variables = deck_variables(params, bed, str(data_file))
     atomic_write_json(outputs["params"], {"parameters": params, "deck_variables": variables, "bed": bed})
     start = time.time()
-    run_with_engine(repo_root() / "workflows" / "decks" / "erosion.in", work, variables, engine)
+    run_with_engine(
+        repo_root() / "workflows" / "decks" / "erosion.in",
+        work,
+        variables,
+        engine,
+        total_steps=int(variables["nrelax"]) + int(variables["nsteps"]),
+        label="erosion run " + ", ".join(f"{k}={float(v):g}" for k, v in point.items()),
+    )
     series = obs.read_timeseries(work / "timeseries.txt")
     snaps = read_dump(work / "snapshots.dump")
     summary = obs.summarize(

@@ -178,7 +178,14 @@ def run_point(
         outputs["params"], {"parameters": params, "deck_variables": variables, "agglomerate": agg}
     )
     start = time.time()
-    run_with_engine(repo_root() / DECK, work, variables, engine)
+    run_with_engine(
+        repo_root() / DECK,
+        work,
+        variables,
+        engine,
+        total_steps=int(variables["nrelax"]) + int(variables["nimpact"]),
+        label="impact run " + ", ".join(f"{k}={float(v):g}" for k, v in point.items()),
+    )
     series = obs.read_timeseries(work / "timeseries.txt")
     pairs = obs.read_pairs(work / "pairs.dump") if (work / "pairs.dump").exists() else None
     release = read_dump(work / "release.dump")

@@ -109,7 +109,14 @@ def _liggghts(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: M
         "every": every,
     }
     start = time.time()
-    run_with_engine(repo_root() / DECK, work, variables, engine)
+    run_with_engine(
+        repo_root() / DECK,
+        work,
+        variables,
+        engine,
+        total_steps=nskip + nsample,
+        label=f"raft run gdot={float(p['gdot']):g}",
+    )
     wall = time.time() - start
     frames = read_frames_dump(work / "frames.dump")
     pairs = read_local_pairs(work / "pairs.dump")

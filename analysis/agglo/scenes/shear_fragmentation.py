@@ -252,7 +252,15 @@ def run_point(
         {"parameters": params, "time_step": limits, "deck_variables": variables, "agglomerate": agg},
     )
     start = time.time()
-    run_with_engine(repo_root() / DECK, work, variables, engine)
+    run_with_engine(
+        repo_root() / DECK,
+        work,
+        variables,
+        engine,
+        # an upper bound: the run stops at a steady state, at maxchecks at the latest
+        total_steps=int(variables["maxchecks"]) * int(variables["chunk"]),
+        label="shear-fragmentation run " + ", ".join(f"{k}={float(v):g}" for k, v in point.items()),
+    )
     wall = time.time() - start
     frames = read_dump(work / "frames.dump")
     frames["radius"] = params["radius"]
