@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -211,3 +213,35 @@ def test_python_is_formatted_and_lint_clean() -> None:
     assert black.returncode == 0, black.stderr[-2000:]
     ruff = subprocess.run([sys.executable, "-m", "ruff", "check", *paths], capture_output=True, text=True)
     assert ruff.returncode == 0, ruff.stdout[-2000:]
+
+
+def test_vtk_and_rendering_of_a_known_frame(tmp_path: Path) -> None:
+    """Legacy VTK of three spheres read back value by value; a rendered frame is not blank, an
+    empty canvas is."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from agglo import pictures
+
+    frame = pd.DataFrame(
+        {
+            "x": [0.0, 1e-3, 2e-3],
+            "y": [0.0, 0.0, 1e-3],
+            "z": [0.0, 5e-4, 0.0],
+            "radius": [5e-4, 4e-4, 3e-4],
+            "bridges": [1, 2, 1],
+        }
+    )
+    path = pictures.write_vtk(frame, tmp_path / "f.vtk", scalars=("bridges",))
+    lines = path.read_text().splitlines()
+    assert lines[4] == "POINTS 3 double"
+    pts = np.array([[float(v) for v in ln.split()] for ln in lines[5:8]])
+    assert np.array_equal(pts, frame[["x", "y", "z"]].to_numpy())
+    k = lines.index("SCALARS bridges double 1")
+    assert [float(v) for v in lines[k + 2 : k + 5]] == [1.0, 2.0, 1.0]
+    img = pictures.before_after([frame, frame], ["a", "b"], tmp_path / "p.png", color="bridges")
+    assert not pictures.is_blank(img)
+    fig = plt.figure()
+    fig.savefig(tmp_path / "blank.png")
+    assert pictures.is_blank(tmp_path / "blank.png")

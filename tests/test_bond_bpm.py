@@ -278,6 +278,11 @@ def test_compression_scene_quasistatic_and_breaks(tmp_path: Path) -> None:
     assert np.allclose(pre["force"], -pre["F_bottom"], rtol=0.03)
     assert s["breakage_force"] > 0 and 0 < s["breakage_strain"] < 0.12
     assert s["stiffness"] == pytest.approx(s["breakage_force"] / s["breakage_displacement"], rel=0.5)
+    from agglo.pictures import is_blank
+
+    assert not is_blank(tmp_path / "r" / "particles.png")
+    vtk = (tmp_path / "r" / "particles_after.vtk").read_text().splitlines()
+    assert vtk[0].startswith("# vtk DataFile") and "POINTS 144 double" in vtk
     bonds = pd.read_csv(out["bonds"])
     assert len(bonds) == 475 and s["broken_fraction_final"] == pytest.approx(
         float((bonds["broken_step"] >= 0).mean())

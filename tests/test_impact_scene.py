@@ -188,6 +188,10 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
     # momentum balance makes the time-averaged sigma_zz uniform across the gap)
     assert row["sigma_zz_bed"] == pytest.approx(100.0, rel=0.15)
     assert row["sigma_xz_bed"] == pytest.approx(row["sigma_xz"], rel=0.2)
+    from agglo.pictures import is_blank
+
+    assert not is_blank(tmp_path / "run" / "particles.png")
+    assert "POINT_DATA" in (tmp_path / "run" / "particles_end.vtk").read_text()
     assert 0 <= row["C_e_final_A"] <= 1 and 0 <= row["C_e_final_B"] <= 1
     assert row["gdot"] > 0 and row["I"] > 0
 

@@ -315,6 +315,13 @@ def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stdout[-3000:]
     res = tmp_path / "res"
     assert (res / "figures" / "raft_cluster_statistics.png").stat().st_size > 10_000
+    # pictures of the particles of both engines' runs, and the report's figure of them
+    from agglo.pictures import is_blank
+
+    for eng in ("liggghts", "yade"):
+        run = res / "raft" / eng / "runs" / "gdot~1.0_realization~1.0"
+        assert not is_blank(run / "particles.png") and (run / "particles_last.vtk").stat().st_size > 1000
+    assert not is_blank(res / "figures" / "raft_particles.png")
     runs = pd.read_csv(res / "raft" / "summary.csv")
     assert sorted(runs["engine"]) == ["liggghts", "liggghts", "yade", "yade"]
     assert (runs["samples"] == 3).all()  # start and end of the window and one between

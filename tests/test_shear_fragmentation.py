@@ -197,6 +197,9 @@ def test_time_step_rule_marks_the_stability_limit(tmp_path: Path) -> None:
             out,
         )
         counts[safety] = float(s["n_fragments"].iloc[0])
+        from agglo.pictures import is_blank
+
+        assert not is_blank(tmp_path / f"s{safety}" / "particles.png")
     assert counts[0.2] <= 10
     assert counts[2.0] >= 40
 

@@ -140,6 +140,10 @@ def test_sweep_ends_in_figure_fit_and_tidy_tables(finished_sweep: tuple[Path, di
     tmp, config = finished_sweep
     results = Path(config["results"])
     assert (results / "figures" / "impact_master_curves.png").stat().st_size > 10_000
+    from agglo.pictures import is_blank
+
+    assert not is_blank(results / "figures" / "impact_particles.png")
+    assert not is_blank(results / "impact" / "runs" / "gamma~14.4_v0~4.0" / "particles.png")
     table = pd.read_csv(results / "impact" / "summary.csv")
     assert len(table) == 4 and {"gamma", "v0", "I_CS", "sigma_p_over_sigma_c", "D_stop_over_D0"} <= set(table)
     fit = pd.read_csv(results / "impact" / "fit.csv")
@@ -166,7 +170,7 @@ def test_rerun_resumes_only_what_is_missing(finished_sweep: tuple[Path, dict]) -
     ):
         (results / path).unlink()
     jobs = planned_jobs(snakemake(config, tmp, "-n").stdout)
-    assert jobs == {"impact_run": 1, "impact_collect": 1, "impact_master_curve": 1, "all": 1}
+    assert jobs == {"impact_run": 1, "impact_collect": 1, "impact_master_curve": 1, "pictures": 1, "all": 1}
 
 
 def test_killed_run_leaves_no_complete_output(tmp_path: Path, finished_sweep: tuple[Path, dict]) -> None:
@@ -209,6 +213,8 @@ def test_agglo_make_run_analyse_figure_match_the_workflow(
     """The hand-run subcommands give what the Snakemake rules gave for the same config."""
     tmp, config = finished_sweep
     results = Path(config["results"])
+    # other tests of this module take parts of the finished sweep away: complete it again
+    assert snakemake(config, tmp, "--cores", "2").returncode == 0
     configfile = tmp_path / "config.yaml"
     configfile.write_text(yaml.safe_dump(config))
     # make: the same agglomerate, byte for byte

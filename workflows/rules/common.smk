@@ -47,6 +47,11 @@ def scene_targets():
         targets += [f"{RESULTS}/figures/compression_breakage.png"]
     if scene_enabled("raft"):
         targets += [f"{RESULTS}/figures/raft_cluster_statistics.png", f"{RESULTS}/raft/fit.csv"]
+    targets += [
+        f"{RESULTS}/figures/{s}_particles.png"
+        for s in ("impact", "erosion", "shear_fragmentation", "raft", "compression")
+        if scene_enabled(s)
+    ]
     return targets
 
 

@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 from .. import bpm
+from ..io import read_dump
 from ..analysis import breakage
 from ..liggghts import run_with_engine
 from ..paths import repo_root
@@ -304,6 +305,10 @@ def run_point(
         summary["largest_fragment"] = frag["weight"].iloc[0] / frag["weight"].sum()
         summary["second_fragment"] = frag["weight"].iloc[1] / frag["weight"].sum() if len(frag) > 1 else 0.0
         summary["broken_fraction_final"] = float((bonds["broken_step"] >= 0).mean())
+        if (work / "final.dump").exists():
+            pictures(
+                out_dir, parts, read_dump(work / "final.dump"), bonds, {**dict(labels or {}), **dict(point)}
+            )
     else:
         summary["broken_fraction_final"] = float(curve["broken"].iloc[-1]) / int(agg["bonds"])
     for key, value in {**dict(labels or {}), **dict(point)}.items():
@@ -326,6 +331,38 @@ def run_point(
         f"K = {r['stiffness']:.3g} N/m, E_b = {r['breakage_energy']:.3g} J, {nsteps} steps in {wall:.1f} s"
     )
     return summary
+
+
+def pictures(
+    out_dir: Path, parts: pd.DataFrame, final: pd.DataFrame, bonds: pd.DataFrame, point: Mapping[str, float]
+) -> Path:
+    """``particles.png`` (side view before and after the compression, coloured by fragment: the
+    connected components of the intact bonds at the end) and VTK files with the labels."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    from .. import pictures as pic
+
+    n = len(parts)
+    intact = bonds[bonds["broken_step"] < 0]
+    graph = coo_matrix(
+        (np.ones(len(intact)), (intact["id1"].to_numpy() - 1, intact["id2"].to_numpy() - 1)), shape=(n, n)
+    )
+    _, labels = connected_components(graph, directed=False)
+    before = parts.sort_values("id").reset_index(drop=True).assign(fragment=labels.astype(float))
+    after = final.sort_values("id").reset_index(drop=True).assign(fragment=labels.astype(float))
+    for name, f in zip(("before", "after"), (before, after)):
+        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("fragment",))
+    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    return pic.before_after(
+        [before, after],
+        ["before", "after (colour = fragment at the end)"],
+        out_dir / "particles.png",
+        color="fragment",
+        plane=("x", "z"),
+        categorical=True,
+        suptitle=f"compression {label}",
+    )
 
 
 GENERATOR_KEYS = ("mixing", "material_fraction", "binder_fraction", "kb", "eta", "seed")

@@ -287,6 +287,7 @@ def run_point(
     )
     series = obs.read_timeseries(work / "timeseries.txt")
     snaps = read_dump(work / "snapshots.dump")
+    pictures(out_dir, snaps, point)
     summary = obs.summarize(
         series,
         snaps,
@@ -316,6 +317,34 @@ def run_point(
         f"I = {row['I']:.3g}, xi = {row['xi']:.3g}, St = {row['St']:.3g})"
     )
     return summary
+
+
+def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> Path | None:
+    """``particles.png`` (side view of the bed at the start and the end of the shear, coloured by
+    type: bed, agglomerates A and B, walls; eroded wet particles marked) and VTK files."""
+    from .. import pictures as pic
+
+    if "radius" not in snaps:
+        return None  # snapshots written before the deck dumped radii
+    steps = sorted(snaps["step"].unique())
+    frames = []
+    for step in (steps[0], steps[-1]):
+        f = snaps[snaps["step"] == step].copy()
+        f["eroded"] = obs.eroded(f["c_br[1]"], f["c_br[2]"]).astype(float)
+        f["colour"] = np.where(f["eroded"] > 0, 5, f["type"])
+        frames.append(f)
+    for name, f in zip(("start", "end"), frames):
+        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("type", "eroded"))
+    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    return pic.before_after(
+        frames,
+        ["start of the shear", "end of the shear"],
+        out_dir / "particles.png",
+        color="colour",
+        plane=("x", "z"),
+        categorical=True,
+        suptitle=f"erosion {label}: bed, agglomerates A/B, walls; eroded wet particles in their own colour",
+    )
 
 
 def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd.DataFrame:

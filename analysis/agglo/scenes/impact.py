@@ -190,6 +190,7 @@ def run_point(
     pairs = obs.read_pairs(work / "pairs.dump") if (work / "pairs.dump").exists() else None
     release = read_dump(work / "release.dump")
     final = read_dump(work / "final.dump")
+    pictures(out_dir, release, final, point)
     summary = obs.summarize(
         series,
         pairs,
@@ -224,6 +225,25 @@ def run_point(
         f"D_stop/D0 = {row['D_stop_over_D0']:.3g})"
     )
     return summary
+
+
+def pictures(out_dir: Path, release: pd.DataFrame, final: pd.DataFrame, point: Mapping[str, float]) -> Path:
+    """``particles.png`` (side view at release and at the end, coloured by bridges per particle)
+    and ``particles_release.vtk``, ``particles_final.vtk`` (ParaView) in the run's folder."""
+    from .. import pictures as pic
+
+    frames = [f.rename(columns={"c_br[1]": "bridges", "c_br[2]": "lost"}) for f in (release, final)]
+    for name, f in zip(("release", "final"), frames):
+        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("bridges", "lost"))
+    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    return pic.before_after(
+        frames,
+        ["at release", "at the end"],
+        out_dir / "particles.png",
+        color="bridges",
+        plane=("x", "z"),
+        suptitle=f"impact {label}: side view, colour = bridges per particle",
+    )
 
 
 def fit_master_curves(table: pd.DataFrame) -> pd.DataFrame:

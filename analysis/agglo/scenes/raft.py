@@ -152,6 +152,42 @@ def _yade(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mappi
     return tables[0], tables[1], tables[2], float(info["steps_per_second"])
 
 
+def pictures(
+    out_dir: Path, frames: pd.DataFrame, pairs: pd.DataFrame, which: str, p: Mapping[str, float]
+) -> Path:
+    """``particles.png`` (the raft at the first and the last sample, coloured by bridge cluster,
+    positions in the periodic cell) and VTK files with the cluster labels."""
+    from .. import pictures as pic
+
+    steps = sorted(frames["step"].unique())
+    shown = []
+    for step in (steps[0], steps[-1]):
+        f = frames[frames["step"] == step].sort_values("id").reset_index(drop=True).copy()
+        index = {int(a): k for k, a in enumerate(f["id"])}
+        bonds = pairs[pairs["step"] == step]
+        edges = np.array(
+            [
+                (index[int(a)], index[int(b)])
+                for a, b in zip(bonds["id1"], bonds["id2"])
+                if int(a) in index and int(b) in index
+            ],
+            dtype=int,
+        ).reshape(-1, 2)
+        f["cluster"] = c2.label_clusters(len(f), edges).astype(float)
+        shown.append(f)
+    for name, f in zip(("first", "last"), shown):
+        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("cluster",))
+    return pic.before_after(
+        shown,
+        ["first sample", "last sample"],
+        out_dir / "particles.png",
+        color="cluster",
+        plane=("x", "y"),
+        categorical=True,
+        suptitle=f"raft ({which}) gdot={float(p['gdot']):g}: colour = bridge cluster",
+    )
+
+
 def read_frames_dump(path: str | Path) -> pd.DataFrame:
     """``dump custom ... id type x y radius`` of LIGGGHTS (triclinic header) as ``step id type x y radius``."""
     from ..io import read_dump
@@ -263,6 +299,7 @@ def run_point(
     start = time.time()
     frames, pairs, boxes, sps = (_liggghts if which == "liggghts" else _yade)(p, state, work, engine)
     wall = time.time() - start
+    pictures(out_dir, frames, pairs, which, p)
     clusters, euler = analyse_samples(frames, pairs, boxes, p["disk_eps"])
     bridges = clusters[clusters["method"] == "bridges"]
     dist = c2.cumulative_distribution(bridges["n"])

@@ -196,6 +196,31 @@ def write_scaled_data(table: str | Path, radius: float, density: float, path: st
     cca.write_agglomerate_data(units[["x", "y", "z"]].to_numpy() * radius, radius, path, density)
 
 
+def pictures(out_dir: Path, frames: pd.DataFrame, threshold: float, point: Mapping[str, float]) -> Path:
+    """``particles.png`` (the agglomerate at the start and its fragments at the end, x-y view of
+    the shear plane, one colour per fragment) and VTK files with the fragment labels."""
+    from .. import pictures as pic
+
+    steps = sorted(frames["step"].unique())
+    shown = []
+    for step in (steps[0], steps[-1]):
+        f = frames[frames["step"] == step].reset_index(drop=True).copy()
+        f["fragment"] = frag.label_fragments(f, threshold).astype(float)
+        shown.append(f)
+    for name, f in zip(("start", "end"), shown):
+        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("fragment",))
+    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    return pic.before_after(
+        shown,
+        ["start", f"end ({int(shown[1]['fragment'].nunique())} fragments)"],
+        out_dir / "particles.png",
+        color="fragment",
+        plane=("x", "y"),
+        categorical=True,
+        suptitle=f"shear fragmentation {label}: shear plane, colour = fragment",
+    )
+
+
 def read_checks(path: str | Path) -> tuple[pd.DataFrame, bool]:
     """The deck's checks.txt: ``step n_fragments_deck coordination_deck`` and the steady flag."""
     rows, steady = [], False
@@ -264,6 +289,7 @@ def run_point(
     wall = time.time() - start
     frames = read_dump(work / "frames.dump")
     frames["radius"] = params["radius"]
+    pictures(out_dir, frames, float(variables["hc"]), point)
     hc = float(variables["hc"])
     series = frag.snapshot_summary(frames, threshold=hc, contact_gap=0.0)
     series.insert(1, "strain", series["step"] * float(variables["dt"]) * params["gdot"])
