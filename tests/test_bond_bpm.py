@@ -315,6 +315,9 @@ def test_yade_compression_of_the_same_agglomerate(tmp_path: Path) -> None:
         # quasi-static: the plates carry the same force (median over the loading, and at most 10 %)
         rel = np.abs(pre["force"] + pre["F_bottom"]) / pre["force"]
         assert float(np.median(rel)) < 0.01 and float(rel.max()) < 0.1
+        from agglo.pictures import is_blank
+
+        assert not is_blank(tmp_path / eng / "particles.png")  # both engines draw their end state
     ratio = res["yade"]["stiffness"] / res["liggghts"]["stiffness"]
     assert 0.65 < ratio < 1.35, ratio
     assert res["yade"]["breakage_force"] == pytest.approx(res["liggghts"]["breakage_force"], rel=0.5)

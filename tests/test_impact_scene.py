@@ -177,7 +177,7 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
             "every": 100,
             "snap_every": 2000,
         },
-        {"timeout_s": 300},
+        {"timeout_s": 300, "vtk_every": 10000},
         tmp_path / "bed.data",
         tmp_path / "bed.json",
         out,
@@ -192,6 +192,9 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
 
     assert not is_blank(tmp_path / "run" / "particles.png")
     assert "POINT_DATA" in (tmp_path / "run" / "particles_end.vtk").read_text()
+    # LIGGGHTS' own VTK dumps (engine.vtk_every) next to the run's tables
+    dumps = sorted((tmp_path / "run" / "vtk").glob("particles_[0-9]*.vtk"))
+    assert len(dumps) >= 2 and "POINTS" in dumps[-1].read_text()[:300]
     assert 0 <= row["C_e_final_A"] <= 1 and 0 <= row["C_e_final_B"] <= 1
     assert row["gdot"] > 0 and row["I"] > 0
 

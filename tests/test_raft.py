@@ -322,6 +322,10 @@ def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
         run = res / "raft" / eng / "runs" / "gdot~1.0_realization~1.0"
         assert not is_blank(run / "particles.png") and (run / "particles_last.vtk").stat().st_size > 1000
     assert not is_blank(res / "figures" / "raft_particles.png")
+    # both engines' runs report their progress in the log, with the closing line
+    for eng, name in (("liggghts", "raft run gdot=1"), ("yade", "raft run (yade) gdot=1")):
+        log = (res / "logs" / "raft_run" / eng / "gdot~1.0_realization~1.0.log").read_text()
+        assert f"progress: {name}: " in log and " steps in " in log, log[-2000:]
     runs = pd.read_csv(res / "raft" / "summary.csv")
     assert sorted(runs["engine"]) == ["liggghts", "liggghts", "yade", "yade"]
     assert (runs["samples"] == 3).all()  # start and end of the window and one between

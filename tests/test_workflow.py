@@ -352,10 +352,14 @@ def test_killed_sweep_resumes_to_the_same_results(
     # after SIGKILL its jobs go on (nobody tells them): wait for them as a user would; after
     # SIGINT/SIGTERM the engines must be gone within seconds
     deadline = time.time() + (120 if sig == "SIGKILL" else 5)
-    while time.time() < deadline and subprocess.run(engines, stdout=subprocess.DEVNULL).returncode == 0:
+    quiet_since = time.time()
+    # no engine for 5 s in a row (a job that is still starting has not spawned its engine yet)
+    while time.time() < deadline and (sig != "SIGKILL" or time.time() - quiet_since < 5):
+        if subprocess.run(engines, stdout=subprocess.DEVNULL).returncode == 0:
+            quiet_since = time.time()
+        elif sig != "SIGKILL":
+            break
         time.sleep(0.2)
-    if sig == "SIGKILL":
-        time.sleep(2)  # the drivers write their tables after the engine exits
     for run in runs.iterdir():
         present = {name for name in RUN_OUTPUTS if (run / name).exists()}
         assert not (present - {"params.json"}) or present == set(

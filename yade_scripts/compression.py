@@ -225,6 +225,7 @@ def run(**kwargs) -> dict:
     t0 = O.time
     for _ in range(nsteps // every):
         O.run(every, True)
+        print(f"AGGLO_PROGRESS step={O.iter}", flush=True)  # for the driver's progress lines
         intact = 0
         for i, j in listed:
             inter = _interaction(O, i, j)
@@ -240,6 +241,19 @@ def run(**kwargs) -> dict:
         for r in rows:
             handle.write(",".join(repr(float(v)) if isinstance(v, float) else str(v) for v in r) + "\n")
     os.replace(tmp, os.path.join(out, "curve.csv"))
+    # the end state for pictures: positions, and which listed bonds are intact
+    back = {body: pid for pid, body in ids.items()}
+    with open(os.path.join(out, "final.csv"), "w") as handle:
+        handle.write("id,x,y,z,radius\n")
+        for body, pid in sorted(back.items(), key=lambda kv: kv[1]):
+            pos = O.bodies[body].state.pos
+            handle.write(f"{pid},{pos[0]!r},{pos[1]!r},{pos[2]!r},{O.bodies[body].shape.radius!r}\n")
+    with open(os.path.join(out, "bonds_final.csv"), "w") as handle:
+        handle.write("id1,id2,intact\n")
+        for (i, j), b in listed.items():
+            inter = _interaction(O, i, j)
+            ok = inter is not None and inter.isReal and not inter.phys.cohesionBroken
+            handle.write(f"{int(b['id1'])},{int(b['id2'])},{int(ok)}\n")
     info = {
         "parameters": p,
         "steps": nsteps,

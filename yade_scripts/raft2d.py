@@ -264,6 +264,13 @@ def run(**kwargs) -> dict:
     O.cell.velGrad = Matrix3(0, gdot, 0, 0, 0, 0, 0, 0, 0)
     O.dt = dt
     start = time.time()
+    # progress lines for the driver (agglo.liggghts.Progress reads them)
+    total = nskip + nsample
+    O.engines = O.engines + [
+        PyRunner(
+            iterPeriod=max(1, total // 200), command="print('AGGLO_PROGRESS step=%d' % O.iter, flush=True)"
+        )
+    ]
     O.run(nskip, True)
     O.engines = O.engines + [PyRunner(iterPeriod=every, initRun=True, command="_agglo_sample()")]
     import builtins

@@ -60,6 +60,12 @@ def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
     parser.add_argument("--engine", choices=engines, default=engines[0], help="default: %(default)s")
     parser.add_argument("--mpi-ranks", type=int, default=None, help="MPI ranks of a LIGGGHTS run")
     parser.add_argument("--timeout", type=float, default=None, help="wall-clock limit of the run [s]")
+    parser.add_argument(
+        "--vtk-every",
+        type=int,
+        default=None,
+        help="steps between LIGGGHTS VTK dumps into OUTDIR/vtk (0: none)",
+    )
     if RUNNERS[scene].maker:
         parser.add_argument("--data", type=Path, help="an input made before by `agglo make` (else made here)")
     from .workflow import expand_axis
@@ -152,6 +158,8 @@ def _cmd_run(argv: list[str]) -> int:
         engine["mpi_ranks"] = args.mpi_ranks
     if args.timeout is not None:
         engine["timeout_s"] = args.timeout
+    if args.vtk_every is not None:
+        engine["vtk_every"] = args.vtk_every
     args.outdir.mkdir(parents=True, exist_ok=True)
     data = getattr(args, "data", None)
     run_scene_point(scene, point, fixed, inputs, engine, args.outdir, which=args.engine, data=data)

@@ -61,7 +61,8 @@ class Progress:
     """Progress of a LIGGGHTS run from its thermo output: steps done, steps/s, time left.
 
     Thermo lines are the lines of numbers after a ``Step ...`` header; their
-    first number is the step.  A step that goes down (``reset_timestep``)
+    first number is the step (YADE scripts print ``AGGLO_PROGRESS step=N``
+    instead).  A step that goes down (``reset_timestep``)
     starts a new run whose steps add to those before.  On a terminal a bar
     is redrawn at most every 0.5 s; otherwise (a log) a line is written at
     most every ``interval`` seconds, and one at the end.
@@ -107,6 +108,10 @@ class Progress:
         if words[:1] == ["Step"]:
             self.in_thermo = True
             return
+        if words[:1] == ["AGGLO_PROGRESS"] and len(words) > 1 and words[1].startswith("step="):
+            # the YADE scripts' progress lines (absolute iteration counts)
+            self.in_thermo = True
+            words = [words[1][len("step=") :]]
         if not self.in_thermo or not words:
             return
         try:
@@ -246,7 +251,9 @@ def run_with_engine(
         ``liggghts`` (launcher, relative to the repository root unless
         absolute; default ``build/liggghts-agglo``), ``mpi_ranks`` (default 1),
         ``timeout_s`` (default 1800), ``progress_s`` (seconds between two
-        progress lines in a log, default 30).
+        progress lines in a log, default 30), ``vtk_every`` (steps between
+        LIGGGHTS' own VTK dumps, ``dump custom/vtk``, into ``vtk/`` next to
+        the run's work folder; default 0: none).
     total_steps : int, optional
         Steps of the deck's runs together: with it, progress (steps/s, time
         left) is shown while the run goes (:class:`Progress`).
@@ -261,6 +268,8 @@ def run_with_engine(
     from .paths import repo_root
 
     exe = Path(str(engine.get("liggghts", "build/liggghts-agglo")))
+    if int(engine.get("vtk_every", 0)):  # type: ignore[call-overload]
+        variables = {**dict(variables), "vtkevery": int(engine["vtk_every"])}  # type: ignore[call-overload]
     return run_deck(
         deck,
         workdir,

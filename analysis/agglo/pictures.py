@@ -63,36 +63,37 @@ def render(
     title: str = "",
     cmap: str = "viridis",
     categorical: bool = False,
+    labels: dict[int, str] | None = None,
+    on_top: str | None = None,
 ) -> None:
     """Draw the particles of one frame on a matplotlib Axes.
 
     Discs of the particles' radius in the ``plane`` (e.g. ``("x", "z")``: a
-    side view), drawn far to near along the third axis; coloured by the
-    column ``color`` (categorical: one colour per value, e.g. fragments).
+    side view), drawn far to near along the third axis (rows where the
+    column ``on_top`` is true last of all); coloured by the column ``color``:
+    a colour map, or (``categorical``) one colour per integer value, the same
+    value the same colour in every frame, named in a legend by ``labels``.
     """
     from matplotlib.collections import EllipseCollection
 
     a, b = plane
-    depth_axis = ({"x", "y", "z"} - {a, b}).pop() if "z" in frame or "z" in plane else None
-    order = (
-        np.argsort(frame[depth_axis].to_numpy())
-        if depth_axis and depth_axis in frame
-        else np.arange(len(frame))
-    )
+    depth_axis = ({"x", "y", "z"} - {a, b}).pop()
+    depth = frame[depth_axis].to_numpy(float) if depth_axis in frame else np.zeros(len(frame))
+    top = frame[on_top].to_numpy(bool) if on_top else np.zeros(len(frame), dtype=bool)
+    order = np.lexsort((depth, top))
     f = frame.iloc[order]
     d = 2.0 * f["radius"].to_numpy(float)
     xy = np.column_stack([f[a].to_numpy(float), f[b].to_numpy(float)])
-    if color is None:
-        values = np.zeros(len(f))
-    else:
-        values = f[color].to_numpy()
-        if categorical:
-            _, values = np.unique(values, return_inverse=True)
-            values = values % 20
-            cmap = "tab20"
+    values = np.zeros(len(f)) if color is None else f[color].to_numpy(float)
     coll = EllipseCollection(d, d, np.zeros(len(f)), units="xy", offsets=xy, offset_transform=ax.transData)
-    coll.set_array(np.asarray(values, dtype=float))
-    coll.set_cmap(cmap)
+    if categorical:
+        import matplotlib
+
+        palette = matplotlib.colormaps["tab20"]
+        coll.set_facecolor([palette(int(v) % 20) for v in values])
+    else:
+        coll.set_array(values)
+        coll.set_cmap(cmap)
     coll.set_edgecolor("k")
     coll.set_linewidth(0.2)
     ax.add_collection(coll)
@@ -103,7 +104,18 @@ def render(
     ax.set_xlabel(f"{a} [m]" if pad < 1 else a)
     ax.set_ylabel(f"{b} [m]" if pad < 1 else b)
     ax.set_title(title, fontsize=9)
-    if color is not None and not categorical:
+    if categorical and labels:
+        import matplotlib
+        from matplotlib.patches import Patch
+
+        palette = matplotlib.colormaps["tab20"]
+        present = sorted({int(v) for v in values})
+        ax.legend(
+            handles=[Patch(color=palette(k % 20), label=labels.get(k, str(k))) for k in present],
+            fontsize=6,
+            loc="upper right",
+        )
+    elif color is not None and not categorical:
         ax.figure.colorbar(coll, ax=ax, shrink=0.8, label=color)
 
 
@@ -115,8 +127,10 @@ def before_after(
     plane: tuple[str, str] = ("x", "z"),
     categorical: bool = False,
     suptitle: str = "",
+    labels: dict[int, str] | None = None,
+    on_top: str | None = None,
 ) -> Path:
-    """A row of rendered frames (e.g. before and after) saved as one PNG."""
+    """A row of rendered frames (e.g. before and after) saved as one PNG (see :func:`render`)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -124,7 +138,16 @@ def before_after(
 
     fig, axes = plt.subplots(1, len(frames), figsize=(4.2 * len(frames), 4.0), squeeze=False)
     for ax, frame, title in zip(axes[0], frames, titles):
-        render(ax, frame, color=color, plane=plane, title=title, categorical=categorical)
+        render(
+            ax,
+            frame,
+            color=color,
+            plane=plane,
+            title=title,
+            categorical=categorical,
+            labels=labels,
+            on_top=on_top,
+        )
     if suptitle:
         fig.suptitle(suptitle, fontsize=10)
     fig.tight_layout()

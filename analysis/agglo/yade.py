@@ -32,6 +32,9 @@ def run_script(
     timeout: float = 600.0,
     threads: int = 1,
     check: bool = True,
+    total_steps: int | None = None,
+    label: str = "",
+    progress_s: float = 30.0,
 ) -> RunResult:
     """Run a YADE script headless.
 
@@ -49,6 +52,9 @@ def run_script(
         ``-j`` threads of YADE.
     check : bool
         Raise :class:`YadeError` on failure.
+    total_steps, label, progress_s
+        With ``total_steps``: progress lines from the script's
+        ``AGGLO_PROGRESS step=N`` lines (:class:`agglo.liggghts.Progress`).
 
     Returns
     -------
@@ -64,7 +70,10 @@ def run_script(
         str(Path(script).resolve()),
         *[str(a) for a in args],
     ]
-    result = run_bounded(cmd, workdir, timeout)
+    from .liggghts import Progress
+
+    progress = Progress(total_steps, label or Path(script).stem, progress_s) if total_steps else None
+    result = run_bounded(cmd, workdir, timeout, progress=progress)
     if check and result.returncode != 0:
         raise YadeError(f"YADE run of {script} {result.failure(timeout)}", result.output[-4000:])
     return result

@@ -27,6 +27,16 @@ properties:
         exclusiveMinimum: 0
         default: 1800
         description: wall-clock limit of one run; longer runs are killed and fail
+      progress_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 30
+        description: seconds between two progress lines in a run's log
+      vtk_every:
+        type: integer
+        minimum: 0
+        default: 0
+        description: "steps between LIGGGHTS VTK dumps (dump custom/vtk) into each run's vtk/ folder; 0: none"
   scenes:
     type: object
     additionalProperties: false

@@ -168,7 +168,12 @@ def time_step(p: Mapping[str, float], agg: Mapping[str, float]) -> float:
 
 
 def _yade(
-    p: Mapping[str, float], prefix: Path, work: Path, dt: float, engine: Mapping[str, Any]
+    p: Mapping[str, float],
+    prefix: Path,
+    work: Path,
+    dt: float,
+    engine: Mapping[str, Any],
+    nsteps: int | None = None,
 ) -> pd.DataFrame:
     from ..yade import run_script
 
@@ -198,7 +203,15 @@ def _yade(
         f"samples={int(p['samples'])}",
     ]
     timeout = float(engine.get("timeout_s", 1800))
-    run_script(repo_root() / "yade_scripts" / "compression.py", work, args, timeout=timeout)
+    run_script(
+        repo_root() / "yade_scripts" / "compression.py",
+        work,
+        args,
+        timeout=timeout,
+        total_steps=nsteps,
+        label="compression run (yade)",
+        progress_s=float(engine.get("progress_s", 30.0)),
+    )
     return pd.read_csv(work / "curve.csv")
 
 
@@ -276,7 +289,7 @@ def run_point(
     )
     start = time.time()
     if which == "yade":
-        curve = _yade(p, prefix, work, dt, engine)
+        curve = _yade(p, prefix, work, dt, engine, nsteps)
         bonds = None  # YADE reports bond counts only
     else:
         run_with_engine(
@@ -296,6 +309,16 @@ def run_point(
         bonds = pd.read_csv(work / "bonds_final.txt", sep=r"\s+", comment="#")
     wall = time.time() - start
     summary = breakage.summarize(curve, height=h0, mass=float(agg["mass"]), bonds_total=int(agg["bonds"]))
+    if bonds is None and (work / "final.csv").exists():  # YADE: pictures from its end state
+        ends = pd.read_csv(work / "bonds_final.csv")
+        ends["broken_step"] = np.where(ends["intact"] > 0, -1, nsteps)
+        pictures(
+            out_dir,
+            pd.read_csv(Path(str(prefix) + "_particles.csv")),
+            pd.read_csv(work / "final.csv"),
+            ends,
+            {**dict(labels or {}), **dict(point)},
+        )
     if bonds is not None:
         parts = pd.read_csv(Path(str(prefix) + "_particles.csv"))
         intact = bonds[bonds["broken_step"] < 0]

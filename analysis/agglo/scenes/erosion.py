@@ -331,7 +331,9 @@ def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> 
     for step in (steps[0], steps[-1]):
         f = snaps[snaps["step"] == step].copy()
         f["eroded"] = obs.eroded(f["c_br[1]"], f["c_br[2]"]).astype(float)
-        f["colour"] = np.where(f["eroded"] > 0, 5, f["type"])
+        palette = {1: 0, 2: 2, 3: 4, 4: 14}  # tab20 entries: bed, A, B, walls; 6: eroded
+        f["colour"] = np.where(f["eroded"] > 0, 6, f["type"].astype(int).map(palette).fillna(15))
+        f["wet"] = f["type"].isin([2, 3])
         frames.append(f)
     for name, f in zip(("start", "end"), frames):
         pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("type", "eroded"))
@@ -343,7 +345,9 @@ def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> 
         color="colour",
         plane=("x", "z"),
         categorical=True,
-        suptitle=f"erosion {label}: bed, agglomerates A/B, walls; eroded wet particles in their own colour",
+        labels={0: "bed", 2: "agglomerate A", 4: "agglomerate B", 6: "eroded", 14: "walls"},
+        on_top="wet",
+        suptitle=f"erosion {label}: side view, the wet particles drawn in front",
     )
 
 

@@ -146,7 +146,16 @@ def _yade(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mappi
         f"initial={(work / 'initial.csv').resolve()}",
         f"out={work.resolve()}",
     ]
-    run_script(repo_root() / YADE_SCRIPT, work, args, timeout=float(engine.get("timeout_s", 1800)))
+    nskip, nsample, _ = sampling_steps(p)
+    run_script(
+        repo_root() / YADE_SCRIPT,
+        work,
+        args,
+        timeout=float(engine.get("timeout_s", 1800)),
+        total_steps=nskip + nsample,
+        label=f"raft run (yade) gdot={float(p['gdot']):g}",
+        progress_s=float(engine.get("progress_s", 30.0)),
+    )
     info = json.loads((work / "run.json").read_text())
     tables = [pd.read_csv(work / f) for f in ("frames.csv", "pairs.csv", "box.csv")]
     return tables[0], tables[1], tables[2], float(info["steps_per_second"])
