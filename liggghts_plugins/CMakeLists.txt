@@ -56,7 +56,8 @@ add_library(agglo_liggghts SHARED
   src/agglo_register.cpp
   src/compute_bridges_atom.cpp
   src/fix_stokes_flow.cpp
-  src/fix_bond_bpm.cpp)
+  src/fix_bond_bpm.cpp
+  src/fix_restart_forces.cpp)
 add_dependencies(agglo_liggghts agglo_styles)
 target_link_libraries(agglo_liggghts PUBLIC agglo_liggghts_headers PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(agglo_liggghts PRIVATE AGGLO_VERSION="${PROJECT_VERSION}")

@@ -378,10 +378,11 @@ def test_restart_continues_with_the_same_bridges(tmp_path: Path, agglo_launcher:
     assert s_full[-1][3] > lost_before, "ruptures happen after the restart point"
     a, b = _last(tmp_path / "full" / "d.txt"), _last(tmp_path / "part" / "e.txt")
     assert (a["c_br[2]"] == b["c_br[2]"]).all() and (a["c_br[1]"] == b["c_br[1]"]).all()
-    # stock LIGGGHTS restores frictional contact history only to ~1e-5 (see
-    # docs/models/richefeu_capillary_viscous.md); positions stay within 1e-9 m
+    # the continuation is the uninterrupted run to round-off (docs/restart.md)
     for col in ("x", "y", "z"):
-        assert np.allclose(a[col], b[col], rtol=0, atol=1e-9)
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-15)
+    for col in ("vx", "vy", "vz"):
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-12 * float(np.abs(a[col]).max()))
 
 
 # --------------------------------------------------------------------------

@@ -34,19 +34,20 @@ def _thermo(output: str) -> dict[int, str]:
 def test_stock_style_continuation_equals_the_straight_run(
     tmp_path: Path, agglo_launcher: Path, mpi: None, lubrication: str, ranks: tuple[int, int]
 ) -> None:
-    """1000 + restart + 1000 steps of a wet cluster (bridges forming and rupturing) equal 2000
-    straight steps to 12 significant digits of the kinetic energy at every thermo line, with
-    the second part on the same or another rank count."""
+    """3000 + restart + 1000 steps of a wet cluster (bridges forming and rupturing; the dry sphere
+    has hit it, so damped frictional contacts exist at the restart step) equal 4000 straight
+    steps to 12 significant digits of the kinetic energy at every thermo line, with the
+    second part on the same or another rank count."""
     before, after = ranks
-    base = {"n1": 1000, "n2": 1000, "lubrication": lubrication}
+    base = {"n1": 3000, "n2": 1000, "lubrication": lubrication}
     straight = run_deck(DECK, tmp_path / "straight", {**base, "phase": 0}, nprocs=before, timeout=120)
     run_deck(DECK, tmp_path / "part", {**base, "phase": 1}, nprocs=before, timeout=120)
     second = run_deck(DECK, tmp_path / "part", {**base, "phase": 2}, nprocs=after, timeout=120)
     assert "pair_style gran restored from the restart file: model hertz tangential history" in second.output
     assert f"lubrication {lubrication}" in second.output
     a, b = _thermo(straight.output), _thermo(second.output)
-    steps = [k for k in sorted(b) if k > 1000]
-    assert steps and steps[-1] == 2000
+    steps = [k for k in sorted(b) if k > 3000]
+    assert steps and steps[-1] == 4000
     for k in steps:
         assert float(b[k]) == pytest.approx(float(a[k]), rel=1e-12), k
 

@@ -43,6 +43,7 @@
 #include "compute_bridges_atom.h"
 #include "fix_stokes_flow.h"
 #include "fix_bond_bpm.h"
+#include "fix_restart_forces.h"
 
 #ifndef AGGLO_VERSION
 #define AGGLO_VERSION "0.1.0"
@@ -339,6 +340,7 @@ struct FixEntry {
 const FixEntry agglo_fixes[] = {
     {"stokes/flow", &fix_creator<FixStokesFlow>},
     {"bond/bpm", &fix_creator<FixBondBPM>},
+    {"agglo/restart/forces", &fix_creator<FixRestartForces>},
 };
 
 void install_modify_styles(Modify *modify) {

@@ -14,6 +14,7 @@
 #include "lammps.h"
 #include "comm.h"
 #include "error.h"
+#include "modify.h"
 #include "pointers.h"
 #include "pair_gran_proxy.h"
 #include "agglo_restart_settings.h"
@@ -138,9 +139,17 @@ bool read_settings(void *pair, FILE *fp) {
 }
 
 void check_settings(void *pair) {
+  LAMMPS_NS::LAMMPS *lmp = access::lmp_of(pointers(pair));
+  // the forces of the last step through restart files (fix_restart_forces.h):
+  // added here, in force->init before modify->init, so that it is the last fix
+  // and finds its restart data
+  if (lmp->modify->find_fix("agglo_restart_forces") < 0) {
+    char a0[] = "agglo_restart_forces", a1[] = "all", a2[] = "agglo/restart/forces";
+    char *args[3] = {a0, a1, a2};
+    lmp->modify->add_fix(3, args);
+  }
   std::map<void *, State>::const_iterator it = states().find(pair);
   if (it == states().end() || !it->second.missing) return;
-  LAMMPS_NS::LAMMPS *lmp = access::lmp_of(pointers(pair));
   lmp->error->all(FLERR,
                   "agglo: pair style gran was read from a restart file without its settings (written by a "
                   "stock LIGGGHTS): LIGGGHTS 3.8 would continue with its keywords at defaults and the models' "
