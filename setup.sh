@@ -16,7 +16,9 @@ APT_PACKAGES=(liggghts libliggghts-dev liggghts-doc libopenmpi-dev openmpi-bin y
               cmake g++ make python3-venv python3-pip
               # Debian's Snakemake 7.21 and the libraries the workflow needs with it
               # (the .venv has Snakemake 9 from PyPI; both are supported and tested)
-              snakemake python3-pandas python3-scipy python3-matplotlib python3-tqdm python3-yaml)
+              snakemake python3-pandas python3-scipy python3-matplotlib python3-tqdm python3-yaml
+              # a one-node SLURM for the test of the cluster profiles (tests/test_slurm.py)
+              slurm-wlm munge)
 
 say() { printf '\n== agglo setup: %s\n' "$*"; }
 

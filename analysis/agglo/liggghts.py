@@ -316,9 +316,16 @@ def run_bounded(
 
     work = Path(workdir)
     work.mkdir(parents=True, exist_ok=True)
+    env = None
+    if "SLURM_STEP_ID" in os.environ:
+        # inside a SLURM job step (Snakemake's slurm executor runs each job under srun):
+        # Debian's Open MPI has no SLURM PMI, and sees a direct launch by srun in these
+        # variables; without them a serial run is a singleton and mpirun launches on this node
+        env = {k: v for k, v in os.environ.items() if not k.startswith(("SLURM_", "PMI_", "PMIX_"))}
     proc = subprocess.Popen(
         list(cmd),
         cwd=work,
+        env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
