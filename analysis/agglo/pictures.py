@@ -65,6 +65,7 @@ def render(
     categorical: bool = False,
     labels: dict[int, str] | None = None,
     on_top: str | None = None,
+    clim: tuple[float, float] | None = None,
 ) -> None:
     """Draw the particles of one frame on a matplotlib Axes.
 
@@ -94,6 +95,8 @@ def render(
     else:
         coll.set_array(values)
         coll.set_cmap(cmap)
+        if clim is not None:
+            coll.set_clim(*clim)
     coll.set_edgecolor("k")
     coll.set_linewidth(0.2)
     ax.add_collection(coll)
@@ -130,7 +133,8 @@ def before_after(
     labels: dict[int, str] | None = None,
     on_top: str | None = None,
 ) -> Path:
-    """A row of rendered frames (e.g. before and after) saved as one PNG (see :func:`render`)."""
+    """A row of rendered frames (e.g. before and after) saved as one PNG (see :func:`render`),
+    on one colour scale."""
     import matplotlib
 
     matplotlib.use("Agg")

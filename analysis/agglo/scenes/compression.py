@@ -359,8 +359,9 @@ def run_point(
 def pictures(
     out_dir: Path, parts: pd.DataFrame, final: pd.DataFrame, bonds: pd.DataFrame, point: Mapping[str, float]
 ) -> Path:
-    """``particles.png`` (side view before and after the compression, coloured by fragment: the
-    connected components of the intact bonds at the end) and VTK files with the labels."""
+    """``particles.png`` (side view before and after the compression, coloured by the broken bonds
+    of each particle) and VTK files with them and the fragment labels (connected components of
+    the intact bonds at the end)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
@@ -372,19 +373,25 @@ def pictures(
         (np.ones(len(intact)), (intact["id1"].to_numpy() - 1, intact["id2"].to_numpy() - 1)), shape=(n, n)
     )
     _, labels = connected_components(graph, directed=False)
+    broken = bonds[bonds["broken_step"] >= 0]
+    damage = np.bincount(broken["id1"].to_numpy() - 1, minlength=n) + np.bincount(
+        broken["id2"].to_numpy() - 1, minlength=n
+    )
     before = parts.sort_values("id").reset_index(drop=True).assign(fragment=labels.astype(float))
     after = final.sort_values("id").reset_index(drop=True).assign(fragment=labels.astype(float))
+    before["broken_bonds"] = 0.0
+    after["broken_bonds"] = damage.astype(float)
     for name, f in zip(("before", "after"), (before, after)):
-        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("fragment",))
+        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("fragment", "broken_bonds"))
     label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    nfrag = int(len(np.unique(labels)))
     return pic.before_after(
         [before, after],
-        ["before", "after (colour = fragment at the end)"],
+        ["before", f"after: {len(broken)} bonds broken, {nfrag} fragment(s) of intact bonds"],
         out_dir / "particles.png",
-        color="fragment",
+        color="broken_bonds",
         plane=("x", "z"),
-        categorical=True,
-        suptitle=f"compression {label}",
+        suptitle=f"compression {label}: colour = broken bonds per particle",
     )
 
 
