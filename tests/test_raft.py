@@ -335,8 +335,9 @@ def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
 
 def test_raft_models_restart_and_np2_continue_the_same_run(tmp_path: Path, mpi: None) -> None:
     """Bridges (history of constant/capillary), the Lees-Edwards box and the exact
-    drag: one run of 3000 steps against 1500, restart, 1500 (the same bridges; positions to
-    the measured 2e-7 D, see docs/restart.md); np 2 equals serial to round-off."""
+    drag: one run of 3000 steps that writes a restart file at 1500 against 1500 more from
+    that file: the same bridges, positions to the measured gap of the sheared box (see
+    docs/restart.md); np 2 equals serial to round-off."""
     st = raft.initial_state(300, 0.16, seed=2)
     raft.write_raft_data(
         tmp_path / "raft.data", st[["x", "y"]].to_numpy(), st["radius"].to_numpy(), st.attrs["box"]
@@ -363,7 +364,8 @@ def test_raft_models_restart_and_np2_continue_the_same_run(tmp_path: Path, mpi: 
     assert np.array_equal(a["c_br[1]"].to_numpy(), c["c_br[1]"].to_numpy())
     for col in ("x", "y", "vx", "vy"):
         assert np.allclose(a[col], c[col], rtol=0, atol=1e-9), col  # np 2: round-off
-    # the restart against the uninterrupted run: with fix stokes/flow integrate exact the
-    # continuation is not exact (measured 2e-7 D, 1.4e-4 D/T0 after 1500 steps; docs/restart.md)
+    # the restart (written during the uninterrupted run) against that run: in the sheared
+    # Lees-Edwards box not exact (measured 2e-7 D, 1.4e-4 D/T0 after 1500 steps; exact at
+    # gdot = 0; docs/restart.md)
     for col, tol in (("x", 2e-6), ("y", 2e-6), ("vx", 1.5e-3), ("vy", 1.5e-3)):
         assert np.allclose(a[col], b[col], rtol=0, atol=tol), col

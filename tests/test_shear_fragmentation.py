@@ -269,8 +269,8 @@ def test_scene_np2_equals_serial(tmp_path: Path) -> None:
 
 
 def test_vdw_and_drag_continue_through_restart(tmp_path: Path) -> None:
-    """One run of n1 + n2 steps against n1, restart, read_restart (properties given again), n2:
-    positions and velocities within the measured gap of the exact drag's continuation."""
+    """One run of n1 + n2 steps that writes a restart file at n1 against n2 more from that file
+    (properties given again, no pair_style): positions, velocities and spins to round-off."""
     from agglo.io import read_dump
     from agglo.liggghts import run_deck
     from conftest import DECKS
@@ -294,10 +294,10 @@ def test_vdw_and_drag_continue_through_restart(tmp_path: Path) -> None:
     a = read_dump(work / "straight.txt")
     b = read_dump(work / "restarted.txt")
     a_span = float(np.ptp(a["x"]))
-    # with fix stokes/flow integrate exact the continuation is not exact: measured 7e-8 of the
-    # span in positions and 2.4e-6 in velocities after 2000 steps (docs/restart.md)
+    # round-off: the restart file is written during the run (`restart N`), whose contact
+    # history LIGGGHTS 3.8 left stale (2.4e-6 in velocities) until the plugin refreshed it
     for col in ("x", "y", "z"):
-        assert np.allclose(a[col], b[col], rtol=0, atol=1e-6 * a_span), col
-    for col in ("vx", "vy", "vz"):
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-12 * a_span), col
+    for col in ("vx", "vy", "vz", "omegax", "omegay", "omegaz"):
         scale = float(np.abs(a[col]).max()) + 1e-300
-        assert np.allclose(a[col], b[col], rtol=0, atol=3e-5 * scale), col
+        assert np.allclose(a[col], b[col], rtol=0, atol=1e-10 * scale), col

@@ -7,8 +7,31 @@
 #include "error.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
+#include "update.h"
+
+#include <cstring>
 
 using namespace LAMMPS_NS;
+
+namespace {
+// Output::restart_flag and Output::next_restart are private: the explicit-
+// instantiation accessor of agglo_access.h, for these two members
+template <typename Tag, typename Tag::type Member>
+struct Rob {
+  friend typename Tag::type get(Tag) { return Member; }
+};
+struct OutputNextRestart {
+  typedef bigint Output::*type;
+  friend type get(OutputNextRestart);
+};
+struct OutputRestartFlag {
+  typedef bool Output::*type;
+  friend type get(OutputRestartFlag);
+};
+template struct Rob<OutputNextRestart, &Output::next_restart>;
+template struct Rob<OutputRestartFlag, &Output::restart_flag>;
+}  // namespace
 
 FixRestartForces::FixRestartForces(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), saved_(0), have_(0), restored_(false) {
@@ -28,7 +51,21 @@ FixRestartForces::~FixRestartForces() {
   memory->destroy(have_);
 }
 
-int FixRestartForces::setmask() { return 0; }  // setup() is called for every fix
+// setup() is called for every fix; end_of_step for the restart files written during a run
+int FixRestartForces::setmask() { return FixConst::END_OF_STEP; }
+
+/* A restart file written during a run (`restart N ...`) packs the contact
+ * history from the per-atom arrays of fix contacthistory, which LIGGGHTS 3.8
+ * fills from the neighbour lists only in pre_exchange, i.e. on reneighbouring
+ * steps: the file would carry the history of the last reneighbouring.  On the
+ * steps a restart file is due, fill them now (the output comes after
+ * end_of_step; the neighbour lists keep their own copy, so the run is not
+ * changed). */
+void FixRestartForces::end_of_step() {
+  if (!(output->*get(OutputRestartFlag())) || update->ntimestep != output->*get(OutputNextRestart())) return;
+  for (int k = 0; k < modify->nfix; ++k)
+    if (std::strcmp(modify->fix[k]->style, "contacthistory") == 0) modify->fix[k]->pre_exchange();
+}
 
 /* The setup pass of a run: on the first run after read_restart, the forces
  * the integrator had at the step of the restart file replace the ones just

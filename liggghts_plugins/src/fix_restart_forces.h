@@ -7,7 +7,11 @@
  * continuation differ.  This fix stores each atom's force and torque in the
  * restart file and, in the setup of the first run after read_restart, puts
  * them back after every other setup contribution (it is the last fix), so
- * the continuation is the uninterrupted run up to round-off.
+ * the continuation is the uninterrupted run up to round-off.  On the steps a
+ * restart file is written during a run (`restart N`), it first brings the
+ * contact history's per-atom copy up to date (LIGGGHTS 3.8 refreshes it only
+ * on reneighbouring steps, so such files carried stale friction and bridge
+ * history).
  *
  * Users do not give it: the plugin adds it (ID agglo_restart_forces, group
  * all) when a `pair_style gran` initialises, in the writing and in the
@@ -32,6 +36,7 @@ class FixRestartForces : public Fix {
   ~FixRestartForces();
   int setmask();
   void setup(int vflag);
+  void end_of_step();
 
   void grow_arrays(int nmax);
   void copy_arrays(int i, int j, int delflag);
