@@ -19,11 +19,13 @@ from conftest import DECKS
 DECK = DECKS / "restart_continuation.in"
 
 
-def _thermo(output: str) -> dict[int, str]:
-    """step -> kinetic energy as printed (15 significant digits)."""
+def _thermo(output: str, columns: int = 5) -> dict[int, str]:
+    """step -> kinetic energy as printed (15 significant digits), from thermo lines of
+    ``columns`` words: step atoms ke ..."""
     rows = {}
+    pattern = r"^\s*(\d+)\s+(\d+)\s+(\S+)" + r"\s+\S+" * (columns - 3) + r"\s*$"
     for line in output.splitlines():
-        m = re.match(r"^\s*(\d+)\s+(\d+)\s+(\S+)\s+\S+\s+\S+\s*$", line)
+        m = re.match(pattern, line)
         if m:
             rows[int(m.group(1))] = m.group(3)
     return rows
@@ -67,16 +69,7 @@ def test_restart_file_of_a_stock_liggghts_needs_the_pair_style(tmp_path: Path, a
         err.value
     )
     ok = run_deck(deck, tmp_path, {**base, "phase": 2, "again": 1}, timeout=120)
-    assert max(_thermo_dry(ok.output)) == 1000
-
-
-def _thermo_dry(output: str) -> dict[int, str]:
-    rows = {}
-    for line in output.splitlines():
-        m = re.match(r"^\s*(\d+)\s+(\d+)\s+(\S+)\s*$", line)
-        if m:
-            rows[int(m.group(1))] = m.group(3)
-    return rows
+    assert max(_thermo(ok.output, columns=3)) == 1000
 
 
 def test_progress_of_a_run_has_a_finite_estimate_and_does_not_flood(

@@ -49,6 +49,13 @@ def read_dump(path: str | Path) -> pd.DataFrame:
     return table
 
 
+def read_fix_print(path: str | Path) -> pd.DataFrame:
+    """A ``fix print ... file F title "a b c"`` table: columns from its title line, floats."""
+    with open(path) as handle:
+        names = handle.readline().lstrip("#").split()
+    return pd.read_csv(path, sep=r"\s+", comment="#", names=names, skiprows=1).astype(float)
+
+
 def read_thermo(log_text: str) -> pd.DataFrame:
     """Extract the thermo tables of a LIGGGHTS log into one table.
 

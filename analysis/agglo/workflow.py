@@ -21,6 +21,11 @@ def _round(value: float, digits: int = 4) -> float:
     return float(f"{value:.{digits}g}")
 
 
+def point_label(point: Mapping[str, Any]) -> str:
+    """A parameter point as ``gamma=1, v0=4`` (log lines, progress, pictures)."""
+    return ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+
+
 def expand_axis(axis: Any) -> list[float]:
     """Values of one sweep axis.
 

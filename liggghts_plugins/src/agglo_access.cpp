@@ -4,6 +4,8 @@
 #include "lammps.h"
 #include "modify.h"
 #include "settings.h"
+#include "output.h"
+#include "pointers.h"
 #include "agglo_access.h"
 
 namespace agglo {
@@ -12,8 +14,28 @@ template struct Steal<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
 template struct Steal<ModifyComputeMap, &LAMMPS_NS::Modify::compute_map>;
 template struct Steal<SettingsMap, &::Settings::settings>;
 
+struct PointersLmp {
+  typedef LAMMPS_NS::LAMMPS *LAMMPS_NS::Pointers::*type;
+  friend type get(PointersLmp);
+};
+struct OutputNextRestart {
+  typedef LAMMPS_NS::bigint LAMMPS_NS::Output::*type;
+  friend type get(OutputNextRestart);
+};
+struct OutputRestartFlag {
+  typedef bool LAMMPS_NS::Output::*type;
+  friend type get(OutputRestartFlag);
+};
+template struct Steal<PointersLmp, &LAMMPS_NS::Pointers::lmp>;
+template struct Steal<OutputNextRestart, &LAMMPS_NS::Output::next_restart>;
+template struct Steal<OutputRestartFlag, &LAMMPS_NS::Output::restart_flag>;
+
 FixMap *fix_map(LAMMPS_NS::Modify *modify) { return modify->*get(ModifyFixMap()); }
 ComputeMap *compute_map(LAMMPS_NS::Modify *modify) { return modify->*get(ModifyComputeMap()); }
 SettingMap *setting_map(::Settings *settings) { return &(settings->*get(SettingsMap())); }
+LAMMPS_NS::LAMMPS *lmp_of(LAMMPS_NS::Pointers *object) { return object->*get(PointersLmp()); }
+bool restart_due(LAMMPS_NS::Output *output, long long step) {
+  return (output->*get(OutputRestartFlag())) && step == output->*get(OutputNextRestart());
+}
 }  // namespace access
 }  // namespace agglo

@@ -1,8 +1,9 @@
-/* agglo: access to three private members of stock LIGGGHTS 3.8.
+/* agglo: access to private and protected members of stock LIGGGHTS 3.8.
  *
  * Modify::fix_map / Modify::compute_map (style tables, rebuilt by every
- * Modify constructor) and Settings::settings (the keyword table of a pair
- * style) are private.  Explicit instantiation ignores access checking
+ * Modify constructor), Settings::settings (the keyword table of a pair
+ * style), Pointers::lmp (the LAMMPS instance of a pair style, a protected
+ * base) and Output::restart_flag / Output::next_restart are not public.  Explicit instantiation ignores access checking
  * ([temp.explicit]/12), so a template instantiated with a pointer to the
  * private member can hand that pointer out through a friend function.  The tag
  * types live in the same namespace as the accessor template so that the
@@ -19,6 +20,8 @@ class LAMMPS;
 class Fix;
 class Compute;
 class Modify;
+class Output;
+class Pointers;
 }  // namespace LAMMPS_NS
 class Settings;
 class Setting;
@@ -54,6 +57,9 @@ struct SettingsMap {
 FixMap *fix_map(LAMMPS_NS::Modify *modify);
 ComputeMap *compute_map(LAMMPS_NS::Modify *modify);
 SettingMap *setting_map(::Settings *settings);
+LAMMPS_NS::LAMMPS *lmp_of(LAMMPS_NS::Pointers *object);
+// whether a restart file is written at the end of this step (`restart N` during a run)
+bool restart_due(LAMMPS_NS::Output *output, long long step);
 
 }  // namespace access
 }  // namespace agglo

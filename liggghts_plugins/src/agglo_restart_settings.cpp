@@ -17,6 +17,7 @@
 #include "modify.h"
 #include "pointers.h"
 #include "pair_gran_proxy.h"
+#include "agglo_access.h"
 #include "agglo_restart_settings.h"
 
 namespace {
@@ -39,19 +40,6 @@ LAMMPS_NS::Pointers *pointers(void *p) { return (LAMMPS_NS::Pointers *)proxy(p);
 }  // namespace
 
 namespace agglo {
-namespace access {
-template <typename Tag, typename Tag::type Member>
-struct StealLmp {
-  friend typename Tag::type get(Tag) { return Member; }
-};
-struct PointersLmp {
-  typedef LAMMPS_NS::LAMMPS *LAMMPS_NS::Pointers::*type;
-  friend type get(PointersLmp);
-};
-template struct StealLmp<PointersLmp, &LAMMPS_NS::Pointers::lmp>;
-LAMMPS_NS::LAMMPS *lmp_of(LAMMPS_NS::Pointers *p) { return p->*get(PointersLmp()); }
-}  // namespace access
-
 namespace restart {
 
 void remember_settings(void *pair, int nargs, char **args) {

@@ -9,29 +9,12 @@
 #include "modify.h"
 #include "output.h"
 #include "update.h"
+#include "agglo_access.h"
 
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
-namespace {
-// Output::restart_flag and Output::next_restart are private: the explicit-
-// instantiation accessor of agglo_access.h, for these two members
-template <typename Tag, typename Tag::type Member>
-struct Rob {
-  friend typename Tag::type get(Tag) { return Member; }
-};
-struct OutputNextRestart {
-  typedef bigint Output::*type;
-  friend type get(OutputNextRestart);
-};
-struct OutputRestartFlag {
-  typedef bool Output::*type;
-  friend type get(OutputRestartFlag);
-};
-template struct Rob<OutputNextRestart, &Output::next_restart>;
-template struct Rob<OutputRestartFlag, &Output::restart_flag>;
-}  // namespace
 
 FixRestartForces::FixRestartForces(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), saved_(0), have_(0), restored_(false) {
@@ -62,7 +45,7 @@ int FixRestartForces::setmask() { return FixConst::END_OF_STEP; }
  * end_of_step; the neighbour lists keep their own copy, so the run is not
  * changed). */
 void FixRestartForces::end_of_step() {
-  if (!(output->*get(OutputRestartFlag())) || update->ntimestep != output->*get(OutputNextRestart())) return;
+  if (!agglo::access::restart_due(output, update->ntimestep)) return;
   for (int k = 0; k < modify->nfix; ++k)
     if (std::strcmp(modify->fix[k]->style, "contacthistory") == 0) modify->fix[k]->pre_exchange();
 }

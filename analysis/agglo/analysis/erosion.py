@@ -25,9 +25,9 @@ TIMESERIES_COLUMNS = [
 def read_timeseries(path: str | Path) -> pd.DataFrame:
     """Time series of the erosion deck (``fix print`` file ``timeseries.txt``; columns from its
     title line, ``TIMESERIES_COLUMNS``; files written before ``W_*_bed`` existed lack them)."""
-    with open(path) as handle:
-        names = handle.readline().lstrip("#").split()
-    return pd.read_csv(path, sep=r"\s+", names=names, skiprows=1).astype(float)
+    from ..io import read_fix_print
+
+    return read_fix_print(path)
 
 
 def eroded(active: np.ndarray | pd.Series, lost: np.ndarray | pd.Series) -> np.ndarray:

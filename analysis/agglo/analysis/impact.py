@@ -20,10 +20,9 @@ PAIR_COLUMNS = ["z_i", "z_j", "id_i", "id_j", "fz"]
 def read_timeseries(path: str | Path) -> pd.DataFrame:
     """Time series of the impact deck (``fix print`` file ``timeseries.txt``, columns from its
     title line: ``TIMESERIES_COLUMNS``; files written before ``W_zz`` existed lack it)."""
-    with open(path) as handle:
-        names = handle.readline().lstrip("#").split()
-    table = pd.read_csv(path, sep=r"\s+", comment="#", names=names, skiprows=1)
-    return table.astype(float)
+    from ..io import read_fix_print
+
+    return read_fix_print(path)
 
 
 def sigma_zz_series(series: pd.DataFrame, volume: float) -> pd.DataFrame:

@@ -25,7 +25,7 @@ from ..io import read_dump
 from ..analysis import breakage
 from ..liggghts import run_with_engine
 from ..paths import repo_root
-from ..workflow import atomic_write_csv, atomic_write_json
+from ..workflow import atomic_write_csv, atomic_write_json, point_label
 
 DECK = "workflows/decks/compression.in"
 
@@ -298,8 +298,7 @@ def run_point(
             variables,
             engine,
             total_steps=nsteps,
-            label="compression run "
-            + ", ".join(f"{k}={float(v):g}" for k, v in {**dict(labels or {}), **dict(point)}.items()),
+            label="compression run " + point_label({**dict(labels or {}), **dict(point)}),
         )
         curve = pd.read_csv(
             work / "curve.txt", sep=r"\s+", skiprows=1, names=["t", "F_top", "F_bottom", "intact", "broken"]
@@ -383,7 +382,7 @@ def pictures(
     after["broken_bonds"] = damage.astype(float)
     for name, f in zip(("before", "after"), (before, after)):
         pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("fragment", "broken_bonds"))
-    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    label = point_label(point)
     nfrag = int(len(np.unique(labels)))
     return pic.before_after(
         [before, after],

@@ -20,7 +20,7 @@ from ..analysis import fitting
 from ..io import read_dump
 from ..liggghts import run_deck, run_with_engine
 from ..paths import repo_root
-from ..workflow import atomic_write_csv, atomic_write_json
+from ..workflow import atomic_write_csv, atomic_write_json, point_label
 
 WALL_RATIO = 2.23  # wall sphere diameter / d_min (seed 001)
 TYPE_DRY, TYPE_A, TYPE_B, TYPE_WALL = 1, 2, 3, 4
@@ -283,7 +283,7 @@ def run_point(
         variables,
         engine,
         total_steps=int(variables["nrelax"]) + int(variables["nsteps"]),
-        label="erosion run " + ", ".join(f"{k}={float(v):g}" for k, v in point.items()),
+        label="erosion run " + point_label(point),
     )
     series = obs.read_timeseries(work / "timeseries.txt")
     snaps = read_dump(work / "snapshots.dump")
@@ -311,7 +311,7 @@ def run_point(
     atomic_write_csv(outputs["summary"], summary)
     shutil.rmtree(work, ignore_errors=True)
     row = summary.iloc[0]
-    label = ", ".join(f"{k}={v:g}" for k, v in point.items())
+    label = point_label(point)
     print(
         f"erosion run {label}: done in {row['wall_seconds']:.1f} s (K_e = {row['K_e']:.3g} 1/s, "
         f"I = {row['I']:.3g}, xi = {row['xi']:.3g}, St = {row['St']:.3g})"
@@ -337,7 +337,7 @@ def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> 
         frames.append(f)
     for name, f in zip(("start", "end"), frames):
         pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("type", "eroded"))
-    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    label = point_label(point)
     return pic.before_after(
         frames,
         ["start of the shear", "end of the shear"],

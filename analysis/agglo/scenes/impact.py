@@ -19,7 +19,7 @@ from ..analysis import impact as obs
 from ..io import read_dump
 from ..liggghts import run_with_engine
 from ..paths import repo_root
-from ..workflow import atomic_write_csv, atomic_write_json
+from ..workflow import atomic_write_csv, atomic_write_json, point_label
 
 DECK = "workflows/decks/impact.in"
 FIXED_DEFAULTS: dict[str, float] = {
@@ -184,7 +184,7 @@ def run_point(
         variables,
         engine,
         total_steps=int(variables["nrelax"]) + int(variables["nimpact"]),
-        label="impact run " + ", ".join(f"{k}={float(v):g}" for k, v in point.items()),
+        label="impact run " + point_label(point),
     )
     series = obs.read_timeseries(work / "timeseries.txt")
     pairs = obs.read_pairs(work / "pairs.dump") if (work / "pairs.dump").exists() else None
@@ -217,7 +217,7 @@ def run_point(
     atomic_write_csv(outputs["stress"], stress)
     atomic_write_csv(outputs["summary"], summary)
     shutil.rmtree(work, ignore_errors=True)
-    label = ", ".join(f"{k}={v:g}" for k, v in point.items())
+    label = point_label(point)
     row = summary.iloc[0]
     print(
         f"impact run {label}: done in {row['wall_seconds']:.1f} s "
@@ -235,7 +235,7 @@ def pictures(out_dir: Path, release: pd.DataFrame, final: pd.DataFrame, point: M
     frames = [f.rename(columns={"c_br[1]": "bridges", "c_br[2]": "lost"}) for f in (release, final)]
     for name, f in zip(("release", "final"), frames):
         pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("bridges", "lost"))
-    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    label = point_label(point)
     return pic.before_after(
         frames,
         ["at release", "at the end"],

@@ -25,7 +25,7 @@ from ..analysis import fragments as frag
 from ..io import read_dump
 from ..liggghts import run_with_engine
 from ..paths import repo_root
-from ..workflow import atomic_write_csv, atomic_write_json
+from ..workflow import atomic_write_csv, atomic_write_json, point_label
 
 DECK = "workflows/decks/shear_fragmentation.in"
 
@@ -209,7 +209,7 @@ def pictures(out_dir: Path, frames: pd.DataFrame, threshold: float, point: Mappi
         shown.append(f)
     for name, f in zip(("start", "end"), shown):
         pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("fragment",))
-    label = ", ".join(f"{k}={float(v):g}" for k, v in point.items())
+    label = point_label(point)
     return pic.before_after(
         shown,
         ["start", f"end ({int(shown[1]['fragment'].nunique())} fragments)"],
@@ -284,7 +284,7 @@ def run_point(
         engine,
         # an upper bound: the run stops at a steady state, at maxchecks at the latest
         total_steps=int(variables["maxchecks"]) * int(variables["chunk"]),
-        label="shear-fragmentation run " + ", ".join(f"{k}={float(v):g}" for k, v in point.items()),
+        label="shear-fragmentation run " + point_label(point),
     )
     wall = time.time() - start
     frames = read_dump(work / "frames.dump")
@@ -317,7 +317,7 @@ def run_point(
     atomic_write_csv(outputs["summary"], summary)
     shutil.rmtree(work, ignore_errors=True)
     row = summary.iloc[0]
-    label = ", ".join(f"{k}={v:g}" for k, v in point.items())
+    label = point_label(point)
     print(
         f"shear fragmentation run {label}: Fa = {fa:.3g}, {'steady' if steady else 'NOT steady'} at strain "
         f"{row['strain']:.1f} ({row['steps']} steps, {wall:.1f} s): {row['n_fragments']:.1f} fragments, "
