@@ -297,6 +297,8 @@ def _slow_config(results: Path) -> dict:
     """The tiny sweep with runs long enough (~4 s each) to be killed in the middle."""
     config = tiny_config(results)
     config["scenes"]["impact"]["fixed"]["impact_time"] = 0.06
+    # six points on two cores: some are always still to run when the kill comes
+    config["scenes"]["impact"]["sweep"] = {"gamma": [1.0, 4.0, 14.4], "v0": [1.0, 4.0]}
     return config
 
 
@@ -368,15 +370,15 @@ def test_killed_sweep_resumes_to_the_same_results(
     leftover = subprocess.run(engines, stdout=subprocess.PIPE, text=True)
     assert leftover.returncode != 0, f"engine processes left: {leftover.stdout}"
     finished_before = len(list(runs.glob("*/summary.csv")))
-    assert finished_before < 4 or sig == "SIGKILL"
+    assert finished_before < 6 or sig == "SIGKILL"
     subprocess.run([*cmd, "--unlock"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
     dry = subprocess.run(
         [*cmd, "-n", "--rerun-incomplete"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
     )
     # the missing points, plus those Snakemake saw start but not end (their outputs are
-    # complete, being written atomically, but it has no record of them); never all four
+    # complete, being written atomically, but it has no record of them); never all six
     planned = planned_jobs(dry.stdout).get("impact_run", 0)
-    assert 4 - finished_before <= planned < 4, dry.stdout[-3000:]
+    assert 6 - finished_before <= planned < 6, dry.stdout[-3000:]
     rerun = subprocess.run(
         [*cmd, "--rerun-incomplete"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
     )
