@@ -335,9 +335,10 @@ def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
 
 def test_raft_models_restart_and_np2_continue_the_same_run(tmp_path: Path, mpi: None) -> None:
     """Bridges (history of constant/capillary), the Lees-Edwards box and the exact
-    drag: one run of 3000 steps that writes a restart file at 1500 against 1500 more from
-    that file: the same bridges, positions to the measured gap of the sheared box (see
-    docs/restart.md); np 2 equals serial to round-off."""
+    drag: one run that writes a restart file at step 1500 against the continuation from
+    that file. 100 steps on: the same state to round-off. 1500 steps on: the same
+    bridges, positions within the gap that fix deform's per-run tilt round-off grows to
+    in the sheared raft (docs/restart.md). np 2 equals serial to round-off."""
     st = raft.initial_state(300, 0.16, seed=2)
     raft.write_raft_data(
         tmp_path / "raft.data", st[["x", "y"]].to_numpy(), st["radius"].to_numpy(), st.attrs["box"]
@@ -354,6 +355,9 @@ def test_raft_models_restart_and_np2_continue_the_same_run(tmp_path: Path, mpi: 
     work = tmp_path / "w"
     run_deck(DECKS / "raft_restart.in", work, {**base, "restart": 0, "out": "straight.txt"}, timeout=120)
     run_deck(DECKS / "raft_restart.in", work, {**base, "restart": 1, "out": "restarted.txt"}, timeout=120)
+    short = tmp_path / "s"
+    for r, out in ((0, "straight.txt"), (1, "restarted.txt")):
+        run_deck(DECKS / "raft_restart.in", short, {**base, "n2": 100, "restart": r, "out": out}, timeout=120)
     par = tmp_path / "p"
     run_deck(DECKS / "raft_restart.in", par, {**base, "restart": 0, "out": "np2.txt"}, nprocs=2, timeout=120)
     a = read_dump(work / "straight.txt")
@@ -364,8 +368,12 @@ def test_raft_models_restart_and_np2_continue_the_same_run(tmp_path: Path, mpi: 
     assert np.array_equal(a["c_br[1]"].to_numpy(), c["c_br[1]"].to_numpy())
     for col in ("x", "y", "vx", "vy"):
         assert np.allclose(a[col], c[col], rtol=0, atol=1e-9), col  # np 2: round-off
-    # the restart (written during the uninterrupted run) against that run: in the sheared
-    # Lees-Edwards box not exact (measured 2e-7 D, 1.4e-4 D/T0 after 1500 steps; exact at
-    # gdot = 0; docs/restart.md)
+    # 100 steps after the restart: round-off (measured 1.5e-13 D, 6e-12 D/T0)
+    a100 = read_dump(short / "straight.txt")
+    b100 = read_dump(short / "restarted.txt")
+    for col, tol in (("x", 1e-11), ("y", 1e-11), ("vx", 1e-10), ("vy", 1e-10)):
+        assert np.allclose(a100[col], b100[col], rtol=0, atol=tol), col
+    # 1500 steps after it: the tilt's last-digit difference (fix deform counts its ramp
+    # from each run's start) amplified by the sheared raft (measured 2e-7 D, 1.4e-4 D/T0)
     for col, tol in (("x", 2e-6), ("y", 2e-6), ("vx", 1.5e-3), ("vy", 1.5e-3)):
         assert np.allclose(a[col], b[col], rtol=0, atol=tol), col
