@@ -55,6 +55,9 @@ add_library(agglo_liggghts SHARED
   src/agglo_restart_settings.cpp
   src/agglo_register.cpp
   src/compute_bridges_atom.cpp
+  src/compute_contact_forces.cpp
+  src/agglo_tally.cpp
+  src/agglo_tally_interpose.cpp
   src/fix_stokes_flow.cpp
   src/fix_bond_bpm.cpp
   src/fix_restart_forces.cpp)

@@ -253,6 +253,86 @@ def test_lubrication_stable_bounded_far_beyond_explicit_limit(two_particles) -> 
     assert (not np.all(np.isfinite(v1e))) or np.max(np.abs(v1e)) > 10 * vrel or len(v1e) < len(v1)
 
 
+R1_UNEQUAL, R2_UNEQUAL = 0.4e-3, 0.7e-3  # unequal radii and masses
+
+
+@pytest.mark.parametrize(
+    "formation, gap0_over_delta0, dt_over_limit",
+    [
+        ("initial", 50.0, 0.3),
+        ("initial", 50.0, 3.0),
+        ("initial", 5.0, 3.0),
+        ("initial", 50.0, 30.0),
+        ("contact", 0.5, 0.3),
+        ("contact", 0.5, 3.0),
+    ],
+)
+def test_lubrication_stable_is_the_exact_approach_at_any_dt(
+    two_particles, formation: str, gap0_over_delta0: float, dt_over_limit: float
+) -> None:
+    """Unequal spheres (R 0.4 and 0.7 mm) under lubrication alone, stable scheme: from the
+    bridge's first pass that updates history on, the speed of every step (from the
+    positions) is the closed-form speed at its gap (``v(d) = v_f - (c'/m*)(phi(d_f) -
+    phi(d))``, regularised law below contact), and the pair comes to rest at the closed-
+    form rest gap, at 0.3x to 30x the explicit limit 2 m*/c.  Under `contact` the bridge
+    forms at contact and the pair goes on into overlap (Hertz made negligible)."""
+    d1, d2 = 2 * R1_UNEQUAL, 2 * R2_UNEQUAL
+    m1, m2 = mass(d1), mass(d2)
+    meff = m1 * m2 / (m1 + m2)
+    dt = dt_over_limit * cap.explicit_lubrication_dt_limit(meff, R1_UNEQUAL, R2_UNEQUAL, ETA, DELTA0)
+    a = cap.lubrication_prefactor(R1_UNEQUAL, R2_UNEQUAL, ETA) / meff
+    gap0 = gap0_over_delta0 * DELTA0
+    if formation == "initial":
+        # rest at about 0.5 delta0
+        vrel = a * math.log((gap0 + DELTA0) / (1.5 * DELTA0))
+        vb = cap.bridge_volume_from_rupture(1.2 * gap0, 0.0)
+    else:
+        # into overlap: rest at about -2 delta0 after contact
+        vrel = 2.0 * a
+        vb = 1e-12
+    table = two_particles(
+        gamma=0.0,
+        eta=ETA,
+        delta0=DELTA0,
+        vb=vb,
+        d1=d1,
+        d2=d2,
+        youngs=1e-12,  # Hertz and its damping below 1e-12 of the lubrication at these overlaps
+        lubrication="stable",
+        formation=formation,
+        gap=gap0,
+        v1=vrel * m2 / (m1 + m2),
+        v2=-vrel * m1 / (m1 + m2),
+        dt=dt,
+        nsteps=300,
+        every=1,
+    )
+    gap = surface_gap(table, d1, d2)
+    bridged = table[table["id"] == 1].set_index("step")["c_br[1]"]
+    speed = (gap - gap.shift(-1)) / dt  # speed of the step after each pass
+    first = int(bridged[bridged > 0].index.min())
+    if formation == "contact":
+        assert gap.loc[first] <= 0 < gap.loc[first - 1], "the bridge forms at contact"
+    # the bridge's first pass that updates history (the setup pass of a run does not):
+    # the pair arrives at gap_f with the speed it had before any lubrication
+    start = first if first > 0 else 1
+    gap_f, v_f = float(gap.loc[start]), float(speed.loc[start - 1])
+    assert v_f == pytest.approx(vrel, rel=1e-9), "no lubrication before the bridge"
+    after = pd.DataFrame({"gap": gap, "v": speed}).loc[start:].dropna()
+    rest = cap.lubrication_rest_gap(v_f, gap_f, R1_UNEQUAL, R2_UNEQUAL, ETA, DELTA0, meff)
+    moving = after[after["v"].abs() > 1e-6 * vrel]
+    expected = cap.lubrication_approach_velocity(
+        moving["gap"], v_f, gap_f, R1_UNEQUAL, R2_UNEQUAL, ETA, DELTA0, meff
+    )
+    # every step on the closed-form curve but the one that lands on the rest gap
+    off = np.abs(moving["v"] - expected) / vrel
+    assert (off > 1e-7).sum() <= 1, off[off > 1e-7]
+    assert (after["v"] >= -1e-9 * vrel).all(), "never reverses"
+    assert float(gap.iloc[-1]) == pytest.approx(rest, rel=0, abs=1e-6 * DELTA0)
+    if formation == "contact":
+        assert rest < 0  # into overlap, on the regularised law
+
+
 # --------------------------------------------------------------------------
 # energy: capillary work from contact to rupture
 

@@ -188,6 +188,12 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
     # momentum balance makes the time-averaged sigma_zz uniform across the gap)
     assert row["sigma_zz_bed"] == pytest.approx(100.0, rel=0.15)
     assert row["sigma_xz_bed"] == pytest.approx(row["sigma_xz"], rel=0.2)
+    # the dry bed's contacts (compute contact/forces): repulsive, of the order of sigma_p d^2;
+    # |f_t| is not bounded by mu f_n: LIGGGHTS' tangential damping is added unbounded below
+    # the Coulomb limit of the spring (docs/scenes/erosion.md)
+    assert row["n_contacts_dry"] > 100
+    assert 0 < row["ft_dry"] < row["fn_dry"]
+    assert 0.1 < row["fn_dry_star"] < 10
     from agglo.pictures import is_blank
 
     assert not is_blank(tmp_path / "run" / "particles.png")

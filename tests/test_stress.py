@@ -9,6 +9,7 @@ stress is minus the virial.  Heavy damping (restitution 0.06, bond damping
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
@@ -90,3 +91,79 @@ def test_stress_atom_sums_the_integrated_forces(
         # the end-of-step pass of compute pair/gran/local is not what moved the particles
         print(f"pair/gran/local deviation: {worst_pass:.3g}")
         assert worst_pass > 1e-3
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_contact_forces_are_the_pair_forces_of_the_force_pass(
+    tmp_path: Path, agglo_launcher: Path, mpi: None, ranks: int
+) -> None:
+    """compute contact/forces on the damped wet cluster (bridges at a distance, contacts
+    forming): with `contacts all` its sum of f_n l equals sum x . f of the forces the
+    integrator applied (the trace of the pair virial, an isolated system); its touching
+    pairs are those that overlap in the dumped positions (count and mean distance)."""
+    run_deck(DECK, tmp_path, {"bonded": 0, "n": 3000, "every": 250}, nprocs=ranks, timeout=120)
+    table = pd.read_csv(tmp_path / "contact_forces.txt", sep=r"\s+")
+    frames = {int(s): f for s, f in read_dump(tmp_path / "forces.dump").groupby("step")}
+    touching_seen = 0
+    for row in table.itertuples():
+        frame = frames[int(row.step)]
+        xf = float(np.sum(frame[["x", "y", "z"]].to_numpy() * frame[["fx", "fy", "fz"]].to_numpy()))
+        assert row.fnl_all == pytest.approx(xf, rel=1e-9, abs=1e-12 * abs(xf)), row.step
+        x = frame[["x", "y", "z"]].to_numpy()
+        r = frame["radius"].to_numpy()
+        i, j = np.triu_indices(len(x), 1)
+        dist = np.linalg.norm(x[i] - x[j], axis=1)
+        overlap = dist < r[i] + r[j]
+        assert row.n == overlap.sum(), row.step
+        if overlap.any():
+            touching_seen += 1
+            assert row.l == pytest.approx(dist[overlap].mean(), rel=1e-12)
+            assert row.fn > 0 and row.ft > 0
+    assert touching_seen >= 2  # the dry sphere reached the cluster
+    assert table["n_all"].min() > 100  # the bridges at a distance
+
+
+def test_contact_forces_of_a_sliding_pair(tmp_path: Path, agglo_launcher: Path) -> None:
+    """Two unequal spheres (d 1 and 1.4 mm, densities 2600 and 1200) overlapping by 10 um,
+    one moving tangentially at 1 m/s (Hooke, no normal damping): f_n = k_n (R1 + R2 - l)
+    at the dumped positions, (f_n, |f_t|) the normal and tangential parts of the force on
+    the moving sphere (its only contact), |f_t| = mu f_n once it slides; a third sphere
+    touches nothing and a group without the pair counts none."""
+    kn, kt, mu, d1, d2, vt, dt = 100.0, 80.0, 0.5, 1e-3, 1.4e-3, 1.0, 1e-6
+    variables = {
+        "kn": kn,
+        "kt": kt,
+        "gt": 0.0,
+        "mu": mu,
+        "d1": d1,
+        "d2": d2,
+        "overlap": 1e-5,
+        "vt": vt,
+        "n": 30,
+    }
+    out = run_deck(DECKS / "contact_forces_pair.in", tmp_path, variables, timeout=60)
+    rows = {}
+    for line in out.output.splitlines():
+        parts = line.split()
+        if len(parts) == 7 and parts[0].isdigit():
+            rows[int(parts[0])] = [float(p) for p in parts[1:]]
+    assert sorted(rows) == list(range(31))
+    frames = {int(s): f.set_index("id") for s, f in read_dump(tmp_path / "pos.dump").groupby("step")}
+    slid = 0
+    for step, (n, fn, ft, l, fnl, n_other) in rows.items():
+        pos = frames[step]
+        branch = pos.loc[2, ["x", "y", "z"]].to_numpy() - pos.loc[1, ["x", "y", "z"]].to_numpy()
+        dist = float(np.linalg.norm(branch))
+        f2 = pos.loc[2, ["fx", "fy", "fz"]].to_numpy()
+        assert fn == pytest.approx(float(f2 @ branch) / dist, rel=1e-12)
+        assert math.hypot(fn, ft) == pytest.approx(float(np.linalg.norm(f2)), rel=1e-12)
+        assert n == 1 and n_other == 0
+        assert l == pytest.approx(dist, rel=1e-14)
+        assert fn == pytest.approx(kn * (0.5 * (d1 + d2) - dist), rel=1e-9)
+        assert fnl == pytest.approx(fn * dist, rel=1e-12)
+        if step == 1:
+            assert ft == pytest.approx(kt * vt * dt, rel=1e-4)  # one step of the tangential spring
+        if ft == pytest.approx(mu * fn, rel=1e-12):
+            slid += 1
+        assert ft <= mu * fn * (1 + 1e-12)
+    assert slid >= 20  # sliding from about step 7 (k_t v dt k > mu f_n) to the end

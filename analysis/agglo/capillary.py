@@ -9,6 +9,8 @@ spheres overlap.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -129,6 +131,19 @@ def capillary_work(
     return kappa * np.sqrt(ri * rj) * lam * (1.0 - np.exp(-rupture_distance(vb, theta) / lam))
 
 
+def lubrication_potential(gap: ArrayLike, delta0: float) -> np.ndarray:
+    """Potential of the regularised lubrication law, ``phi' = 1/(max(gap, 0) + delta0)``.
+
+    ``phi = ln(gap + delta0)`` for ``gap > 0`` and ``ln(delta0) + gap/delta0`` for
+    overlapping spheres; the impulse of the force over a displacement
+    ``gap_0 -> gap_1`` is ``c' (phi(gap_0) - phi(gap_1))``.
+    """
+    gap = np.asarray(gap, dtype=float)
+    return np.where(
+        gap > 0, np.log(np.maximum(gap, 0.0) + delta0), math.log(delta0) + np.minimum(gap, 0.0) / delta0
+    )
+
+
 def lubrication_approach_velocity(
     gap: ArrayLike,
     v_start: float,
@@ -139,14 +154,32 @@ def lubrication_approach_velocity(
     delta0: float,
     meff: float,
 ) -> np.ndarray:
-    """Closing velocity of a pair under lubrication alone, for gaps > 0.
+    """Closing velocity of a pair under lubrication alone, at any gap.
 
-    ``v(gap) = v0 - (c'/m*) ln((gap_start + delta0)/(gap + delta0))``: the
-    exact solution of ``m* dv/dt = -c' v/(gap + delta0)``, ``dgap/dt = -v``.
+    ``v(gap) = v0 - (c'/m*) (phi(gap_start) - phi(gap))`` (see
+    :func:`lubrication_potential`): the exact solution of
+    ``m* dv/dt = -c' v/(max(gap, 0) + delta0)``, ``dgap/dt = -v``; for gaps > 0
+    ``v0 - (c'/m*) ln((gap_start + delta0)/(gap + delta0))``.
     """
-    gap = np.asarray(gap, dtype=float)
     cprime = lubrication_prefactor(ri, rj, eta)
-    return v_start - cprime / meff * np.log((gap_start + delta0) / (gap + delta0))
+    phi = lubrication_potential(gap, delta0)
+    return v_start - cprime / meff * (lubrication_potential(gap_start, delta0) - phi)
+
+
+def lubrication_rest_gap(
+    v_start: float, gap_start: float, ri: float, rj: float, eta: float, delta0: float, meff: float
+) -> float:
+    """Gap at which lubrication alone brings a pair to rest (closing ``v_start > 0``).
+
+    The zero of :func:`lubrication_approach_velocity`; negative (overlap) when
+    the pair reaches contact with speed left.
+    """
+    target = float(lubrication_potential(gap_start, delta0)) - v_start * meff / lubrication_prefactor(
+        ri, rj, eta
+    )
+    if target >= math.log(delta0):
+        return math.exp(target) - delta0
+    return delta0 * (target - math.log(delta0))
 
 
 def explicit_lubrication_dt_limit(meff: float, ri: float, rj: float, eta: float, delta0: float) -> float:

@@ -41,6 +41,7 @@
 #include "agglo_access.h"
 #include "agglo_plugin.h"
 #include "compute_bridges_atom.h"
+#include "compute_contact_forces.h"
 #include "fix_stokes_flow.h"
 #include "fix_bond_bpm.h"
 #include "fix_restart_forces.h"
@@ -332,6 +333,7 @@ struct ComputeEntry {
 };
 const ComputeEntry agglo_computes[] = {
     {"bridges/atom", &compute_creator<ComputeBridgesAtom>},
+    {"contact/forces", &compute_creator<ComputeContactForces>},
 };
 struct FixEntry {
   const char *name;

@@ -295,8 +295,14 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
           else if (std::fabs(J) > Jmax)
             J = J > 0. ? Jmax : -Jmax;
         } else {
-          J = relaxImpulse(cprime, gap, vclose, meff, dt);
+          // first pass of a bridge: no displacement inside it yet; the
+          // displacement of this step is paid for by the next pass.  A pass
+          // that does not update history (the setup pass that meets an
+          // `initial` bridge) leaves the bridge to the first one that does.
+          if (!store) return F;
+          J = 0.;
         }
+        J = landingImpulse(J, cprime, gap, vclose, meff, dt);
         F += J / dt;
         if (store) {
           hist[gap_offset_] = gap;
@@ -319,6 +325,27 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     const double ni = c[i][2] > 1. ? c[i][2] : 1.;
     const double nj = c[j][2] > 1. ? c[j][2] : 1.;
     return 1. / (ni / mi + nj / mj);
+  }
+
+  /* gap at which the law alone brings a pair at gap d with closing speed v
+   * to rest: phi(d_rest) = phi(d) - v m/c' (beyond it in either direction) */
+  inline double restGap(double gap, double v, double cprime, double meff) const {
+    const double target = phi(gap) - v * meff / cprime;
+    return target >= log_delta0_ ? std::exp(target) - delta0_ : delta0_ * (target - log_delta0_);
+  }
+
+  /* Keep the next step from carrying the pair past the gap at which the law
+   * stops it: with the speed v - J/m the pair moves (v - J/m) dt; if that
+   * passes the rest gap, the impulse instead leaves the speed that lands on
+   * it (the next pass, bounded by m |v|, then stops the pair there).  For an
+   * isolated pair the rest gap is then exact at any dt. */
+  inline double landingImpulse(double J, double cprime, double gap, double vclose, double meff, double dt) const {
+    const double vnext = vclose - J / meff;
+    if (vnext == 0.) return J;
+    const double rest = restGap(gap, vnext, cprime, meff);
+    const double next = gap - vnext * dt;
+    if ((vnext > 0. && next < rest) || (vnext < 0. && next > rest)) return meff * (vclose - (gap - rest) / dt);
+    return J;
   }
 
   /* impulse that relaxes v_n of an isolated pair exactly over dt under

@@ -8,6 +8,18 @@ from snakemake.utils import Paramspace, validate
 
 # the agglo package, for this file and for the rules' scripts (subprocesses)
 AGGLO_ANALYSIS = str(Path(workflow.basedir) / "analysis")
+# the decks and YADE scripts a scene's runs execute: inputs of the run rules, so
+# that editing one reruns the points it made (Snakemake's mtime trigger)
+SCENE_CODE = {
+    scene: [str(Path(workflow.basedir) / f) for f in files]
+    for scene, files in {
+        "impact": ["workflows/decks/impact.in"],
+        "erosion": ["workflows/decks/erosion.in"],
+        "shear_fragmentation": ["workflows/decks/shear_fragmentation.in"],
+        "raft": ["workflows/decks/raft2d.in", "yade_scripts/raft2d.py"],
+        "compression": ["workflows/decks/compression.in", "yade_scripts/compression.py"],
+    }.items()
+}
 sys.path.insert(0, AGGLO_ANALYSIS)
 os.environ.update(PYTHONPATH=os.pathsep.join(p for p in (AGGLO_ANALYSIS, os.getenv("PYTHONPATH")) if p))
 from agglo.workflow import sweep_table, validate_sweep_axes  # noqa: E402

@@ -6,6 +6,8 @@ if scene_enabled("compression"):
     COMPRESSION_ENGINES = COMPRESSION.get("engines", ["liggghts", "yade"])
 
     rule compression_run:
+        input:
+            code=SCENE_CODE["compression"],
         output:
             summary=f"{RESULTS}/compression/{{engine}}/runs/{COMPRESSION_SPACE.wildcard_pattern}/summary.csv",
             curve=f"{RESULTS}/compression/{{engine}}/runs/{COMPRESSION_SPACE.wildcard_pattern}/curve.csv",

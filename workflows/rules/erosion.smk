@@ -19,6 +19,7 @@ if scene_enabled("erosion"):
 
     rule erosion_run:
         input:
+            code=SCENE_CODE["erosion"],
             data=rules.erosion_bed.output.data,
             info=rules.erosion_bed.output.info,
         output:

@@ -20,6 +20,7 @@ if scene_enabled("impact"):
 
     rule impact_run:
         input:
+            code=SCENE_CODE["impact"],
             data=rules.impact_agglomerate.output.data,
             info=rules.impact_agglomerate.output.info,
         output:

@@ -7,6 +7,8 @@ if scene_enabled("raft"):
     RAFT_ENGINES = RAFT.get("engines", ["liggghts", "yade"])
 
     rule raft_run:
+        input:
+            code=SCENE_CODE["raft"],
         output:
             summary=f"{RESULTS}/raft/{{engine}}/runs/{RAFT_SPACE.wildcard_pattern}/summary.csv",
             clusters=f"{RESULTS}/raft/{{engine}}/runs/{RAFT_SPACE.wildcard_pattern}/clusters.csv",

@@ -19,6 +19,7 @@ if scene_enabled("shear_fragmentation"):
 
     rule shear_fragmentation_run:
         input:
+            code=SCENE_CODE["shear_fragmentation"],
             table=rules.shear_fragmentation_agglomerate.output.table,
             info=rules.shear_fragmentation_agglomerate.output.info,
         output:

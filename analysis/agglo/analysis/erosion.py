@@ -149,7 +149,12 @@ def summarize(
     averaged over the steady part), ``mu_eff``; ``sigma_zz_bed``,
     ``sigma_xz_bed``, ``mu_bed``: the bed's contact stress from the
     integrated forces (``W_*_bed`` of the series, stress/atom virial) over
-    the volume between the plates, time averaged over the steady part.  The steady flow is taken as
+    the volume between the plates, time averaged over the steady part;
+    ``fn_dry``, ``ft_dry``: the mean normal and tangential force of the dry
+    bed's contacts (compute contact/forces, same force pass) and
+    ``fn_dry_star``, ``ft_dry_star``: the same over ``d_mean**2 * sigma_p``
+    (seed 001 Fig. 3), and ``n_contacts_dry`` their number, time averaged
+    over the steady part.  The steady flow is taken as
     the part after ``steady_fraction`` of the run; the erosion rate uses it
     up to ``C_e = 0.6`` (before the agglomerate is used up).
     """
@@ -182,6 +187,12 @@ def summarize(
         # sign of the wall's sigma_xz: the shear stress carried along the top plate's motion
         row["sigma_xz_bed"] = float(-(steady["W_xz_bed"] / volume).mean())
         row["mu_bed"] = row["sigma_xz_bed"] / row["sigma_zz_bed"] if row["sigma_zz_bed"] else float("nan")
+    if "fn_dry" in steady:
+        row["n_contacts_dry"] = float(steady["n_contacts_dry"].mean())
+        row["fn_dry"] = float(steady["fn_dry"].mean())
+        row["ft_dry"] = float(steady["ft_dry"].mean())
+        row["fn_dry_star"] = row["fn_dry"] / (d_mean**2 * sigma_p)
+        row["ft_dry_star"] = row["ft_dry"] / (d_mean**2 * sigma_p)
     gdot = row["gdot"] if np.isfinite(row["gdot"]) and row["gdot"] > 0 else row["gdot_nominal"]
     row["I"] = float(inertial_number(gdot, d_mean, rho, sigma_p))
     row["St"] = float(stokes_number(rho, gdot, d_mean, eta)) if eta > 0 else float("inf")

@@ -389,7 +389,8 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
     par = dict(zip(res["parameter"], res["value"]))
     beta = par["beta"] if np.isfinite(par["beta"]) else pub["beta"]
     table["I_m"] = modified_inertial_number(table["I"], table["St"], table["xi"], beta)
-    fig, axes = new_figure(2)
+    contacts = "fn_dry_star" in table and bool(np.isfinite(table["fn_dry_star"]).any())
+    fig, axes = new_figure(4 if contacts else 2)
     ok = all(np.isfinite(v) for v in par.values())
     master_curve_panel(
         axes[0],
@@ -417,6 +418,16 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
         xlabel=r"$I$",
         ylabel=r"$K_e$ [1/s]",
     )
+    if contacts:
+        # seed 001 Fig. 3: the dry bed's mean contact forces over <d>^2 sigma_p against I,
+        # one line per cohesion index
+        table["ξ"] = table["xi"].round(2)
+        for ax, col, label in (
+            (axes[2], "fn_dry_star", r"$\langle f_n\rangle/(\langle d\rangle^2\sigma_p)$"),
+            (axes[3], "ft_dry_star", r"$\langle f_t\rangle/(\langle d\rangle^2\sigma_p)$"),
+        ):
+            master_curve_panel(ax, table, "I", col, group="ξ", xlabel=r"$I$", ylabel=label)
+            ax.set_title("dry bed contacts (seed 001 Fig. 3)", fontsize="small")
     fig.suptitle(f"erosion of wet agglomerates: {len(table)} runs")
     fig.tight_layout()
     Path(figure).parent.mkdir(parents=True, exist_ok=True)

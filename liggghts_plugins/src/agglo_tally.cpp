@@ -1,0 +1,34 @@
+#include "agglo_tally.h"
+
+#include "compute_contact_forces.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace {
+std::vector<LAMMPS_NS::ComputeContactForces *> &registry() {
+  static std::vector<LAMMPS_NS::ComputeContactForces *> r;
+  return r;
+}
+}  // namespace
+
+namespace agglo {
+namespace tally {
+void add(LAMMPS_NS::ComputeContactForces *c) { registry().push_back(c); }
+void remove(LAMMPS_NS::ComputeContactForces *c) {
+  std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();
+  r.erase(std::remove(r.begin(), r.end(), c), r.end());
+}
+bool any() { return !registry().empty(); }
+void begin_pass(const void *p, int vflag) {
+  if (!vflag) return;
+  std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();
+  for (size_t k = 0; k < r.size(); ++k) r[k]->begin_pass(p);
+}
+void pair(const void *p, int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz, double delx,
+          double dely, double delz) {
+  std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();
+  for (size_t k = 0; k < r.size(); ++k) r[k]->add_pair(p, i, j, nlocal, newton_pair, fx, fy, fz, delx, dely, delz);
+}
+}  // namespace tally
+}  // namespace agglo

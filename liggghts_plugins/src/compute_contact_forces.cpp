@@ -1,0 +1,109 @@
+#include <mpi.h>
+#include "compute_contact_forces.h"
+
+#include "agglo_tally.h"
+#include "atom.h"
+#include "error.h"
+#include "force.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+ComputeContactForces::ComputeContactForces(LAMMPS *lmp, int &iarg, int narg, char **arg)
+    : Compute(lmp, iarg, narg, arg), touching_only_(true), pair_(0), pass_step_(-1) {
+  while (iarg < narg) {
+    if (std::strcmp(arg[iarg], "contacts") == 0 && iarg + 1 < narg) {
+      if (std::strcmp(arg[iarg + 1], "touching") == 0)
+        touching_only_ = true;
+      else if (std::strcmp(arg[iarg + 1], "all") == 0)
+        touching_only_ = false;
+      else {
+        char msg[256];
+        std::snprintf(msg, sizeof(msg),
+                      "compute contact/forces: contacts '%s' is not allowed (touching: overlapping spheres only, "
+                      "all: every pair with a force)",
+                      arg[iarg + 1]);
+        error->all(FLERR, msg);
+      }
+      iarg += 2;
+    } else {
+      char msg[256];
+      std::snprintf(msg, sizeof(msg),
+                    "compute contact/forces: unknown keyword '%s' (allowed: contacts touching|all)", arg[iarg]);
+      error->all(FLERR, msg);
+    }
+  }
+  vector_flag = 1;
+  size_vector = 5;
+  extvector = -1;
+  extlist_[0] = 1;
+  extlist_[1] = extlist_[2] = extlist_[3] = 0;
+  extlist_[4] = 1;
+  extlist = extlist_;
+  vector = values_;
+  timeflag = 1;  // matchstep: the virial is computed on the steps the compute is wanted
+  pressflag = 1;
+  for (int k = 0; k < 5; ++k) sums_[k] = values_[k] = 0.;
+  agglo::tally::add(this);
+}
+
+ComputeContactForces::~ComputeContactForces() {
+  agglo::tally::remove(this);
+  extlist = 0;  // not owned by Compute
+}
+
+void ComputeContactForces::init() {
+  pair_ = force->pair_match("gran", 0);
+  if (!pair_)
+    error->all(FLERR, "compute contact/forces: needs pair_style gran (it reads the pair forces of its force pass)");
+  if (!atom->radius_flag) error->all(FLERR, "compute contact/forces: needs atoms with a radius (atom_style granular)");
+}
+
+void ComputeContactForces::begin_pass(const void *pair) {
+  if (pair != pair_) return;
+  pass_step_ = update->ntimestep;
+  for (int k = 0; k < 5; ++k) sums_[k] = 0.;
+}
+
+void ComputeContactForces::add_pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx,
+                                    double fy, double fz, double delx, double dely, double delz) {
+  if (pair != pair_) return;
+  const int *mask = atom->mask;
+  if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
+  const double l = std::sqrt(delx * delx + dely * dely + delz * delz);
+  if (l <= 0.) return;
+  if (touching_only_ && l >= atom->radius[i] + atom->radius[j]) return;
+  // newton off: a pair with a ghost is computed on both ranks, each counts half
+  const double w = (newton_pair || j < nlocal) ? 1. : 0.5;
+  const double nx = delx / l, ny = dely / l, nz = delz / l;
+  const double fn = fx * nx + fy * ny + fz * nz;
+  const double tx = fx - fn * nx, ty = fy - fn * ny, tz = fz - fn * nz;
+  sums_[0] += w;
+  sums_[1] += w * fn;
+  sums_[2] += w * std::sqrt(tx * tx + ty * ty + tz * tz);
+  sums_[3] += w * l;
+  sums_[4] += w * fn * l;
+}
+
+void ComputeContactForces::compute_vector() {
+  invoked_vector = update->ntimestep;
+  if (pass_step_ != update->ntimestep) {
+    char msg[320];
+    std::snprintf(msg, sizeof(msg),
+                  "compute %s contact/forces: no force pass with the virial on step " BIGINT_FORMAT
+                  " (last on " BIGINT_FORMAT "); use the compute through thermo, fix print or fix ave/time, "
+                  "which request it for their steps",
+                  id, update->ntimestep, pass_step_);
+    error->all(FLERR, msg);
+  }
+  double all[5];
+  MPI_Allreduce(sums_, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  values_[0] = all[0];
+  for (int k = 1; k < 4; ++k) values_[k] = all[0] > 0. ? all[k] / all[0] : 0.;
+  values_[4] = all[4];
+}

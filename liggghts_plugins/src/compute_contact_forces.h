@@ -1,0 +1,56 @@
+/* compute ID group contact/forces [contacts touching|all]
+ *
+ * Mean normal and tangential force of the particle pairs of the pair style
+ * (pair_style gran), taken inside the force pass that the integrator uses:
+ * the pair style hands every pair's force to LAMMPS' virial tally
+ * (Pair::ev_tally_xyz) on the steps a virial is requested, and this compute
+ * requests it on the steps thermo, fix print or fix ave/* ask for it.  A pair
+ * counts when both atoms are in the group and, with `contacts touching` (the
+ * default), the spheres overlap (|x_i - x_j| < R_i + R_j; liquid bridges at
+ * a distance are left out); `contacts all` counts every pair with a force.
+ *
+ * Global vector:
+ *   [1] N     number of pairs counted (extensive)
+ *   [2] <f_n> mean normal force  f.n, n = (x_i - x_j)/|x_i - x_j| (> 0 repulsive)
+ *   [3] <f_t> mean magnitude of the tangential force |f - (f.n) n|
+ *   [4] <l>   mean centre distance |x_i - x_j|
+ *   [5] sum f_n l over the pairs counted (extensive; = sum x.f for an isolated
+ *       system with `contacts all`: the trace of the pair virial)
+ * The forces are the pair style's total pair force (contact, friction,
+ * cohesion, lubrication); walls (fix wall/gran, meshes) are not pairs.
+ */
+#ifdef COMPUTE_CLASS
+ComputeStyle(contact/forces,ComputeContactForces)
+#else
+#ifndef AGGLO_COMPUTE_CONTACT_FORCES_H
+#define AGGLO_COMPUTE_CONTACT_FORCES_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+class ComputeContactForces : public Compute {
+ public:
+  ComputeContactForces(class LAMMPS *lmp, int &iarg, int narg, char **arg);
+  ~ComputeContactForces();
+  void init();
+  void compute_vector();
+
+  // called by the interposed Pair::ev_setup / Pair::ev_tally_xyz
+  void begin_pass(const void *pair);
+  void add_pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz,
+                double delx, double dely, double delz);
+
+ private:
+  bool touching_only_;
+  const void *pair_;
+  bigint pass_step_;
+  double sums_[5];
+  double values_[5];
+  int extlist_[5];
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
