@@ -1,4 +1,4 @@
-"""Command line: ``agglo doctor | main-job | make | run | analyse | figure``."""
+"""Command line: ``agglo doctor | main-job | make | run | dt | analyse | figure``."""
 
 from __future__ import annotations
 
@@ -185,6 +185,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _cmd_make(argv[1:])
     if argv and argv[0] == "run":
         return _cmd_run(argv[1:])
+    if argv and argv[0] == "dt":
+        from .timestep import main as dt_main
+
+        return dt_main(argv[1:])
     parser = argparse.ArgumentParser(prog="agglo", description="agglo: DEM studies of particle agglomerates")
     parser.add_argument("--version", action="version", version=f"agglo {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -195,6 +199,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     job.add_argument("--out", default="results/main-job", help="output folder (default: %(default)s)")
     sub.add_parser("make", help="make an agglomerate or bed (`agglo make --help`)", add_help=False)
     sub.add_parser("run", help="run one scene point (`agglo run --help`)", add_help=False)
+    sub.add_parser("dt", help="time-step limits of a LIGGGHTS deck (`agglo dt --help`)", add_help=False)
     for name, what in (
         ("analyse", "collect a scene's finished runs into its summary table and redraw its figure"),
         ("figure", "redraw a scene's figure from its summary table"),

@@ -42,6 +42,7 @@
 #include "agglo_plugin.h"
 #include "compute_bridges_atom.h"
 #include "compute_contact_forces.h"
+#include "fix_check_timestep_agglo.h"
 #include "fix_stokes_flow.h"
 #include "fix_bond_bpm.h"
 #include "fix_restart_forces.h"
@@ -343,6 +344,7 @@ const FixEntry agglo_fixes[] = {
     {"stokes/flow", &fix_creator<FixStokesFlow>},
     {"bond/bpm", &fix_creator<FixBondBPM>},
     {"agglo/restart/forces", &fix_creator<FixRestartForces>},
+    {"check/timestep/agglo", &fix_creator<FixCheckTimestepAgglo>},
 };
 
 void install_modify_styles(Modify *modify) {

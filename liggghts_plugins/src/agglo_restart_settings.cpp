@@ -48,6 +48,11 @@ void remember_settings(void *pair, int nargs, char **args) {
   s.missing = false;
 }
 
+const std::vector<std::string> *settings_of(void *pair) {
+  std::map<void *, State>::const_iterator it = states().find(pair);
+  return it == states().end() ? 0 : &it->second.args;
+}
+
 void write_settings(void *pair, FILE *fp) {
   const State &s = states()[pair];
   fwrite(&MAGIC, sizeof(int64_t), 1, fp);

@@ -3,6 +3,8 @@
 #define AGGLO_RESTART_SETTINGS_H
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace agglo {
 namespace restart {
@@ -15,6 +17,8 @@ void write_settings(void *pair, FILE *fp);
  * without them (stock layout) is left at the hash code for the stock reader,
  * the pair style is marked, and false is returned. */
 bool read_settings(void *pair, FILE *fp);
+/* The remembered arguments of a pair style (NULL if none). */
+const std::vector<std::string> *settings_of(void *pair);
 /* error->all if the pair style was restored without its settings. */
 void check_settings(void *pair);
 }  // namespace restart

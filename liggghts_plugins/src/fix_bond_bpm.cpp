@@ -617,3 +617,45 @@ int FixBondBPM::maxsize_restart() { return 2 + MAXB * (1 + NS); }
 double FixBondBPM::memory_usage() {
   return double(atom->nmax) * (sizeof(int) * (1 + MAXB) + sizeof(double) * MAXB * NS) + 12. * nmax_fb_ * sizeof(double);
 }
+
+double FixBondBPM::omegaSquaredBound() {
+  // per-atom sums of the intact bonds' axial stiffness E A / L0, gathered by
+  // atom tag (a bond is stored on one of its atoms, its partner may be on
+  // another rank); done once per check, O(natoms) memory
+  const bigint natoms = atom->natoms;
+  std::vector<double> sum(static_cast<size_t>(natoms + 1), 0.), all(static_cast<size_t>(natoms + 1), 0.);
+  double shear = 1.;
+  const int nlocal = atom->nlocal;
+  const int *tag = atom->tag;
+  for (int i = 0; i < nlocal; ++i)
+    for (int k = 0; k < nb_[i]; ++k) {
+      const double *st = &state_[i][k * NS];
+      if (st[S_BROKEN] >= 0.) continue;  // broken (the step it broke)
+      const int mat = static_cast<int>(st[S_MAT]) - 1;
+      const int p = partner_[i][k];
+      double L0 = st[S_L0];
+      if (L0 <= 0.) {  // not yet set by a force pass: the present length
+        const int j = atom->map(p);
+        if (j >= 0) {
+          const double dx = atom->x[i][0] - atom->x[j][0], dy = atom->x[i][1] - atom->x[j][1],
+                       dz = atom->x[i][2] - atom->x[j][2];
+          L0 = std::sqrt(dx * dx + dy * dy + dz * dz);
+        }
+        if (!(L0 > 0.)) L0 = 2. * st[S_RB];
+      }
+      const double kax = E_[mat] * M_PI * st[S_RB] * st[S_RB] / L0;
+      sum[tag[i]] += kax;
+      if (p > 0 && p <= natoms) sum[p] += kax;
+      shear = std::max(shear, 1.25 / (1. + nu_[mat]));
+    }
+  MPI_Allreduce(&sum[0], &all[0], static_cast<int>(natoms + 1), MPI_DOUBLE, MPI_SUM, world);
+  double wmax = 0.;
+  for (int i = 0; i < nlocal; ++i) {
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    if (m > 0.) wmax = std::max(wmax, 2. * all[tag[i]] / m);
+  }
+  double shear_all = shear, wall = wmax;
+  MPI_Allreduce(&shear, &shear_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&wmax, &wall, 1, MPI_DOUBLE, MPI_MAX, world);
+  return wall * shear_all;
+}

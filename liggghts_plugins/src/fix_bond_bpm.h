@@ -72,6 +72,10 @@ class FixBondBPM : public Fix {
   int pack_reverse_comm(int n, int first, double *buf);
   void unpack_reverse_comm(int n, int *list, double *buf);
   double memory_usage();
+  // for check/timestep/agglo: Gershgorin bound of the bond network's squared
+  // angular frequency, max_i (2/m_i) sum_bonds E A/L0 (times the rotation
+  // factor max(1, 1.25/(1+nu)) of a bond's shear acting on a sphere's spin)
+  double omegaSquaredBound();
 
   enum { MAXB = 24, NS = 19 };
   // state slots of one bond

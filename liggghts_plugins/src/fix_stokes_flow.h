@@ -64,6 +64,10 @@ class FixStokesFlow : public Fix {
   void final_integrate();
   double compute_vector(int n);
 
+  // for check/timestep/agglo: the explicit drag's limit is 2 tau_min
+  bool explicitDrag() const { return integrate_ == EXPLICIT; }
+  double relaxTimeMin() const { return tau_min_; }
+
  private:
   enum { EXPLICIT = 0, EXACT = 1 };
   // a value given as a number or as v_name of an equal-style variable
