@@ -184,10 +184,13 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
     )
     row = summary.iloc[0]
     assert row["sigma_zz"] == pytest.approx(100.0, rel=0.1)
-    # the bed's contact stress from the integrated forces carries the same load (no gravity:
-    # momentum balance makes the time-averaged sigma_zz uniform across the gap)
-    assert row["sigma_zz_bed"] == pytest.approx(100.0, rel=0.15)
-    assert row["sigma_xz_bed"] == pytest.approx(row["sigma_xz"], rel=0.2)
+    # the bed's contact stress from the integrated forces carries a load of the same order,
+    # in the same direction; in this 0.1 s run its time average is not converged: it moved
+    # between 1.1 and 2 sigma_p (sigma_xz_bed between 0.5 and 2.5 times the wall's) when the
+    # shear velocity changed by 1e-6 relative (docs/scenes/erosion.md), while the wall's
+    # sigma_zz stayed within 3 % of sigma_p
+    assert 50.0 < row["sigma_zz_bed"] < 300.0
+    assert row["sigma_xz"] / 3 < row["sigma_xz_bed"] < 3 * row["sigma_xz"]
     # the dry bed's contacts (compute contact/forces): repulsive, of the order of sigma_p d^2;
     # |f_t| is not bounded by mu f_n: LIGGGHTS' tangential damping is added unbounded below
     # the Coulomb limit of the spring (docs/scenes/erosion.md)

@@ -341,13 +341,17 @@ def test_killed_sweep_resumes_to_the_same_results(
 
     cmd = [*SNAKEMAKE, "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT)]
     cmd += ["--configfile", str(configfile), "--cores", "2"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    log = tmp_path / "snakemake.out"
+    with open(log, "w") as out:
+        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
     runs = results / "impact" / "runs"
     deadline = time.time() + 120
-    while time.time() < deadline and not list(runs.glob("*/summary.csv")):
+    # kill once Snakemake has recorded a finished run (a run's summary.csv comes before
+    # its pictures and before Snakemake's own record of the job)
+    while time.time() < deadline and "Finished job" not in log.read_text():
         time.sleep(0.05)
-    assert list(runs.glob("*/summary.csv")), "no run finished within 120 s"
-    time.sleep(0.5)  # others are running now
+    assert "Finished job" in log.read_text(), "no run finished within 120 s"
+    time.sleep(0.3)  # the next runs are going now
     os.kill(proc.pid, getattr(signal, sig))
     proc.wait(timeout=120)
     engines = ["pgrep", "-f", f"liggghts-agglo.*{results}"]
@@ -370,7 +374,7 @@ def test_killed_sweep_resumes_to_the_same_results(
     leftover = subprocess.run(engines, stdout=subprocess.PIPE, text=True)
     assert leftover.returncode != 0, f"engine processes left: {leftover.stdout}"
     finished_before = len(list(runs.glob("*/summary.csv")))
-    assert finished_before < 6 or sig == "SIGKILL"
+    assert finished_before < 6 or sig == "SIGKILL", log.read_text()[-3000:]
     subprocess.run([*cmd, "--unlock"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
     dry = subprocess.run(
         [*cmd, "-n", "--rerun-incomplete"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True

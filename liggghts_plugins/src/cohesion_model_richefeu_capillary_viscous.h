@@ -54,8 +54,9 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   enum { FORM_INITIAL = 0, FORM_CONTACT = 1 };
   enum { LUB_EXPLICIT = 0, LUB_STABLE = 1 };
   // bridge_state history value; STATE_BRIDGE_GAP: a bridge whose
-  // bridge_gap_prev and bridge_lub_force hold the gap and the lubrication
-  // force of the last updating pass
+  // bridge_lub_force holds the lubrication force of the last updating pass
+  // and, under `lubrication stable`, bridge_gap_prev the potential phi of
+  // its gap
   enum { STATE_UNSEEN = 0, STATE_BRIDGE = 1, STATE_NONE = 2, STATE_BRIDGE_GAP = 3 };
 
   CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb)
@@ -71,6 +72,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         do_lub_(false),
         formed_(false),
         pass_updates_(false),
+        last_ri_(-1.), last_rj_(-1.), cap_R_(0.), inv_lambda_(0.),
         gamma_(0.), theta_(0.), vb_(0.), eta_(0.), delta0_(0.), cdecay_(0.9),
         kappa_(0.), drupt_(0.), lam_pref_(0.), lub_pref_(0.), log_delta0_(0.),
         fix_counts_(0) {
@@ -125,6 +127,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     kappa_ = 2. * M_PI * gamma_ * std::cos(theta_);
     drupt_ = (1. + 0.5 * theta_) * std::cbrt(vb_);
     lam_pref_ = cdecay_ * std::sqrt(vb_);
+    last_ri_ = last_rj_ = -1.;  // the cached capillary law of pairForce
     lub_pref_ = 1.5 * M_PI * eta_;
     log_delta0_ = std::log(delta0_);
     do_cap_ = kappa_ > 0.;
@@ -255,15 +258,17 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     double F = 0.;
     const double R2 = ri * rj;
     if (do_cap_) {
-      const double R = std::sqrt(R2);
-      if (gap < 0.) {
-        F -= kappa_ * R;
-      } else {
+      // R and 1/lambda depend on the radii only: computed again only when
+      // they change from the last pair (mono- and bidisperse packings)
+      if (ri != last_ri_ || rj != last_rj_) {
+        last_ri_ = ri;
+        last_rj_ = rj;
         const double Rp = 2. * R2 / (ri + rj);
         const double ratio = ri > rj ? ri / rj : rj / ri;
-        const double lambda = lam_pref_ / std::sqrt(ratio * Rp);
-        F -= kappa_ * R * std::exp(-gap / lambda);
+        cap_R_ = std::sqrt(R2);
+        inv_lambda_ = std::sqrt(ratio * Rp) / lam_pref_;
       }
+      F -= gap < 0. ? kappa_ * cap_R_ : kappa_ * cap_R_ * std::exp(-gap * inv_lambda_);
     }
     if (do_lub_) {
       const double cprime = lub_pref_ * R2;
@@ -276,7 +281,6 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         const double Flub = cprime * vclose / ((gap > 0. ? gap : 0.) + delta0_);
         F += Flub;
         if (store) {
-          hist[gap_offset_] = gap;
           hist[lubforce_offset_] = Flub;
           hist[state_offset_] = STATE_BRIDGE_GAP;
         }
@@ -284,9 +288,11 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         const double dt = update->dt;
         if (!store && stateOf(hist) == STATE_BRIDGE_GAP) return F + hist[lubforce_offset_];
         double J;  // impulse over this step, > 0 repulsive
+        // the history keeps phi of the last gap: one logarithm per step
+        const double phig = phi(gap);
         if (stateOf(hist) == STATE_BRIDGE_GAP) {
           // exact impulse of the law along the displacement of the last step
-          J = cprime * (phi(hist[gap_offset_]) - phi(gap));
+          J = cprime * (hist[gap_offset_] - phig);
           // a viscous force never drives the relative motion and never
           // reverses it within one step
           const double Jmax = meff * std::fabs(vclose);
@@ -302,10 +308,10 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
           if (!store) return F;
           J = 0.;
         }
-        J = landingImpulse(J, cprime, gap, vclose, meff, dt);
+        J = landingImpulse(J, cprime, gap, phig, vclose, meff, dt);
         F += J / dt;
         if (store) {
-          hist[gap_offset_] = gap;
+          hist[gap_offset_] = phig;
           hist[lubforce_offset_] = J / dt;
           hist[state_offset_] = STATE_BRIDGE_GAP;
         }
@@ -327,23 +333,23 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     return 1. / (ni / mi + nj / mj);
   }
 
-  /* gap at which the law alone brings a pair at gap d with closing speed v
-   * to rest: phi(d_rest) = phi(d) - v m/c' (beyond it in either direction) */
-  inline double restGap(double gap, double v, double cprime, double meff) const {
-    const double target = phi(gap) - v * meff / cprime;
-    return target >= log_delta0_ ? std::exp(target) - delta0_ : delta0_ * (target - log_delta0_);
-  }
-
   /* Keep the next step from carrying the pair past the gap at which the law
    * stops it: with the speed v - J/m the pair moves (v - J/m) dt; if that
-   * passes the rest gap, the impulse instead leaves the speed that lands on
-   * it (the next pass, bounded by m |v|, then stops the pair there).  For an
-   * isolated pair the rest gap is then exact at any dt. */
-  inline double landingImpulse(double J, double cprime, double gap, double vclose, double meff, double dt) const {
+   * passes the rest gap phi(d_rest) = phi(d) - (v - J/m) m/c', the impulse
+   * instead leaves the speed that lands on it (the next pass, bounded by
+   * m |v|, then stops the pair there).  For an isolated pair the rest gap is
+   * then exact at any dt.  The law's impulse over the next displacement is
+   * at most c' |dd| / (max(d_min, 0) + delta0): below the momentum m |v| when
+   * c' dt < m (max(d_min, 0) + delta0), so the usual case costs no exp/log. */
+  inline double landingImpulse(double J, double cprime, double gap, double phig, double vclose, double meff,
+                               double dt) const {
     const double vnext = vclose - J / meff;
     if (vnext == 0.) return J;
-    const double rest = restGap(gap, vnext, cprime, meff);
     const double next = gap - vnext * dt;
+    const double dmin = next < gap ? next : gap;
+    if (cprime * dt < meff * ((dmin > 0. ? dmin : 0.) + delta0_)) return J;
+    const double target = phig - vnext * meff / cprime;
+    const double rest = target >= log_delta0_ ? std::exp(target) - delta0_ : delta0_ * (target - log_delta0_);
     if ((vnext > 0. && next < rest) || (vnext < 0. && next > rest)) return meff * (vclose - (gap - rest) / dt);
     return J;
   }
@@ -375,6 +381,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   bool active_, do_cap_, do_lub_;
   bool formed_;        // the `initial` bridges have been created
   bool pass_updates_;  // the current pass stores history
+  // capillary law of the last pair's radii (see pairForce)
+  double last_ri_, last_rj_, cap_R_, inv_lambda_;
   double gamma_, theta_, vb_, eta_, delta0_, cdecay_;
   double kappa_, drupt_, lam_pref_, lub_pref_, log_delta0_;
   std::vector<char> wet_;

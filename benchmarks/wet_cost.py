@@ -1,0 +1,88 @@
+"""Cost of the wet models on a deck where wet and dry interact through the same pairs.
+
+A dense ball of touching spheres (d = 1 mm; a force-biased packing cut to a
+sphere, positions shrunk by 1 % so that neighbours overlap) hits a plane
+(benchmarks/decks/wet_ball.in).  Wet: richefeu/capillary/viscous with a
+bridge volume so small that d_rupt = 1e-3 d, i.e. the bridges are the
+contacts; LIGGGHTS' own easo/capillary/viscous on the same particles in the
+same script.  Each case runs ``--repeat`` times round-robin; the best loop
+time (and pair time) is reported as a ratio to plain Hertz + history.
+
+    .venv/bin/python benchmarks/wet_cost.py [--n 5730] [--steps 3000] [--repeat 3] [--np 1]
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from agglo import bpm
+from agglo.generator import write_data
+from agglo.liggghts import run_deck
+
+DECK = Path(__file__).resolve().parent / "decks" / "wet_ball.in"
+CASES = {
+    "plain hertz + history (baseline)": {"model": 0, "lubrication": "explicit"},
+    "richefeu/capillary/viscous, lubrication explicit": {"model": 1, "lubrication": "explicit"},
+    "richefeu/capillary/viscous, lubrication stable": {"model": 1, "lubrication": "stable"},
+    "easo/capillary/viscous (LIGGGHTS)": {"model": 2, "lubrication": "explicit"},
+}
+
+
+def make_ball(n: int, path: Path, seed: int = 5) -> int:
+    """A ball of about ``n`` spheres of d = 1 mm at packing density 0.62, shrunk by 1 %."""
+    r = 0.5e-3
+    radius = r * (n / 0.62) ** (1 / 3)
+    c = bpm.Container(radius)
+    p = bpm.cut_packing(c, 0.62, r, r, 1.0, seed=seed)
+    x = p.x * 0.99
+    lo, hi = x.min(axis=0) - 3e-3, x.max(axis=0) + 3e-3
+    lo[2] -= 2e-3
+    parts = pd.DataFrame({"x": x[:, 0], "y": x[:, 1], "z": x[:, 2], "d": 2 * p.r})
+    write_data(path, parts, (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]), 2600.0)
+    return len(parts)
+
+
+def times(output: str) -> tuple[float, float]:
+    """Loop time and pair time [s] of the last run."""
+    loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on", output)[-1])
+    pair = float(re.findall(r"Pair  time \(%\) = ([0-9.eE+-]+)", output)[-1])
+    return loop, pair
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=5730)
+    parser.add_argument("--steps", type=int, default=3000)
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--np", type=int, default=1, dest="nprocs")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        data = Path(tmp) / "ball.data"
+        n = make_ball(args.n, data)
+        best = {k: (np.inf, np.inf) for k in CASES}
+        for rep in range(args.repeat):
+            for name, case in CASES.items():
+                out = run_deck(
+                    DECK,
+                    Path(tmp) / f"{rep}",
+                    {"data": data, "nsteps": args.steps, **case},
+                    nprocs=args.nprocs,
+                    timeout=1800,
+                )
+                loop, pair = times(out.output)
+                best[name] = (min(best[name][0], loop), min(best[name][1], pair))
+        base_loop, base_pair = best[next(iter(CASES))]
+        print(f"{n} spheres, {args.steps} steps, {args.nprocs} rank(s), best of {args.repeat}")
+        print("| case | loop time [s] | ratio | pair time [s] | pair ratio |")
+        print("|---|---|---|---|---|")
+        for name, (loop, pair) in best.items():
+            print(f"| {name} | {loop:.3f} | {loop / base_loop:.2f} | {pair:.3f} | {pair / base_pair:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
