@@ -47,6 +47,12 @@ def make_ball(n: int, path: Path, seed: int = 5) -> int:
     return len(parts)
 
 
+def counts(output: str) -> tuple[float, float]:
+    """Contacts and bridges (sums over atoms: twice the pairs) at the last thermo line."""
+    rows = re.findall(r"^\s*\d+\s+\d+\s+(\S+)\s+(\S+)\s*$", output, re.M)
+    return float(rows[-1][0]), float(rows[-1][1])
+
+
 def times(output: str) -> tuple[float, float]:
     """Loop time and pair time [s] of the last run."""
     loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on", output)[-1])
@@ -65,6 +71,7 @@ def main() -> None:
         data = Path(tmp) / "ball.data"
         n = make_ball(args.n, data)
         best = {k: (np.inf, np.inf) for k in CASES}
+        pairs: dict[str, tuple[float, float]] = {}
         for rep in range(args.repeat):
             for name, case in CASES.items():
                 out = run_deck(
@@ -75,13 +82,18 @@ def main() -> None:
                     timeout=1800,
                 )
                 loop, pair = times(out.output)
+                pairs[name] = counts(out.output)
                 best[name] = (min(best[name][0], loop), min(best[name][1], pair))
         base_loop, base_pair = best[next(iter(CASES))]
         print(f"{n} spheres, {args.steps} steps, {args.nprocs} rank(s), best of {args.repeat}")
-        print("| case | loop time [s] | ratio | pair time [s] | pair ratio |")
-        print("|---|---|---|---|---|")
+        print("| case | loop time [s] | ratio | pair time [s] | pair ratio | contacts | bridges |")
+        print("|---|---|---|---|---|---|---|")
         for name, (loop, pair) in best.items():
-            print(f"| {name} | {loop:.3f} | {loop / base_loop:.2f} | {pair:.3f} | {pair / base_pair:.2f} |")
+            nc, nb = pairs[name]
+            print(
+                f"| {name} | {loop:.3f} | {loop / base_loop:.2f} | {pair:.3f} | {pair / base_pair:.2f} "
+                f"| {nc / 2:.0f} | {nb / 2:.0f} |"
+            )
 
 
 if __name__ == "__main__":
