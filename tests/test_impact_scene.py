@@ -248,3 +248,52 @@ def test_impact_run_under_mpi_matches_serial(
     # 80-particle agglomerate are too chaotic to compare across decompositions)
     release = {n: pd.read_csv(tmp_path / f"np{n}" / "stress.csv").iloc[0] for n in (1, 2)}
     assert release[1]["n_pairs"] == release[2]["n_pairs"]
+
+
+@pytest.mark.parametrize(
+    "ketol, ztol, stops",
+    [(10.0, 1.0, True), (1e-4, 1e-3, False)],
+)
+def test_at_rest_detector_of_the_impact_deck(
+    tmp_path: Path, agglo_launcher: Path, agglomerate: tuple[Path, dict], ketol: float, ztol: float, stops: bool
+) -> None:
+    """An agglomerate in free flight (g = 0, 0.2 m/s, 5 mm above the plane: constant kinetic
+    energy) with checks every 500 steps and a window of 3: with tolerances that free flight
+    meets (KE < 10 KE0, top moving by less than its height per check) the run stops at the
+    first check after three in a row without a lost bridge (found here from the time series)
+    and reports rest; with the default tolerances it is not at rest and runs to its maximum
+    (4000 steps)."""
+    folder, _ = agglomerate
+    variables = {
+        "data": str(folder / "agg.data"),
+        "nrelax": 200,
+        "nimpact": 4000,
+        "restchunk": 500,
+        "restwindow": 3,
+        "ketol": ketol,
+        "ztol": ztol,
+        "v0": 0.2,
+        "g": 0.0,
+        "hdrop": 5e-3,
+        "every": 100,
+    }
+    deck = Path(__file__).resolve().parents[1] / "workflows" / "decks" / "impact.in"
+    run_deck(deck, tmp_path, variables, timeout=120)
+    words = (tmp_path / "rest.txt").read_text().split()
+    rest, step = int(words[1]), int(words[3])
+    series = pd.read_csv(tmp_path / "timeseries.txt", sep=r"\s+")
+    assert series["t"].iloc[-1] == pytest.approx(step * 2e-7)
+    if stops:
+        # the agglomerate still loses a few bridges in flight, and a lost bridge restarts
+        # the window: the first check whose three predecessors saw the same count
+        lost = series.set_index((series["t"] / 2e-7).round().astype(int))["lost"]
+        from agglo.io import read_dump
+
+        at_release = float(read_dump(tmp_path / "release.dump")["c_br[2]"].sum())
+        checks = [at_release] + [lost.loc[500 * i] for i in range(1, step // 500 + 1)]
+        first = next(i for i in range(3, len(checks)) if len(set(checks[i - 3 : i + 1])) == 1)
+        assert (rest, step) == (1, 500 * first)
+        assert step < 4000
+    else:
+        assert (rest, step) == (0, 4000)
+        assert float(words[5]) == pytest.approx(1.0, rel=0.05)  # free flight keeps its energy
