@@ -255,7 +255,12 @@ def test_impact_run_under_mpi_matches_serial(
     [(10.0, 1.0, True), (1e-4, 1e-3, False)],
 )
 def test_at_rest_detector_of_the_impact_deck(
-    tmp_path: Path, agglo_launcher: Path, agglomerate: tuple[Path, dict], ketol: float, ztol: float, stops: bool
+    tmp_path: Path,
+    agglo_launcher: Path,
+    agglomerate: tuple[Path, dict],
+    ketol: float,
+    ztol: float,
+    stops: bool,
 ) -> None:
     """An agglomerate in free flight (g = 0, 0.2 m/s, 5 mm above the plane: constant kinetic
     energy) with checks every 500 steps and a window of 3: with tolerances that free flight

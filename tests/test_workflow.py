@@ -324,7 +324,8 @@ def _comparable(summary: Path) -> pd.DataFrame:
 def test_killed_sweep_resumes_to_the_same_results(
     tmp_path: Path, finished_sweep: tuple[Path, dict], slow_sweep: Path, sig: str
 ) -> None:
-    """Snakemake killed while runs are going (SIGINT, SIGTERM, SIGKILL): no run folder holds a
+    """Snakemake killed while runs are going (Ctrl-C, i.e. SIGINT to its process group; SIGTERM
+    and SIGKILL to its pid): no run folder holds a
     partial set of outputs, no engine process is left behind, and the rerun (after --unlock)
     finishes only what is missing, with the results of the uninterrupted sweep."""
     import os
@@ -352,7 +353,13 @@ def test_killed_sweep_resumes_to_the_same_results(
         time.sleep(0.05)
     assert "Finished job" in log.read_text(), "no run finished within 120 s"
     time.sleep(0.3)  # the next runs are going now
-    os.kill(proc.pid, getattr(signal, sig))
+    if sig == "SIGINT":
+        # Ctrl-C in a terminal: SIGINT to the whole foreground process group (Snakemake and
+        # its jobs); sent to Snakemake's pid alone, Snakemake 9 sometimes lets the whole
+        # sweep finish (seen twice in full-suite runs)
+        os.killpg(proc.pid, signal.SIGINT)
+    else:
+        os.kill(proc.pid, getattr(signal, sig))
     proc.wait(timeout=120)
     engines = ["pgrep", "-f", f"liggghts-agglo.*{results}"]
     # after SIGKILL its jobs go on (nobody tells them): wait for them as a user would; after

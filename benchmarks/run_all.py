@@ -1,0 +1,141 @@
+"""Run the benchmarks and rewrite their measured section of docs/benchmarks.md.
+
+Each benchmark is a script of this folder that prints markdown (tables of
+ratios against a baseline run in the same script); this runner starts them
+one after the other, and replaces the part of docs/benchmarks.md between
+the markers ``<!-- BEGIN run_all -->`` and ``<!-- END run_all -->`` with the
+machine, the date, each command and its output (figures a script writes to
+docs/figures/ are linked).  Results of benchmarks not run this time are
+kept from the previous rewrite.
+
+    .venv/bin/python benchmarks/run_all.py                 # all
+    .venv/bin/python benchmarks/run_all.py --only wet_cost,lubrication_dt
+    .venv/bin/python benchmarks/run_all.py --list
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+DOC = ROOT / "docs" / "benchmarks.md"
+BEGIN, END = "<!-- BEGIN run_all -->", "<!-- END run_all -->"
+
+# name -> (arguments, figure written, what it measures); sizes of docs/benchmarks.md
+BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
+    "cost": (
+        ["--n", "16", "--steps", "3000", "--repeat", "3"],
+        None,
+        "richefeu/capillary/viscous on a lattice block",
+    ),
+    "wet_cost": (["--n", "5730", "--steps", "3000", "--repeat", "3"], None, "wet models, same pairs as dry"),
+    "wet_cost_21k_np2": (
+        ["--n", "21000", "--steps", "1000", "--repeat", "1", "--np", "2"],
+        None,
+        "wet models, 21 000 spheres, 2 ranks",
+    ),
+    "lubrication_dt": ([], None, "lubrication schemes: error against dt, isolated pair"),
+    "lubrication_packing": ([], None, "lubrication schemes: error against dt in a packing"),
+    "stability_map": ([], "figures/stability_map.png", "largest stable dt against eta and gamma_s"),
+    "vdw_drag_cost": (["--n", "16", "--steps", "3000", "--repeat", "3"], None, "hamaker and stokes/flow"),
+    "bond_cost": (["--n", "14", "--steps", "2000", "--repeat", "3"], None, "fix bond/bpm"),
+    "shear_fragmentation_scale": ([], None, "seed 000 scene: scale-down effects"),
+    "raft_engines": ([], None, "seed 002 scene: LIGGGHTS against YADE"),
+    "compression_speed": ([], None, "seed 004 scene: plate speed"),
+}
+
+
+def script_of(name: str) -> Path:
+    """The script of a benchmark: its name, or the name before ``_21k`` (a second size)."""
+    return HERE / f"{name.split('_21k')[0]}.py"
+
+
+def machine() -> str:
+    cpu = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    liggghts = subprocess.run(
+        ["dpkg-query", "-W", "-f=${Version}", "liggghts"], stdout=subprocess.PIPE, text=True
+    )
+    return (
+        f"{platform.node()}: {cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}, "
+        f"Python {platform.python_version()}, LIGGGHTS package {liggghts.stdout.strip() or 'unknown'}"
+    )
+
+
+def run(name: str) -> str:
+    args, figure, what = BENCHMARKS[name]
+    script = script_of(name)
+    command = [sys.executable, str(script), *args]
+    shown = " ".join([".venv/bin/python", str(script.relative_to(ROOT)), *args])
+    print(f"== {name}: {shown}", flush=True)
+    start = time.perf_counter()
+    proc = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
+    wall = time.perf_counter() - start
+    body = proc.stdout.strip()
+    # keep the script's markdown and summary lines, not the engines' chatter
+    lines = [ln for ln in body.splitlines() if not ln.startswith(("== ", "progress:", "figure:"))]
+    status = (
+        ""
+        if proc.returncode == 0
+        else f"\n\n**failed (exit {proc.returncode})**; last output:\n\n```\n{body[-2000:]}\n```"
+    )
+    fig = f"\n\n![{name}]({figure})" if figure and proc.returncode == 0 else ""
+    return (
+        f"<!-- bench {name} -->\n### {name}: {what}\n\n`{shown}` ({wall:.0f} s)\n\n"
+        + "\n".join(lines)
+        + status
+        + fig
+        + "\n<!-- /bench -->"
+    )
+
+
+def rewrite(results: dict[str, str]) -> None:
+    text = DOC.read_text()
+    if BEGIN not in text:
+        text = text.rstrip() + f"\n\n## Measured by `benchmarks/run_all.py`\n\n{BEGIN}\n{END}\n"
+    head, rest = text.split(BEGIN, 1)
+    old, tail = rest.split(END, 1)
+    previous = {m[1]: m[0] for m in re.findall(r"(<!-- bench (\S+) -->.*?<!-- /bench -->)", old, re.S)}
+    stamp = _dt.datetime.now().strftime("%Y-%m-%d %H:%M")
+    header = f"Last rewrite {stamp} on {machine()}; ratios are against a baseline run in the same script.\n"
+    blocks = [results.get(name) or previous.get(name) for name in BENCHMARKS]
+    body = "\n\n".join(b for b in blocks if b)
+    DOC.write_text(f"{head}{BEGIN}\n{header}\n{body}\n{END}{tail}")
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", help="comma-separated names (default: all)")
+    parser.add_argument("--list", action="store_true", help="list the benchmarks and exit")
+    args = parser.parse_args()
+    if args.list:
+        for name, (a, _, what) in BENCHMARKS.items():
+            print(f"{name}: {what} ({' '.join(a) or 'defaults'})")
+        return 0
+    names = list(BENCHMARKS) if not args.only else [n.strip() for n in args.only.split(",")]
+    unknown = [n for n in names if n not in BENCHMARKS]
+    if unknown:
+        parser.error(f"unknown benchmark(s) {unknown}; --list shows them")
+    results = {name: run(name) for name in names}
+    rewrite(results)
+    print(f"rewrote {DOC}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
