@@ -34,6 +34,10 @@ FIXED_DEFAULTS: dict[str, float] = {
     "relax_steps": 5000,
     "every": 20,
     "pair_every": 0,
+    "rest_check_steps": 0,
+    "rest_window": 5,
+    "rest_ke_tol": 1e-4,
+    "rest_z_tol": 1e-3,
 }
 AGGLOMERATE_DEFAULTS: dict[str, float] = {
     "density": 2600.0,
@@ -131,6 +135,10 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
         "every": int(params["every"]),
         "pairevery": int(params["pair_every"]),
         "skin": 0.2 * d_min,
+        "restchunk": int(params.get("rest_check_steps", FIXED_DEFAULTS["rest_check_steps"])),
+        "restwindow": int(params.get("rest_window", FIXED_DEFAULTS["rest_window"])),
+        "ketol": float(params.get("rest_ke_tol", FIXED_DEFAULTS["rest_ke_tol"])),
+        "ztol": float(params.get("rest_z_tol", FIXED_DEFAULTS["rest_z_tol"])),
     }
 
 
@@ -204,6 +212,15 @@ def run_point(
         eta=params["eta"],
         g=params["g"],
     )
+    # the end of the run: at rest (rest_check_steps > 0, rest.txt) or the fixed impact_time
+    rest_file = work / "rest.txt"
+    if rest_file.exists():
+        words = rest_file.read_text().split()
+        summary["at_rest"] = float(words[1])
+        summary["t_end"] = float(words[3]) * params["dt"]
+    else:
+        summary["at_rest"] = float("nan")
+        summary["t_end"] = float(variables["nimpact"]) * params["dt"]
     for key, value in point.items():
         summary.insert(0, key, float(value))
     summary["wall_seconds"] = time.time() - start
