@@ -88,7 +88,13 @@ def run(name: str) -> str:
     wall = time.perf_counter() - start
     body = proc.stdout.strip()
     # keep the script's markdown and summary lines, not the engines' chatter
-    lines = [ln for ln in body.splitlines() if not ln.startswith(("== ", "progress:", "figure:"))]
+    lines: list[str] = []
+    for ln in body.splitlines():
+        if ln.startswith(("== ", "progress:", "figure:")):
+            continue
+        if ln.startswith("|") and lines and not lines[-1].startswith("|") and lines[-1] != "":
+            lines.append("")  # a markdown table needs a blank line before it
+        lines.append(ln)
     status = (
         ""
         if proc.returncode == 0
