@@ -344,7 +344,16 @@ def test_killed_sweep_resumes_to_the_same_results(
     cmd += ["--configfile", str(configfile), "--cores", "2"]
     log = tmp_path / "snakemake.out"
     with open(log, "w") as out:
-        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+        # SIGINT back to its default: a suite started in the background of a
+        # non-interactive shell (nohup ... &) inherits SIGINT ignored, and then
+        # so would Snakemake and its jobs
+        proc = subprocess.Popen(
+            cmd,
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+        )
     runs = results / "impact" / "runs"
     deadline = time.time() + 120
     # kill once Snakemake has recorded a finished run (a run's summary.csv comes before
@@ -355,8 +364,7 @@ def test_killed_sweep_resumes_to_the_same_results(
     time.sleep(0.3)  # the next runs are going now
     if sig == "SIGINT":
         # Ctrl-C in a terminal: SIGINT to the whole foreground process group (Snakemake and
-        # its jobs); sent to Snakemake's pid alone, Snakemake 9 sometimes lets the whole
-        # sweep finish (seen twice in full-suite runs)
+        # its jobs)
         os.killpg(proc.pid, signal.SIGINT)
     else:
         os.kill(proc.pid, getattr(signal, sig))
