@@ -28,6 +28,7 @@ from agglo import capillary as cap
 from agglo.io import read_dump
 from agglo.liggghts import run_deck
 from conftest import DECKS
+from stability_map import wet_cluster_variables
 
 D, ETA, DELTA0 = 1e-3, 1.0, 4e-7
 MEFF = 2600 * math.pi / 6 * D**3 / 2
@@ -39,20 +40,7 @@ def run(scheme: str, dt: float, work: Path) -> tuple[np.ndarray, float, float]:
     n = int(round(T_END / dt))
     start = time.perf_counter()
     run_deck(
-        DECKS / "wet_cluster.in",
-        work,
-        {
-            "gamma": 0.072,
-            "eta": ETA,
-            "lubrication": scheme,
-            "formation": "initial",
-            "nsteps": n,
-            "dumpevery": n,
-            "out": "end.dump",
-            "write_restart": 0,
-            "dt": T_END / n,
-        },
-        timeout=600,
+        DECKS / "wet_cluster.in", work, wet_cluster_variables(scheme, ETA, 0.072, T_END / n, n), timeout=600
     )
     wall = time.perf_counter() - start
     frame = read_dump(work / "end.dump")

@@ -40,7 +40,8 @@ ETAS = (0.001, 0.01, 0.1, 1.0, 10.0)
 GAMMAS = (0.01, 0.072, 0.5, 5.0, 50.0)
 
 
-def variables(scheme: str, eta: float, gamma: float, dt: float, n: int) -> dict[str, object]:
+def wet_cluster_variables(scheme: str, eta: float, gamma: float, dt: float, n: int) -> dict[str, object]:
+    """Variables of tests/decks/wet_cluster.in: n steps of dt, the end state in end.dump."""
     return {
         "gamma": gamma,
         "eta": eta,
@@ -57,7 +58,11 @@ def variables(scheme: str, eta: float, gamma: float, dt: float, n: int) -> dict[
 def stable(scheme: str, eta: float, gamma: float, dt: float, work: Path) -> bool:
     n = max(1, int(round(T_END / dt)))
     result = run_deck(
-        DECKS / "wet_cluster.in", work, variables(scheme, eta, gamma, T_END / n, n), timeout=600, check=False
+        DECKS / "wet_cluster.in",
+        work,
+        wet_cluster_variables(scheme, eta, gamma, T_END / n, n),
+        timeout=600,
+        check=False,
     )
     if result.returncode != 0:
         return False
@@ -86,7 +91,9 @@ def largest_stable_dt(scheme: str, eta: float, gamma: float, work: Path) -> floa
 
 
 def predicted(scheme: str, eta: float, gamma: float) -> tuple[float, str]:
-    table, _ = advise(DECKS / "wet_cluster.in", variables(scheme, eta, gamma, 2e-7, 1), vmax=V_MAX0)
+    table, _ = advise(
+        DECKS / "wet_cluster.in", wet_cluster_variables(scheme, eta, gamma, 2e-7, 1), vmax=V_MAX0
+    )
     stab = table[~table["mechanism"].str.contains("resolution")]
     row = stab.loc[stab["limit_s"].idxmin()]
     return float(row["limit_s"]), str(row["mechanism"])

@@ -19,26 +19,12 @@
  * this file must not include the class's header (the extern "C" definitions
  * carry the members' mangled names).
  */
-#ifndef _GNU_SOURCE
-#define _GNU_SOURCE
-#endif
-#include <dlfcn.h>
-#include <cstdio>
-#include <cstdlib>
-
+#include "agglo_original.h"
 #include "agglo_plugin.h"
 #include "agglo_restart_settings.h"
 
 namespace {
-template <typename F>
-F original(const char *symbol) {
-  void *p = dlsym(RTLD_NEXT, symbol);
-  if (!p) {
-    std::fprintf(stderr, "agglo: cannot find %s in libliggghts (%s)\n", symbol, dlerror());
-    std::abort();
-  }
-  return reinterpret_cast<F>(p);
-}
+using agglo::original;
 
 typedef void (*SettingsFn)(void *, int, char **);
 typedef void (*WriteFn)(void *, FILE *);

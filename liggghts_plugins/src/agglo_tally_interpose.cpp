@@ -7,26 +7,12 @@
  * particles.  The originals run first, unchanged.  Like agglo_interpose.cpp,
  * this file must not include pair.h (the extern "C" definitions carry the
  * members' mangled names). */
-#ifndef _GNU_SOURCE
-#define _GNU_SOURCE
-#endif
-#include <dlfcn.h>
-#include <cstdio>
-#include <cstdlib>
-
+#include "agglo_original.h"
 #include "agglo_plugin.h"
 #include "agglo_tally.h"
 
 namespace {
-template <typename F>
-F original(const char *symbol) {
-  void *p = dlsym(RTLD_NEXT, symbol);
-  if (!p) {
-    std::fprintf(stderr, "agglo: cannot find %s in libliggghts (%s)\n", symbol, dlerror());
-    std::abort();
-  }
-  return reinterpret_cast<F>(p);
-}
+using agglo::original;
 typedef void (*EvSetupFn)(void *, int, int);
 typedef void (*EvTallyXyzFn)(void *, int, int, int, int, double, double, double, double, double, double, double,
                              double);
