@@ -438,3 +438,22 @@ def test_debian_snakemake_7_runs_the_sweep(tmp_path: Path) -> None:
     assert run.returncode == 0, run.stdout[-3000:]
     assert len(pd.read_csv(tmp_path / "results" / "impact" / "summary.csv")) == 2
     assert (tmp_path / "results" / "figures" / "impact_master_curves.png").exists()
+
+
+def test_log_to_removes_the_outputs_of_a_job_that_fails(tmp_path: Path) -> None:
+    """A job that stops with an exception (failure, Ctrl-C, SIGTERM) leaves none of its
+    outputs, even those written before the exception; a job that succeeds keeps them."""
+    from agglo.workflow import log_to
+
+    a, b, p = tmp_path / "a.csv", tmp_path / "b.csv", tmp_path / "params.json"
+    with pytest.raises(KeyboardInterrupt):
+        with log_to(tmp_path / "job.log", outputs={"a": str(a), "b": [str(b)], "params": str(p)}):
+            a.write_text("x")
+            p.write_text("{}")
+            raise KeyboardInterrupt
+    assert not a.exists() and not b.exists()
+    assert p.exists()  # which point was tried: kept for failed_points
+    assert "removed the partial output" in (tmp_path / "job.log").read_text()
+    with log_to(tmp_path / "job2.log", outputs={"a": str(a)}):
+        a.write_text("x")
+    assert a.exists()

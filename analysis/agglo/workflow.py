@@ -169,11 +169,25 @@ class log_to:
       a process dies);
     - SIGTERM becomes an exception (exit status 143), so that the run's
       cleanup — killing the engine's process group, removing temporary files —
-      happens as on SIGINT.
+      happens as on SIGINT;
+    - ``outputs`` (the job's output files, a mapping name -> path(s)):
+      removed if the job ends with an exception (a failure, Ctrl-C, SIGTERM),
+      so that an interrupted job never leaves part of its tables (each is
+      written atomically, but a job writes several one after the other); the
+      names in ``keep`` stay (``params``: the run's parameters, which tell
+      :func:`failed_points` which point was tried).
     """
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, outputs: Any = None, keep: tuple[str, ...] = ("params",)) -> None:
         self.path = Path(path)
+        self.outputs: list[Path] = []
+        if outputs is not None:
+            items = [v for k, v in outputs.items() if k not in keep] if hasattr(outputs, "items") else outputs
+            for item in items:
+                if isinstance(item, (list, tuple)):
+                    self.outputs.extend(Path(x) for x in item)
+                else:
+                    self.outputs.append(Path(item))
 
     def __enter__(self) -> log_to:
         import fcntl
@@ -210,6 +224,10 @@ class log_to:
 
         if exc[0] is not None:
             traceback.print_exception(*exc, file=self._file)  # type: ignore[arg-type]
+            for out in self.outputs:
+                if out.is_file():
+                    out.unlink()
+                    print(f"removed the partial output {out}", file=self._file)
         sys.stdout, sys.stderr = self._saved
         self._file.close()
         self._lock.close()  # releases the lock

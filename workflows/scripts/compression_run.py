@@ -4,7 +4,7 @@
 from agglo.scenes.compression import sweep_point
 from agglo.workflow import log_to
 
-with log_to(snakemake.log[0]):
+with log_to(snakemake.log[0], outputs=dict(snakemake.output)):
     sweep_point(
         point=dict(snakemake.params.point),
         agglomerate=dict(snakemake.params.agglomerate),

@@ -4,7 +4,7 @@
 from agglo.scenes.impact import run_point
 from agglo.workflow import log_to
 
-with log_to(snakemake.log[0]):
+with log_to(snakemake.log[0], outputs=dict(snakemake.output)):
     run_point(
         point=dict(snakemake.params.point),
         fixed=dict(snakemake.params.fixed),
