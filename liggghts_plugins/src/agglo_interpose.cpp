@@ -8,32 +8,15 @@
  * project's styles.  This file must not include modify.h: the C++ declaration
  * of the constructor would clash with the extern "C" definition below.
  */
-#ifndef _GNU_SOURCE
-#define _GNU_SOURCE
-#endif
-#include <dlfcn.h>
-#include <cstdio>
-#include <cstdlib>
-
+#include "agglo_original.h"
 #include "agglo_plugin.h"
 
 namespace {
 typedef void (*ModifyCtor)(void *self, void *lmp);
-
-ModifyCtor original_modify_ctor() {
-  static ModifyCtor ctor = 0;
-  if (!ctor) {
-    ctor = reinterpret_cast<ModifyCtor>(dlsym(RTLD_NEXT, "_ZN9LAMMPS_NS6ModifyC1EPNS_6LAMMPSE"));
-    if (!ctor) {
-      std::fprintf(stderr, "agglo: cannot find LAMMPS_NS::Modify::Modify in libliggghts (%s)\n", dlerror());
-      std::abort();
-    }
-  }
-  return ctor;
-}
 }  // namespace
 
 extern "C" AGGLO_API void _ZN9LAMMPS_NS6ModifyC1EPNS_6LAMMPSE(void *self, void *lmp) {
-  original_modify_ctor()(self, lmp);
+  static ModifyCtor ctor = agglo::original<ModifyCtor>("_ZN9LAMMPS_NS6ModifyC1EPNS_6LAMMPSE");
+  ctor(self, lmp);
   agglo_install(static_cast<LAMMPS_NS::LAMMPS *>(lmp), static_cast<LAMMPS_NS::Modify *>(self));
 }

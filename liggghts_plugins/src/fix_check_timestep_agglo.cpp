@@ -120,44 +120,31 @@ void FixCheckTimestepAgglo::collect() {
 
   // properties: NULL when the deck does not define them
   const int nt = ntypes;
-  FixPropertyGlobal *E = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("youngsModulus", "property/global", "peratomtype", nt, 0, CALLER, false));
-  FixPropertyGlobal *nu = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("poissonsRatio", "property/global", "peratomtype", nt, 0, CALLER, false));
-  FixPropertyGlobal *rest = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("coefficientRestitution", "property/global", "peratomtypepair", nt, nt, CALLER, false));
-  FixPropertyGlobal *kn = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("kn", "property/global", "peratomtypepair", nt, nt, CALLER, false));
-  FixPropertyGlobal *gnabs = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("gamman_abs", "property/global", "peratomtypepair", nt, nt, CALLER, false));
-  FixPropertyGlobal *gn = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("gamman", "property/global", "peratomtypepair", nt, nt, CALLER, false));
-  FixPropertyGlobal *vchar = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("characteristicVelocity", "property/global", "scalar", 0, 0, CALLER, false));
-  FixPropertyGlobal *softA = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("softcorePrefactor", "property/global", "peratomtypepair", nt, nt, CALLER, false));
-  FixPropertyGlobal *gamma = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("surfaceTension", "property/global", "scalar", 0, 0, CALLER, false));
-  FixPropertyGlobal *theta = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("bridgeContactAngle", "property/global", "scalar", 0, 0, CALLER, false));
-  FixPropertyGlobal *vb = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("bridgeVolume", "property/global", "scalar", 0, 0, CALLER, false));
-  FixPropertyGlobal *eta = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("fluidViscosity", "property/global", "scalar", 0, 0, CALLER, false));
-  FixPropertyGlobal *delta0 = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("lubricationRoughness", "property/global", "scalar", 0, 0, CALLER, false));
-  FixPropertyGlobal *cdecay = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("capillaryDecayPrefactor", "property/global", "scalar", 0, 0, CALLER, false));
-  FixPropertyGlobal *wet = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("wetTypes", "property/global", "peratomtype", nt, 0, CALLER, false));
-  FixPropertyGlobal *hamS = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("hamakerConstant", "property/global", "scalar", 0, 0, CALLER, false));
+  Modify *mod = modify;
+  const auto prop = [mod](const char *name, const char *kind, int n1, int n2) {
+    return static_cast<FixPropertyGlobal *>(mod->find_fix_property(name, "property/global", kind, n1, n2, CALLER, false));
+  };
+  FixPropertyGlobal *E = prop("youngsModulus", "peratomtype", nt, 0);
+  FixPropertyGlobal *nu = prop("poissonsRatio", "peratomtype", nt, 0);
+  FixPropertyGlobal *rest = prop("coefficientRestitution", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *kn = prop("kn", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *gnabs = prop("gamman_abs", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *gn = prop("gamman", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *vchar = prop("characteristicVelocity", "scalar", 0, 0);
+  FixPropertyGlobal *softA = prop("softcorePrefactor", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *gamma = prop("surfaceTension", "scalar", 0, 0);
+  FixPropertyGlobal *theta = prop("bridgeContactAngle", "scalar", 0, 0);
+  FixPropertyGlobal *vb = prop("bridgeVolume", "scalar", 0, 0);
+  FixPropertyGlobal *eta = prop("fluidViscosity", "scalar", 0, 0);
+  FixPropertyGlobal *delta0 = prop("lubricationRoughness", "scalar", 0, 0);
+  FixPropertyGlobal *cdecay = prop("capillaryDecayPrefactor", "scalar", 0, 0);
+  FixPropertyGlobal *wet = prop("wetTypes", "peratomtype", nt, 0);
+  FixPropertyGlobal *hamS = prop("hamakerConstant", "scalar", 0, 0);
   FixPropertyGlobal *hamP =
       hamS ? 0
            : static_cast<FixPropertyGlobal *>(modify->find_fix_property("hamakerConstant", "property/global",
                                                                         "peratomtypepair", nt, nt, CALLER, false));
-  FixPropertyGlobal *h0 = static_cast<FixPropertyGlobal *>(
-      modify->find_fix_property("vdwMinSeparation", "property/global", "scalar", 0, 0, CALLER, false));
+  FixPropertyGlobal *h0 = prop("vdwMinSeparation", "scalar", 0, 0);
 
   // the pair style's models, from its arguments
   std::string normal, cohesion = "off", lubrication = "explicit";
