@@ -141,9 +141,7 @@ void FixCheckTimestepAgglo::collect() {
   FixPropertyGlobal *wet = prop("wetTypes", "peratomtype", nt, 0);
   FixPropertyGlobal *hamS = prop("hamakerConstant", "scalar", 0, 0);
   FixPropertyGlobal *hamP =
-      hamS ? 0
-           : static_cast<FixPropertyGlobal *>(modify->find_fix_property("hamakerConstant", "property/global",
-                                                                        "peratomtypepair", nt, nt, CALLER, false));
+      hamS ? 0 : prop("hamakerConstant", "peratomtypepair", nt, nt);
   FixPropertyGlobal *h0 = prop("vdwMinSeparation", "scalar", 0, 0);
 
   // the pair style's models, from its arguments
