@@ -73,6 +73,42 @@ def test_explicit_lubrication_limit_is_where_the_explicit_force_turns_unstable(
     assert speeds[1.05] > 50  # amplified: 1.1 per step, 1.1^55 = 190
 
 
+def test_tangential_limit_is_where_a_sticking_contact_turns_unstable(
+    tmp_path: Path, agglo_launcher: Path
+) -> None:
+    """A sticking hooke/stiffness contact of unequal spheres (R 0.4 and 0.7 mm): the advisor's
+    tangential limit is the damped-oscillator bound on the contact points' mass m*/3.5 (both
+    spheres roll), here below the normal one; the tangential motion relaxes at 0.95 of it and
+    is amplified at 1.05 (the seed-003 impact deck's 2e-7 s was above such a limit)."""
+    kt, gt = 8e5, 0.5
+    base = {"kt": kt, "gt": gt, "vt": 1e-3, "every": 1}
+    table, text = advise(DECKS / "tangential_pair.in", {**base, "dt": 1e-9, "nsteps": 10})
+    m1, m2 = _m(0.4e-3), _m(0.7e-3)
+    mt = m1 * m2 / (m1 + m2) / 3.5
+    zeta = gt / (2 * math.sqrt(kt * mt))
+    limit = 2 * math.sqrt(mt / kt) * (math.sqrt(1 + zeta**2) - zeta)
+    row = _row(table, "contact hooke/stiffness tangential", "types 1-2")
+    assert row["limit_s"] == pytest.approx(limit, rel=1e-3)
+    # (the limiting one is the tangential limit of two type-1 spheres, which the deck could hold)
+    assert table.loc[table["limiting"], "mechanism"].iloc[0] == "contact hooke/stiffness tangential"
+    normal = table[(table["mechanism"] == "contact hooke/stiffness") & (table["where"] == "types 1-2")]
+    assert float(normal["limit_s"].iloc[0]) > 10 * limit
+    growth = {}
+    for factor in (0.95, 1.05):
+        run = tmp_path / f"f{factor}"
+        run_deck(DECKS / "tangential_pair.in", run, {**base, "dt": factor * limit, "nsteps": 60})
+        frame = read_dump(run / "pos.dump")
+        vy = frame.pivot(index="step", columns="id", values="vy")
+        wz = frame.pivot(index="step", columns="id", values="omegaz")
+        # the step-to-step change of the contact points' slip along y (n = +x from 1 to 2):
+        # the explicit mode alternates in sign from step to step
+        slip = vy[2] - 0.7e-3 * wz[2] - vy[1] - 0.4e-3 * wz[1]
+        jump = slip.diff().abs()
+        growth[factor] = float(jump.loc[50:60].max() / jump.loc[5:10].max())
+    assert growth[0.95] < 1e-2, growth  # measured 1e-3
+    assert growth[1.05] > 50, growth  # measured 500
+
+
 def test_rayleigh_hertz_and_recommendation(tmp_path: Path, agglo_launcher: Path) -> None:
     """Rayleigh time pi R sqrt(rho/G)/(0.1631 nu + 0.8766) per type; the Hertz limit at the
     impact speed; the recommended dt is the fraction times the smallest limit."""
@@ -91,7 +127,16 @@ def test_rayleigh_hertz_and_recommendation(tmp_path: Path, agglo_launcher: Path)
     e = 0.5
     zeta = math.sqrt(5 / 6) * abs(math.log(e)) / math.sqrt(math.log(e) ** 2 + math.pi**2)
     expected = 2 * math.sqrt(ms / k) * (math.sqrt(1 + zeta**2) - zeta)
-    assert _row(table, "contact hertz", "types 1-2")["limit_s"] == pytest.approx(expected, rel=1e-3)
+    assert _row(table, "contact hertz (", "types 1-2")["limit_s"] == pytest.approx(expected, rel=1e-3)
+    # tangential: S_t = 8 G* sqrt(R* d) on the contact points' mass m*/3.5, gamma_t with sqrt(5/6) beta
+    gs = 1 / (2 * 2 * (2 - nu) * (1 + nu) / E)
+    st = 8 * gs * math.sqrt(rs * dmax)
+    mt = ms / 3.5
+    zt = 2 * zeta * math.sqrt(st * ms) / (2 * math.sqrt(st * mt))
+    expected_t = 2 * math.sqrt(mt / st) * (math.sqrt(1 + zt**2) - zt)
+    assert _row(table, "contact hertz tangential", "types 1-2")["limit_s"] == pytest.approx(
+        expected_t, rel=1e-3
+    )
     assert table["limiting"].sum() == 1
     smallest = table["limit_s"].min()
     assert table.loc[table["limiting"], "limit_s"].iloc[0] == smallest

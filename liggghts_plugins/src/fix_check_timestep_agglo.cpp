@@ -128,6 +128,9 @@ void FixCheckTimestepAgglo::collect() {
   FixPropertyGlobal *nu = prop("poissonsRatio", "peratomtype", nt, 0);
   FixPropertyGlobal *rest = prop("coefficientRestitution", "peratomtypepair", nt, nt);
   FixPropertyGlobal *kn = prop("kn", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *ktp = prop("kt", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *gtabs = prop("gammat_abs", "peratomtypepair", nt, nt);
+  FixPropertyGlobal *gt = prop("gammat", "peratomtypepair", nt, nt);
   FixPropertyGlobal *gnabs = prop("gamman_abs", "peratomtypepair", nt, nt);
   FixPropertyGlobal *gn = prop("gamman", "peratomtypepair", nt, nt);
   FixPropertyGlobal *vchar = prop("characteristicVelocity", "scalar", 0, 0);
@@ -145,8 +148,8 @@ void FixCheckTimestepAgglo::collect() {
   FixPropertyGlobal *h0 = prop("vdwMinSeparation", "scalar", 0, 0);
 
   // the pair style's models, from its arguments
-  std::string normal, cohesion = "off", lubrication = "explicit";
-  bool absolute = false;
+  std::string normal, tangential = "no_history", cohesion = "off", lubrication = "explicit";
+  bool absolute = false, tdamping = true, kt27 = false;
   Pair *pair = force->pair_match("gran", 0);
   const std::vector<std::string> *args = pair ? agglo::restart::settings_of(pair) : 0;
   if (args)
@@ -156,6 +159,9 @@ void FixCheckTimestepAgglo::collect() {
       if (k == "cohesion") cohesion = v;
       if (k == "lubrication") lubrication = v;
       if (k == "absolute_damping") absolute = (v == "on" || v == "yes");
+      if (k == "tangential") tangential = v;
+      if (k == "tangential_damping") tdamping = !(v == "off" || v == "no");
+      if (k == "ktToKnUser") kt27 = (v == "on" || v == "yes");
     }
 
   for (int i = 1; i <= ntypes; ++i) {
@@ -173,6 +179,14 @@ void FixCheckTimestepAgglo::collect() {
       const double ms = mmin[i] * mmin[j] / (mmin[i] + mmin[j]);
       const double Rs = ri * rj / (ri + rj);
       const std::string where = typePair(i, j);
+      // the tangential spring-dashpot at a sticking contact acts on the
+      // relative velocity of the contact points, whose mass includes the
+      // rotation of both spheres (I = 2/5 m R^2): m_t = m* / (1 + 5/2)
+      const bool sticks = tangential.compare(0, 7, "history") == 0;
+      const double mt = ms / 3.5;
+      const auto tangentialLimit = [mt](double k, double c) {
+        return k > 0. ? dampedLimit(mt, k, c / (2. * std::sqrt(k * mt))) : (c > 0. ? 2. * mt / c : HUGE_VAL);
+      };
       // contact
       if ((normal == "hertz" || normal == "hooke") && E && nu) {
         const double Ei = E->compute_vector(i - 1), Ej = E->compute_vector(j - 1);
@@ -190,10 +204,20 @@ void FixCheckTimestepAgglo::collect() {
           char m[96];
           std::snprintf(m, sizeof m, "contact hertz (impact %.3g m/s)", vimpact);
           add(m, where, dampedLimit(ms, k, zeta));
+          if (sticks) {
+            // St = 8 G* sqrt(R* delta), gamma_t = 2 sqrt(5/6) beta sqrt(St m*)
+            const double Gs = 1. / (2. * (2. - ni) * (1. + ni) / Ei + 2. * (2. - nj) * (1. + nj) / Ej);
+            const double St = 8. * Gs * std::sqrt(Rs * dmax);
+            std::snprintf(m, sizeof m, "contact hertz tangential (impact %.3g m/s)", vimpact);
+            add(m, where, tangentialLimit(St, tdamping ? 2. * zeta * std::sqrt(St * ms) : 0.));
+          }
         } else if (normal == "hooke" && vchar) {
           const double V = vchar->compute_scalar();
           const double k = 16. / 15. * std::sqrt(Rs) * Es * std::pow(15. * ms * V * V / (16. * std::sqrt(Rs) * Es), 0.2);
           add("contact hooke", where, dampedLimit(ms, k, zeta));
+          if (sticks)  // kt = kn (2/7 kn with ktToKnUser), gamma_t = gamma_n
+            add("contact hooke tangential", where,
+                tangentialLimit(kt27 ? k * 2. / 7. : k, tdamping ? 2. * zeta * std::sqrt(k * ms) : 0.));
         }
       }
       if (normal == "hooke/stiffness" && kn) {
@@ -202,6 +226,12 @@ void FixCheckTimestepAgglo::collect() {
         if (absolute && gnabs) c = gnabs->compute_array(i - 1, j - 1);
         if (!absolute && gn) c = gn->compute_array(i - 1, j - 1) * ms;
         add("contact hooke/stiffness", where, dampedLimit(ms, k, c / (2. * std::sqrt(k * ms))));
+        if (sticks && ktp) {
+          double ct = 0.;
+          if (tdamping && absolute && gtabs) ct = gtabs->compute_array(i - 1, j - 1);
+          if (tdamping && !absolute && gt) ct = gt->compute_array(i - 1, j - 1) * ms;
+          add("contact hooke/stiffness tangential", where, tangentialLimit(ktp->compute_array(i - 1, j - 1), ct));
+        }
       }
       if (normal == "softcore" && softA && cohesion == "constant/capillary" && gamma) {
         const double A = softA->compute_array(i - 1, j - 1);
