@@ -167,3 +167,52 @@ def test_contact_forces_of_a_sliding_pair(tmp_path: Path, agglo_launcher: Path) 
             slid += 1
         assert ft <= mu * fn * (1 + 1e-12)
     assert slid >= 20  # sliding from about step 7 (k_t v dt k > mu f_n) to the end
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_contact_forces_of_the_bridged_pairs_and_their_tensor(
+    tmp_path: Path, agglo_launcher: Path, mpi: None, ranks: int
+) -> None:
+    """`contacts bridged` and W_ab = sum l_a f_b (seed 003 Eq. 11 over the capillary bonds):
+    wet spheres A, B (d 1 and 1.4 mm, unequal densities) held by a bridge with lubrication,
+    a dry sphere C touching A.  B and C interact with A only, so the bridge's force is the
+    force on B and the contact's the force on C: at every step W_bridged = (x_B - x_A) (x)
+    f_B and W_all = W_bridged + (x_C - x_A) (x) f_C, to 1e-9 of their size; the bridged
+    count is 1 while f_B is not zero, the touching count 1 while C overlaps A.  np 2 puts B
+    on the other rank (a ghost pair counted half on each)."""
+    out = run_deck(DECKS / "contact_forces_bridged.in", tmp_path, {"n": 1200}, nprocs=ranks, timeout=60)
+    rows = {}
+    for line in out.output.splitlines():
+        parts = line.split()
+        if len(parts) == 17 and parts[0].isdigit():
+            rows[int(parts[0])] = np.array([float(p) for p in parts[1:]])
+    assert sorted(rows) == list(range(1201))
+    frames = {int(s): f.set_index("id") for s, f in read_dump(tmp_path / "pos.dump").groupby("step")}
+
+    def tensor(branch: np.ndarray, force: np.ndarray) -> np.ndarray:
+        return np.array([branch[a] * force[b] for a, b in COMPONENTS])
+
+    phases = {"bridge and contact": 0, "one of them": 0, "nothing": 0}
+    for step, row in rows.items():
+        n_all, n_touch, n_br = row[0:3]
+        w_all, w_br, fnl_br = row[3:9], row[9:15], row[15]
+        pos = frames[step]
+        x = {k: pos.loc[k, ["x", "y", "z"]].to_numpy() for k in (1, 2, 3)}
+        f = {k: pos.loc[k, ["fx", "fy", "fz"]].to_numpy() for k in (1, 2, 3)}
+        bridge = tensor(x[2] - x[1], f[2])
+        contact = tensor(x[3] - x[1], f[3])
+        touching = np.linalg.norm(x[3] - x[1]) < pos.loc[1, "radius"] + pos.loc[3, "radius"]
+        held = bool(np.any(f[2] != 0))
+        scale = max(np.abs(bridge).max(), np.abs(contact).max(), 1e-300)
+        np.testing.assert_allclose(w_br, bridge, rtol=0, atol=1e-9 * scale, err_msg=f"step {step}")
+        np.testing.assert_allclose(w_all, bridge + contact, rtol=0, atol=1e-9 * scale, err_msg=f"step {step}")
+        assert fnl_br == pytest.approx(float(bridge[:3].sum()), rel=1e-9, abs=1e-300)  # f.l, the trace
+        assert n_br == int(held) and n_touch == int(touching) and n_all == int(held) + int(touching), step
+        if held and touching:
+            phases["bridge and contact"] += 1
+        elif held or touching:
+            phases["one of them"] += 1
+        else:
+            phases["nothing"] += 1
+    # the run goes through the phases: both, the bridge broken (C still on A), neither
+    assert min(phases.values()) >= 20, phases

@@ -14,6 +14,8 @@ std::vector<LAMMPS_NS::ComputeContactForces *> &registry() {
 
 namespace agglo {
 namespace tally {
+int bridged_i = -1, bridged_j = -1;
+bool bridge_model = false;
 void add(LAMMPS_NS::ComputeContactForces *c) { registry().push_back(c); }
 void remove(LAMMPS_NS::ComputeContactForces *c) {
   std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();
@@ -21,14 +23,18 @@ void remove(LAMMPS_NS::ComputeContactForces *c) {
 }
 bool any() { return !registry().empty(); }
 void begin_pass(const void *p, int vflag) {
+  bridged_i = bridged_j = -1;  // no mark from a pass without tallies carries over
   if (!vflag) return;
   std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();
   for (size_t k = 0; k < r.size(); ++k) r[k]->begin_pass(p);
 }
 void pair(const void *p, int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz, double delx,
           double dely, double delz) {
+  const bool bridged = (i == bridged_i && j == bridged_j);
+  bridged_i = bridged_j = -1;
   std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();
-  for (size_t k = 0; k < r.size(); ++k) r[k]->add_pair(p, i, j, nlocal, newton_pair, fx, fy, fz, delx, dely, delz);
+  for (size_t k = 0; k < r.size(); ++k)
+    r[k]->add_pair(p, i, j, nlocal, newton_pair, fx, fy, fz, delx, dely, delz, bridged);
 }
 }  // namespace tally
 }  // namespace agglo

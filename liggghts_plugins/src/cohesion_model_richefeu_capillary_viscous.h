@@ -41,6 +41,7 @@ COHESION_MODEL(COHESION_RICHEFEU_CAPILLARY_VISCOUS,richefeu/capillary/viscous,48
 #include "update.h"
 
 #include "agglo_model_support.h"
+#include "agglo_tally.h"
 #include "agglo_settings.h"
 
 namespace LIGGGHTS {
@@ -135,6 +136,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     bool any_wet = false;
     for (size_t t = 1; t < wet_.size(); ++t) any_wet = any_wet || wet_[t];
     active_ = any_wet && (do_cap_ || do_lub_);
+    if (active_) agglo::tally::bridge_model = true;
 
     if (active_) {
       // a bridge outlives touching: surfacesClose must run out to d_rupt
@@ -364,7 +366,10 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   inline void addForce(double Fn, const double *en, ForceData &i_forces, ForceData &j_forces) const {
     agglo::addNormalForce(Fn, en, i_forces, j_forces);
   }
-  inline void countActive(int i, int j) { agglo::countPair(fix_counts_, 0, i, j, atom->nlocal); }
+  inline void countActive(int i, int j) {
+    agglo::countPair(fix_counts_, 0, i, j, atom->nlocal);
+    agglo::tally::mark_bridged(i, j);  // for compute contact/forces ... contacts bridged
+  }
   inline void countLost(int i, int j) { agglo::countPair(fix_counts_, 1, i, j, atom->nlocal); }
 
   double scalarProperty(const char *name, const char *meaning, double lo, double hi, bool lo_incl, bool hi_incl,

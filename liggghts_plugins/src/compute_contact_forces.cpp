@@ -3,6 +3,7 @@
 
 #include "agglo_tally.h"
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "pair.h"
@@ -15,18 +16,20 @@
 using namespace LAMMPS_NS;
 
 ComputeContactForces::ComputeContactForces(LAMMPS *lmp, int &iarg, int narg, char **arg)
-    : Compute(lmp, iarg, narg, arg), touching_only_(true), pair_(0), pass_step_(-1) {
+    : Compute(lmp, iarg, narg, arg), select_(TOUCHING), pair_(0), pass_step_(-1) {
   while (iarg < narg) {
     if (std::strcmp(arg[iarg], "contacts") == 0 && iarg + 1 < narg) {
       if (std::strcmp(arg[iarg + 1], "touching") == 0)
-        touching_only_ = true;
+        select_ = TOUCHING;
       else if (std::strcmp(arg[iarg + 1], "all") == 0)
-        touching_only_ = false;
+        select_ = ALL;
+      else if (std::strcmp(arg[iarg + 1], "bridged") == 0)
+        select_ = BRIDGED;
       else {
         char msg[256];
         std::snprintf(msg, sizeof(msg),
                       "compute contact/forces: contacts '%s' is not allowed (touching: overlapping spheres only, "
-                      "all: every pair with a force)",
+                      "all: every pair with a force, bridged: the pairs with a capillary bridge)",
                       arg[iarg + 1]);
         error->all(FLERR, msg);
       }
@@ -34,21 +37,20 @@ ComputeContactForces::ComputeContactForces(LAMMPS *lmp, int &iarg, int narg, cha
     } else {
       char msg[256];
       std::snprintf(msg, sizeof(msg),
-                    "compute contact/forces: unknown keyword '%s' (allowed: contacts touching|all)", arg[iarg]);
+                    "compute contact/forces: unknown keyword '%s' (allowed: contacts touching|all|bridged)", arg[iarg]);
       error->all(FLERR, msg);
     }
   }
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = NV;
   extvector = -1;
-  extlist_[0] = 1;
-  extlist_[1] = extlist_[2] = extlist_[3] = 0;
-  extlist_[4] = 1;
+  for (int k = 0; k < NV; ++k) extlist_[k] = 1;
+  extlist_[1] = extlist_[2] = extlist_[3] = 0;  // the means
   extlist = extlist_;
   vector = values_;
   timeflag = 1;  // matchstep: the virial is computed on the steps the compute is wanted
   pressflag = 1;
-  for (int k = 0; k < 5; ++k) sums_[k] = values_[k] = 0.;
+  for (int k = 0; k < NV; ++k) sums_[k] = values_[k] = 0.;
   agglo::tally::add(this);
 }
 
@@ -62,22 +64,27 @@ void ComputeContactForces::init() {
   if (!pair_)
     error->all(FLERR, "compute contact/forces: needs pair_style gran (it reads the pair forces of its force pass)");
   if (!atom->radius_flag) error->all(FLERR, "compute contact/forces: needs atoms with a radius (atom_style granular)");
+  if (select_ == BRIDGED && !agglo::tally::bridge_model && comm->me == 0)
+    error->warning(FLERR, "compute contact/forces: contacts bridged, but no bridge model is active (cohesion "
+                          "richefeu/capillary/viscous with wet types and gamma_s or eta > 0): it counts no pair");
 }
 
 void ComputeContactForces::begin_pass(const void *pair) {
   if (pair != pair_) return;
   pass_step_ = update->ntimestep;
-  for (int k = 0; k < 5; ++k) sums_[k] = 0.;
+  for (int k = 0; k < NV; ++k) sums_[k] = 0.;
 }
 
 void ComputeContactForces::add_pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx,
-                                    double fy, double fz, double delx, double dely, double delz) {
+                                    double fy, double fz, double delx, double dely, double delz,
+                                    bool bridged) {
   if (pair != pair_) return;
   const int *mask = atom->mask;
   if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
   const double l = std::sqrt(delx * delx + dely * dely + delz * delz);
   if (l <= 0.) return;
-  if (touching_only_ && l >= atom->radius[i] + atom->radius[j]) return;
+  if (select_ == TOUCHING && l >= atom->radius[i] + atom->radius[j]) return;
+  if (select_ == BRIDGED && !bridged) return;
   // newton off: a pair with a ghost is computed on both ranks, each counts half
   const double w = (newton_pair || j < nlocal) ? 1. : 0.5;
   const double nx = delx / l, ny = dely / l, nz = delz / l;
@@ -88,6 +95,12 @@ void ComputeContactForces::add_pair(const void *pair, int i, int j, int nlocal, 
   sums_[2] += w * std::sqrt(tx * tx + ty * ty + tz * tz);
   sums_[3] += w * l;
   sums_[4] += w * fn * l;
+  sums_[5] += w * delx * fx;
+  sums_[6] += w * dely * fy;
+  sums_[7] += w * delz * fz;
+  sums_[8] += w * delx * fy;
+  sums_[9] += w * delx * fz;
+  sums_[10] += w * dely * fz;
 }
 
 void ComputeContactForces::compute_vector() {
@@ -101,9 +114,9 @@ void ComputeContactForces::compute_vector() {
                   id, update->ntimestep, pass_step_);
     error->all(FLERR, msg);
   }
-  double all[5];
-  MPI_Allreduce(sums_, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  double all[NV];
+  MPI_Allreduce(sums_, all, NV, MPI_DOUBLE, MPI_SUM, world);
   values_[0] = all[0];
   for (int k = 1; k < 4; ++k) values_[k] = all[0] > 0. ? all[k] / all[0] : 0.;
-  values_[4] = all[4];
+  for (int k = 4; k < NV; ++k) values_[k] = all[k];
 }

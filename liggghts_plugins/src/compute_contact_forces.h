@@ -1,4 +1,4 @@
-/* compute ID group contact/forces [contacts touching|all]
+/* compute ID group contact/forces [contacts touching|all|bridged]
  *
  * Mean normal and tangential force of the particle pairs of the pair style
  * (pair_style gran), taken inside the force pass that the integrator uses:
@@ -7,7 +7,10 @@
  * requests it on the steps thermo, fix print or fix ave/* ask for it.  A pair
  * counts when both atoms are in the group and, with `contacts touching` (the
  * default), the spheres overlap (|x_i - x_j| < R_i + R_j; liquid bridges at
- * a distance are left out); `contacts all` counts every pair with a force.
+ * a distance are left out); `contacts all` counts every pair with a force;
+ * `contacts bridged` the pairs that carry a capillary bridge of
+ * richefeu/capillary/viscous (touching or not: seed 003 Eq. 11's capillary
+ * bonds).
  *
  * Global vector:
  *   [1] N     number of pairs counted (extensive)
@@ -16,6 +19,9 @@
  *   [4] <l>   mean centre distance |x_i - x_j|
  *   [5] sum f_n l over the pairs counted (extensive; = sum x.f for an isolated
  *       system with `contacts all`: the trace of the pair virial)
+ *   [6..11] W_ab = sum l_a f_b over the pairs counted, ab = xx yy zz xy xz yz
+ *       (extensive; l = x_i - x_j, f the force on i: > 0 in compression;
+ *       sigma = W / V, with `contacts all` the pair virial's components)
  * The forces are the pair style's total pair force (contact, friction,
  * cohesion, lubrication); walls (fix wall/gran, meshes) are not pairs.
  */
@@ -39,15 +45,17 @@ class ComputeContactForces : public Compute {
   // called by the interposed Pair::ev_setup / Pair::ev_tally_xyz
   void begin_pass(const void *pair);
   void add_pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz,
-                double delx, double dely, double delz);
+                double delx, double dely, double delz, bool bridged);
 
  private:
-  bool touching_only_;
+  enum { TOUCHING, ALL, BRIDGED };
+  static const int NV = 11;
+  int select_;
   const void *pair_;
   bigint pass_step_;
-  double sums_[5];
-  double values_[5];
-  int extlist_[5];
+  double sums_[NV];
+  double values_[NV];
+  int extlist_[NV];
 };
 
 }  // namespace LAMMPS_NS
