@@ -176,6 +176,31 @@ def test_erosion_rate_and_cumulative_erosion() -> None:
     assert out.loc[0, "C_e_A"] == 0.0 and out.loc[5, "C_e_A"] == 0.5 and out.loc[5, "C_e_B"] == 1.0
 
 
+def test_erosion_rate_readings_and_steadiness_of_a_synthetic_erosion() -> None:
+    """C_e(t) = a (1 - exp(-t/tau)) + k t: a transient on a steady slope k.  After the
+    transient the fit and the secant (Eq. 15's Delta C_e / Delta t) both give k and the
+    slope is steady (ratio 1); over the whole run the secant includes the transient; a
+    slowing erosion C_e ~ sqrt(t) is not steady: over halves [a, b], [b, c] of the window
+    the slopes are about 1/(sqrt a + sqrt b) and 1/(sqrt b + sqrt c)."""
+    from agglo.analysis.erosion import erosion_rate, erosion_steadiness
+
+    a, tau, k = 0.2, 0.02, 0.8
+    t = np.linspace(0.0, 0.5, 501)
+    c_e = a * (1 - np.exp(-t / tau)) + k * t
+    t_start = 0.3  # 15 tau: the transient is down to 3e-7
+    fit, _ = erosion_rate(t, c_e, t_start)
+    secant, _ = erosion_rate(t, c_e, t_start, reading="secant")
+    assert fit == pytest.approx(k, rel=1e-5) and secant == pytest.approx(k, rel=1e-5)
+    assert erosion_steadiness(t, c_e, t_start) == pytest.approx(1.0, abs=1e-4)
+    whole, _ = erosion_rate(t, c_e, 0.0, reading="secant")
+    assert whole == pytest.approx((c_e[-1] - c_e[0]) / 0.5, rel=1e-12) and whole > 1.4 * k
+    slowing = np.sqrt(t / 0.5)
+    expected = (np.sqrt(0.25) + np.sqrt(0.375)) / (np.sqrt(0.375) + np.sqrt(0.5))
+    assert erosion_steadiness(t, slowing, 0.25) == pytest.approx(expected, rel=1e-2)
+    with pytest.raises(ValueError, match="reading"):
+        erosion_rate(t, c_e, t_start, reading="mean")
+
+
 def test_im_collapse_with_fixed_beta() -> None:
     pub = fitting.PUBLISHED["erosion"]
     n = 60
@@ -245,3 +270,39 @@ def test_vtk_and_rendering_of_a_known_frame(tmp_path: Path) -> None:
     fig = plt.figure()
     fig.savefig(tmp_path / "blank.png")
     assert pictures.is_blank(tmp_path / "blank.png")
+
+
+def test_peak_strength_readings_differ_where_the_peak_is_a_spike() -> None:
+    """Seed 003's "five data points closest to the peak value": the five largest values, or
+    the five samples around the largest in time (shifted inward at the series' ends)."""
+    s = pd.DataFrame({"sigma_zz": [0.0, 1.0, 20.0, 2.0, 3.0, 15.0, 14.0, 13.0, 12.0, 0.0]})
+    assert peak_strength(s)[0] == pytest.approx((20 + 15 + 14 + 13 + 12) / 5)
+    assert peak_strength(s, reading="around_peak")[0] == pytest.approx((0 + 1 + 20 + 2 + 3) / 5)
+    edge = pd.DataFrame({"sigma_zz": [9.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]})
+    assert peak_strength(edge, reading="around_peak")[0] == pytest.approx((9 + 1 + 2 + 3 + 4) / 5)
+    assert peak_strength(edge, npoints=3, reading="around_peak")[0] == pytest.approx(4.0)
+    with pytest.raises(ValueError, match="reading"):
+        peak_strength(s, reading="first")
+
+
+def test_proximity_pairs_join_particles_within_reach() -> None:
+    """Unequal spheres: 1-2 touch (overlap), 2-3 at a gap of 0.05 (within reach 0.1), 3-4 at
+    0.2 (beyond); the deposit is the cluster {1, 2, 3}, from the bottom of 1 to the top of 3."""
+    from agglo.analysis.impact import deposit_height, proximity_pairs
+
+    snap = pd.DataFrame(
+        {
+            "id": [1, 2, 3, 4],
+            "x": [0.0, 0.0, 0.0, 0.0],
+            "y": [0.0, 0.0, 0.0, 0.0],
+            "z": [1.0, 2.9, 4.45, 6.65],  # radii 1, 1, 0.5, 1.5
+            "radius": [1.0, 1.0, 0.5, 1.5],
+            "c_br[1]": [1, 1, 1, 1],
+        }
+    )
+    pairs = proximity_pairs(snap, reach=0.1)
+    assert sorted(map(tuple, pairs[["id_i", "id_j"]].to_numpy().tolist())) == [(1, 2), (2, 3)]
+    assert deposit_height(snap, pairs) == pytest.approx(4.95 - 0.0)
+    assert len(proximity_pairs(snap, reach=0.25)) == 3
+    with pytest.raises(ValueError, match="reach"):
+        proximity_pairs(snap, reach=-1.0)

@@ -281,17 +281,18 @@ def test_at_rest_detector_of_the_impact_deck(
         "g": 0.0,
         "hdrop": 5e-3,
         "every": 100,
+        "dt": 5e-8,
     }
     deck = Path(__file__).resolve().parents[1] / "workflows" / "decks" / "impact.in"
     run_deck(deck, tmp_path, variables, timeout=120)
     words = (tmp_path / "rest.txt").read_text().split()
     rest, step = int(words[1]), int(words[3])
     series = pd.read_csv(tmp_path / "timeseries.txt", sep=r"\s+")
-    assert series["t"].iloc[-1] == pytest.approx(step * 2e-7)
+    assert series["t"].iloc[-1] == pytest.approx(step * 5e-8)
     if stops:
-        # the agglomerate still loses a few bridges in flight, and a lost bridge restarts
-        # the window: the first check whose three predecessors saw the same count
-        lost = series.set_index((series["t"] / 2e-7).round().astype(int))["lost"]
+        # a lost bridge (if any is lost in flight) restarts the window: the first check
+        # whose three predecessors saw the same count
+        lost = series.set_index((series["t"] / 5e-8).round().astype(int))["lost"]
         from agglo.io import read_dump
 
         at_release = float(read_dump(tmp_path / "release.dump")["c_br[2]"].sum())

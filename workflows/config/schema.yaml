@@ -111,14 +111,14 @@ definitions:
           gt: {type: number, minimum: 0, default: 0.5, description: "tangential damping coefficient [kg/s]"}
           mu: {type: number, minimum: 0, default: 0.5, description: "friction coefficient"}
           g: {type: number, minimum: 0, default: 9.81, description: "gravity [m/s^2]"}
-          dt: {type: number, exclusiveMinimum: 0, default: 2.0e-7, description: "time step [s]"}
-          relax_steps: {type: integer, minimum: 0, default: 5000, description: "steps of bridge relaxation before the drop"}
+          dt: {type: number, exclusiveMinimum: 0, default: 5.0e-8, description: "time step [s] (the tangential limit of the smallest spheres is 1.5e-7 s with the seed's k_t, gamma_t: agglo dt)"}
+          relax_steps: {type: integer, minimum: 0, default: 20000, description: "steps of bridge relaxation before the drop"}
           impact_time: {type: number, exclusiveMinimum: 0, description: "time after release [s] (the maximum when rest_check_steps > 0)"}
           rest_check_steps: {type: integer, minimum: 0, default: 0, description: "steps between at-rest checks after the release; the run stops when the deposit is at rest (0: run impact_time)"}
           rest_window: {type: integer, minimum: 1, default: 5, description: "consecutive checks that must find the deposit at rest"}
           rest_ke_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "at rest: kinetic energy below this times max(its value at release, M g H0)"}
           rest_z_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "at rest: top height moved by less than this times the initial height per check (and no bridge lost)"}
-          every: {type: integer, minimum: 1, default: 20, description: "steps between time-series samples (and sigma_zz)"}
+          every: {type: integer, minimum: 1, default: 80, description: "steps between time-series samples (and sigma_zz; 80 x 5e-8 s = 4 us)"}
           pair_every: {type: integer, minimum: 0, default: 0, description: "steps between pair dumps of compute pair/gran/local (0: none; sigma_zz comes from the integrated forces)"}
       sweep:
         type: object

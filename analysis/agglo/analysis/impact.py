@@ -13,7 +13,25 @@ import pandas as pd
 
 from .dimensionless import capillary_number, capillary_stokes_number, cohesive_stress, stokes_number
 
-TIMESERIES_COLUMNS = ["t", "vz_cm", "z_cm", "z_low", "z_top", "bonds", "lost", "v_mean", "W_zz"]
+TIMESERIES_COLUMNS = [
+    "t",
+    "vz_cm",
+    "z_cm",
+    "z_low",
+    "z_top",
+    "bonds",
+    "lost",
+    "v_mean",
+    "W_zz",
+    "W_zz_bonds",
+    "N_b",
+    "vx_cm",
+    "vy_cm",
+    "ke",
+    "ke_rot",
+]
+STRESS_PAIRS = ("bonds", "all")
+PEAK_READINGS = ("largest", "around_peak")
 PAIR_COLUMNS = ["z_i", "z_j", "id_i", "id_j", "fz"]
 
 
@@ -25,12 +43,24 @@ def read_timeseries(path: str | Path) -> pd.DataFrame:
     return read_fix_print(path)
 
 
-def sigma_zz_series(series: pd.DataFrame, volume: float) -> pd.DataFrame:
+def sigma_zz_series(series: pd.DataFrame, volume: float, pairs: str = "bonds") -> pd.DataFrame:
     """Vertical stress of the pair network (seed 003 Eq. 11) from the integrated forces.
 
     ``sigma_zz = W_zz / V_a`` with ``W_zz = sum_k l_z^k f_z^k`` tallied by
     LIGGGHTS in the force pass that moves the particles (``compute
-    stress/atom virial`` of the impact deck); positive in compression.
+    contact/forces`` of the impact deck); positive in compression.
+
+    Parameters
+    ----------
+    series : pandas.DataFrame
+        The deck's time series: ``t`` and ``W_zz_bonds`` (``pairs="bonds"``)
+        or ``W_zz`` (``pairs="all"``).
+    volume : float
+        Agglomerate volume V_a [m^3].
+    pairs : {"bonds", "all"}
+        ``bonds``: the pairs that carry a capillary bridge at the step (the
+        paper's N_b capillary bonds); ``all``: every interacting pair
+        (bridges and contacts without a bridge).
 
     Returns
     -------
@@ -39,9 +69,14 @@ def sigma_zz_series(series: pd.DataFrame, volume: float) -> pd.DataFrame:
     """
     if volume <= 0:
         raise ValueError(f"volume = {volume!r} m^3 is not allowed: it must be > 0")
-    if "W_zz" not in series:
-        raise ValueError("the time series has no W_zz column (written by an impact deck before it existed)")
-    return pd.DataFrame({"t": series["t"], "sigma_zz": series["W_zz"] / volume})
+    if pairs not in STRESS_PAIRS:
+        raise ValueError(f"pairs = {pairs!r} is not allowed: one of {STRESS_PAIRS}")
+    column = "W_zz_bonds" if pairs == "bonds" else "W_zz"
+    if column not in series:
+        raise ValueError(
+            f"the time series has no {column} column (written by an impact deck before it existed)"
+        )
+    return pd.DataFrame({"t": series["t"], "sigma_zz": series[column] / volume})
 
 
 def read_pairs(path: str | Path) -> pd.DataFrame:
@@ -127,6 +162,39 @@ def largest_cluster(ids: np.ndarray, pairs: pd.DataFrame) -> np.ndarray:
     return np.asarray(ids)[labels == biggest]
 
 
+def proximity_pairs(snapshot: pd.DataFrame, reach: float) -> pd.DataFrame:
+    """Pairs of particles closer than ``reach`` surface to surface (touching or within a bridge's range).
+
+    Parameters
+    ----------
+    snapshot : pandas.DataFrame
+        Columns ``id x y z radius``.
+    reach : float
+        Largest surface gap that joins two particles [m] (>= 0; the rupture
+        distance joins the particles a bridge could hold).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``id_i id_j``.
+    """
+    from scipy.spatial import cKDTree
+
+    if not reach >= 0:
+        raise ValueError(f"reach = {reach!r} m is not allowed: it must be >= 0")
+    x = snapshot[["x", "y", "z"]].to_numpy()
+    r = snapshot["radius"].to_numpy()
+    ids = snapshot["id"].to_numpy()
+    if len(x) < 2:
+        return pd.DataFrame({"id_i": [], "id_j": []})
+    cand = cKDTree(x).query_pairs(2 * r.max() + reach, output_type="ndarray")
+    if len(cand) == 0:
+        return pd.DataFrame({"id_i": [], "id_j": []})
+    gap = np.linalg.norm(x[cand[:, 0]] - x[cand[:, 1]], axis=1) - r[cand[:, 0]] - r[cand[:, 1]]
+    keep = cand[gap < reach]
+    return pd.DataFrame({"id_i": ids[keep[:, 0]], "id_j": ids[keep[:, 1]]})
+
+
 def deposit_height(snapshot: pd.DataFrame, pairs: pd.DataFrame | None = None) -> float:
     """Height D of the agglomerate in a per-atom snapshot.
 
@@ -152,9 +220,36 @@ def deposit_height(snapshot: pd.DataFrame, pairs: pd.DataFrame | None = None) ->
     return float((held["z"] + held["radius"]).max() - (held["z"] - held["radius"]).min())
 
 
-def peak_strength(stress: pd.DataFrame, npoints: int = 5) -> tuple[float, float]:
-    """Peak strength: mean and standard deviation of the ``npoints`` largest sigma_zz."""
-    top = np.sort(stress["sigma_zz"].to_numpy())[-npoints:]
+def peak_strength(stress: pd.DataFrame, npoints: int = 5, reading: str = "largest") -> tuple[float, float]:
+    """Peak strength sigma_p, seed 003's "average value of five data points closest to the peak value".
+
+    Parameters
+    ----------
+    stress : pandas.DataFrame
+        Column ``sigma_zz``, in time order.
+    npoints : int
+        Points averaged (5 in the paper).
+    reading : {"largest", "around_peak"}
+        ``largest``: the ``npoints`` largest samples (closest in value to the
+        peak); ``around_peak``: the ``npoints`` consecutive samples centred on
+        the largest one (closest in time; shifted inward at the ends).
+
+    Returns
+    -------
+    mean, std : float
+        Their mean and sample standard deviation.
+    """
+    if npoints < 1:
+        raise ValueError(f"npoints = {npoints!r} is not allowed: it must be >= 1")
+    if reading not in PEAK_READINGS:
+        raise ValueError(f"reading = {reading!r} is not allowed: one of {PEAK_READINGS}")
+    values = stress["sigma_zz"].to_numpy()
+    if reading == "largest":
+        top = np.sort(values)[-npoints:]
+    else:
+        k = int(np.argmax(values))
+        lo = min(max(k - npoints // 2, 0), max(len(values) - npoints, 0))
+        top = values[lo : lo + npoints]
     return float(top.mean()), float(top.std(ddof=1)) if len(top) > 1 else 0.0
 
 
@@ -203,22 +298,49 @@ def summarize(
     gamma: float,
     eta: float,
     g: float,
+    reach: float | None = None,
 ) -> pd.DataFrame:
     """One-row summary of an impact run.
 
     Columns: ``v_i t_i D0 D_stop_over_D0 Z_lost sigma_p sigma_p_std sigma_c
-    sigma_p_over_sigma_c gdot Ca St I_CS``.  ``Z_lost`` counts the bridges
-    lost since the drop started, per particle (each lost bridge counts for
-    both particles, as a lost coordination); ``gdot = v_i / D0``.  sigma_zz
-    comes from the integrated forces (``W_zz`` of the series) where the
-    series has it, else from ``pairs`` (an end-of-step pair pass).
+    sigma_p_over_sigma_c N_b_peak sigma_p_all_pairs sigma_p_around_peak gdot
+    Ca St I_CS``.  ``Z_lost`` counts the bridges lost since the drop
+    started, per particle (each lost bridge counts for both particles, as a
+    lost coordination); ``gdot = v_i / D0``.  ``sigma_p`` is seed 003's
+    reading: Eq. 11 over the capillary bonds present at each sample (``W_zz_bonds``),
+    the mean of the five largest samples; ``N_b_peak`` the bonds at the
+    largest; ``sigma_p_all_pairs`` the same over every interacting pair and
+    ``sigma_p_around_peak`` the five samples around the largest in time.
+    Series written before ``W_zz_bonds`` existed use every pair (``W_zz``),
+    or ``pairs`` (an end-of-step pair pass) before ``W_zz`` existed.
+
+    With ``reach`` (the rupture distance), D_0 and D_stop are the heights of
+    the largest cluster of particles closer than ``reach`` in the ``release``
+    and ``final`` snapshots (:func:`deposit_height`): particles and fragments
+    that rebound or fly off do not count; ``D_stop_all_over_D0`` keeps the
+    height of all particles (the series' lowest and highest point).  Without
+    ``reach`` both come from the series.
     """
     v_i, t_i = impact_velocity(series, g)
-    d0 = float(series["z_top"].iloc[0] - series["z_low"].iloc[0])
-    d_stop = float(series["z_top"].iloc[-1] - series["z_low"].iloc[-1])
+    d0_all = float(series["z_top"].iloc[0] - series["z_low"].iloc[0])
+    d_stop_all = float(series["z_top"].iloc[-1] - series["z_low"].iloc[-1])
+    if reach is not None:
+        d0 = deposit_height(release, proximity_pairs(release, reach))
+        d_stop = deposit_height(final, proximity_pairs(final, reach))
+    else:
+        d0, d_stop = d0_all, d_stop_all
     z_lost = float((series["lost"].iloc[-1] - series["lost"].iloc[0]) / n_particles)
-    stress = sigma_zz_series(series, volume) if "W_zz" in series else sigma_zz(pairs, volume)
+    if "W_zz_bonds" in series:
+        stress = sigma_zz_series(series, volume, "bonds")
+        stress_all = sigma_zz_series(series, volume, "all")
+    else:
+        stress = sigma_zz_series(series, volume, "all") if "W_zz" in series else sigma_zz(pairs, volume)
+        stress_all = stress
     s_p, s_p_std = peak_strength(stress)
+    s_p_all, _ = peak_strength(stress_all)
+    s_p_around, _ = peak_strength(stress, reading="around_peak")
+    k_peak = int(np.argmax(stress["sigma_zz"].to_numpy()))
+    n_b_peak = float(series["N_b"].iloc[k_peak]) if "N_b" in series else float("nan")
     s_c = float(cohesive_stress(gamma, d_mean))
     gdot = v_i / d0
     ca = float(capillary_number(eta, gdot, d_mean, gamma))
@@ -230,11 +352,15 @@ def summarize(
                 "t_i": t_i,
                 "D0": d0,
                 "D_stop_over_D0": d_stop / d0,
+                "D_stop_all_over_D0": d_stop_all / d0_all,
                 "Z_lost": z_lost,
                 "sigma_p": s_p,
                 "sigma_p_std": s_p_std,
                 "sigma_c": s_c,
                 "sigma_p_over_sigma_c": s_p / s_c,
+                "N_b_peak": n_b_peak,
+                "sigma_p_all_pairs": s_p_all,
+                "sigma_p_around_peak": s_p_around,
                 "gdot": gdot,
                 "Ca": ca,
                 "St": st,

@@ -30,9 +30,9 @@ FIXED_DEFAULTS: dict[str, float] = {
     "gt": 0.5,
     "mu": 0.5,
     "g": 9.81,
-    "dt": 2e-7,
-    "relax_steps": 5000,
-    "every": 20,
+    "dt": 5e-8,
+    "relax_steps": 20000,
+    "every": 80,
     "pair_every": 0,
     "rest_check_steps": 0,
     "rest_window": 5,
@@ -211,6 +211,7 @@ def run_point(
         gamma=params["gamma"],
         eta=params["eta"],
         g=params["g"],
+        reach=float(params["drupt_over_dmin"]) * float(agg["d_min"]),
     )
     # the end of the run: at rest (rest_check_steps > 0, rest.txt) or the fixed impact_time
     rest_file = work / "rest.txt"
@@ -224,7 +225,8 @@ def run_point(
     for key, value in point.items():
         summary.insert(0, key, float(value))
     summary["wall_seconds"] = time.time() - start
-    stress = obs.sigma_zz_series(series, float(agg["volume"]))
+    stress = obs.sigma_zz_series(series, float(agg["volume"]), "bonds")
+    stress["sigma_zz_all_pairs"] = obs.sigma_zz_series(series, float(agg["volume"]), "all")["sigma_zz"]
     stress.insert(0, "step", np.rint(stress["t"] / params["dt"]).astype(int))
     if pairs is not None:  # the end-of-step pass, for comparison
         from_pairs = obs.sigma_zz(pairs, float(agg["volume"])).rename(columns={"sigma_zz": "sigma_zz_pairs"})
