@@ -7,6 +7,11 @@
 # <d> / pi = 0.35 xi N/m).  Shear velocities span I ~ 0.003-0.3.  The paper
 # varied one parameter at a time (197 runs); this sweep is the full product
 # (432 points): trim the axes to taste.
+# Time step: the paper's 7e-7 s is 3.1x the tangential contact limit of its
+# smallest spheres in LIGGGHTS' integrator (k_t = 8e5 N/m, gamma_t = 0.8 N s/m
+# on the contact points' mass m*/3.5: 2.25e-7 s, `agglo dt`); 1e-7 s (0.44
+# of it) is used, with the relaxation, samples and snapshots at the paper's
+# times.
 results: results-paper
 engine:
   mpi_ranks: 16
@@ -35,11 +40,11 @@ scenes:
       gn: 0.8
       gt_over_gn: 1.0
       mu: 0.3
-      dt: 7.0e-7
-      relax_steps: 100000
+      dt: 1.0e-7
+      relax_steps: 700000
       shear_time: 2.0
-      every: 2000
-      snap_every: 100000
+      every: 14000
+      snap_every: 700000
     sweep:
       gamma: [0.35, 0.7, 1.4, 2.8]
       shear_velocity: [0.05, 0.2, 0.8, 3.0]

@@ -73,29 +73,72 @@ def cumulative_erosion(snapshots: pd.DataFrame, wet_types: dict[str, int]) -> pd
     return pd.DataFrame(out).reset_index()
 
 
-def erosion_rate(
-    t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start: float, c_max: float = 1.0
-) -> tuple[float, float]:
-    """Erosion rate K_e = dC_e/dt (seed 001 Eq. 15): slope of a line fitted after ``t_start``.
+EROSION_READINGS = ("fit", "secant")
 
-    Only samples with ``C_e <= c_max`` count, so that an agglomerate that is
-    nearly used up does not flatten the slope.
 
-    Returns
-    -------
-    k_e, stderr : float
-        Slope [1/s] and its standard error.
-    """
+def _erosion_window(
+    t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start: float, c_max: float
+) -> tuple[np.ndarray, np.ndarray]:
     t = np.asarray(t, dtype=float)
     c = np.asarray(c_e, dtype=float)
     use = (t >= t_start) & (c <= c_max)
     if use.sum() < 3:
         raise ValueError(f"need at least 3 samples after t_start = {t_start:g} s to fit the erosion rate")
-    coef, cov = (
-        np.polyfit(t[use], c[use], 1, cov=True) if use.sum() > 3 else (np.polyfit(t[use], c[use], 1), None)
-    )
+    return t[use], c[use]
+
+
+def erosion_rate(
+    t: np.ndarray | pd.Series,
+    c_e: np.ndarray | pd.Series,
+    t_start: float,
+    c_max: float = 1.0,
+    reading: str = "fit",
+) -> tuple[float, float]:
+    """Erosion rate K_e = dC_e/dt (seed 001 Eq. 15, "the average slope" of C_e(t)) after ``t_start``.
+
+    Only samples with ``C_e <= c_max`` count, so that an agglomerate that is
+    nearly used up does not flatten the slope.
+
+    Parameters
+    ----------
+    t, c_e : array_like
+        Times [s] and cumulative erosion.
+    t_start : float
+        Start of the steady flow [s].
+    c_max : float
+        Largest C_e used.
+    reading : {"fit", "secant"}
+        ``fit``: least-squares slope of the samples; ``secant``: Eq. 15's
+        Delta C_e / Delta t between the first and the last sample used.
+
+    Returns
+    -------
+    k_e, stderr : float
+        Slope [1/s] and its standard error (NaN for ``secant``, or with 3 samples).
+    """
+    if reading not in EROSION_READINGS:
+        raise ValueError(f"reading = {reading!r} is not allowed: one of {EROSION_READINGS}")
+    tt, cc = _erosion_window(t, c_e, t_start, c_max)
+    if reading == "secant":
+        return float((cc[-1] - cc[0]) / (tt[-1] - tt[0])), float("nan")
+    coef, cov = np.polyfit(tt, cc, 1, cov=True) if len(tt) > 3 else (np.polyfit(tt, cc, 1), None)
     err = float(np.sqrt(cov[0, 0])) if cov is not None else float("nan")
     return float(coef[0]), err
+
+
+def erosion_steadiness(
+    t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start: float, c_max: float = 1.0
+) -> float:
+    """Whether C_e(t) has a steady slope: the fitted slope of the second half of the samples
+    after ``t_start`` over that of the first half (1 for a straight line; NaN when the first
+    half does not erode)."""
+    tt, cc = _erosion_window(t, c_e, t_start, c_max)
+    half = len(tt) // 2
+    if half < 2 or len(tt) - half < 2:
+        return float("nan")
+    k1 = np.polyfit(tt[:half], cc[:half], 1)[0]
+    k2 = np.polyfit(tt[half:], cc[half:], 1)[0]
+    return float(k2 / k1) if k1 > 0 else float("nan")
 
 
 def shear_rate(
@@ -143,7 +186,10 @@ def summarize(
 ) -> pd.DataFrame:
     """One-row summary of an erosion run.
 
-    Columns: ``K_e`` (mean over the agglomerates) and ``K_e_<name>``,
+    Columns: ``K_e`` (mean over the agglomerates) and ``K_e_<name>``;
+    ``K_e_secant`` (Eq. 15's Delta C_e / Delta t over the same window) and
+    ``K_e_steadiness`` (slope of the window's second half over its first:
+    1 in steady erosion), each also per agglomerate;
     ``C_e_final``, ``gdot`` (measured), ``gdot_nominal`` (v/h), ``I``,
     ``St``, ``xi``, ``sigma_zz``, ``sigma_xz`` (on the bottom wall, time
     averaged over the steady part), ``mu_eff``; ``sigma_zz_bed``,
@@ -164,12 +210,20 @@ def summarize(
     row: dict[str, float] = {}
     rates = []
     for name, n in n_wet.items():
-        k, err = erosion_rate(series["t"], series[f"eroded_{name}"] / n, t_start, c_max=0.6)
+        c_e = series[f"eroded_{name}"] / n
+        k, err = erosion_rate(series["t"], c_e, t_start, c_max=0.6)
         row[f"K_e_{name}"] = k
         row[f"K_e_{name}_err"] = err
+        row[f"K_e_secant_{name}"] = erosion_rate(series["t"], c_e, t_start, c_max=0.6, reading="secant")[0]
+        row[f"K_e_steadiness_{name}"] = erosion_steadiness(series["t"], c_e, t_start, c_max=0.6)
         rates.append(k)
         row[f"C_e_final_{name}"] = float(series[f"eroded_{name}"].iloc[-1] / n)
     row["K_e"] = float(np.mean(rates))
+    row["K_e_secant"] = float(np.mean([row[f"K_e_secant_{name}"] for name in n_wet]))
+    steady_ratios = [
+        row[f"K_e_steadiness_{name}"] for name in n_wet if np.isfinite(row[f"K_e_steadiness_{name}"])
+    ]
+    row["K_e_steadiness"] = float(np.mean(steady_ratios)) if steady_ratios else float("nan")
     last = snapshots[snapshots["step"] == snapshots["step"].max()]
     # z_top is the centre of mass of the plate's two layers (0.71 d_w apart)
     z_top_face = float(series["z_top"].iloc[-1]) - 0.355 * wall_diameter - 0.5 * wall_diameter
