@@ -1,0 +1,122 @@
+"""Run time against error: the shared part of the scene convergence benchmarks.
+
+A scene benchmark runs one parameter point under several settings (time
+step, run length, sampling, size ...), each a *variant*, and hands this
+module a table with one row per variant: the settings, ``wall_seconds`` and
+the observables.  This module measures every observable's relative error
+against a reference variant run in the same script, finds the Pareto front
+of (run time, largest error), the cheapest variants within 1 % and 5 %, and
+draws error against run time.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+
+def errors(table: pd.DataFrame, observables: Sequence[str], reference: int) -> pd.DataFrame:
+    """Relative error of each observable against the reference row.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        One row per variant, with ``wall_seconds`` and the observables.
+    observables : sequence of str
+        Columns compared.
+    reference : int
+        Index (label) of the reference row.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The table with ``err_<observable>`` columns, ``max_err`` (the largest
+        of them), ``cost`` (run time over the reference's) and ``pareto``
+        (True on the front: no other variant is both cheaper and more
+        accurate).
+    """
+    if reference not in table.index:
+        raise ValueError(f"reference = {reference!r} is not a row of the table")
+    out = table.copy()
+    ref = table.loc[reference]
+    cols = []
+    for name in observables:
+        scale = abs(float(ref[name]))
+        if scale == 0:
+            raise ValueError(f"the reference's {name} is 0: no relative error")
+        out[f"err_{name}"] = (table[name] - ref[name]).abs() / scale
+        cols.append(f"err_{name}")
+    out["max_err"] = out[cols].max(axis=1)
+    out["cost"] = table["wall_seconds"] / float(ref["wall_seconds"])
+    others = out.drop(index=reference)
+    front = []
+    for _, row in others.iterrows():
+        dominated = (
+            (others["wall_seconds"] <= row["wall_seconds"])
+            & (others["max_err"] <= row["max_err"])
+            & ((others["wall_seconds"] < row["wall_seconds"]) | (others["max_err"] < row["max_err"]))
+        ).any()
+        front.append(not dominated)
+    out["pareto"] = False
+    out.loc[others.index, "pareto"] = front
+    return out
+
+
+def cheapest_within(table: pd.DataFrame, tolerance: float) -> pd.Series | None:
+    """The cheapest non-reference variant whose largest error is within ``tolerance`` (or None)."""
+    ok = table[(table["max_err"] <= tolerance) & (table["max_err"] > 0)]
+    if ok.empty:
+        return None
+    return ok.loc[ok["wall_seconds"].idxmin()]
+
+
+def markdown(table: pd.DataFrame, settings: Sequence[str], observables: Sequence[str]) -> str:
+    """A markdown table: settings, run time and its ratio, each observable with its error."""
+    head = [*settings, "run time [s]", "/ reference", *observables, "largest error", "Pareto"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for _, r in table.iterrows():
+        cells = [f"{r[s]:g}" if isinstance(r[s], (int, float, np.floating)) else str(r[s]) for s in settings]
+        cells += [f"{r['wall_seconds']:.1f}", f"{r['cost']:.2f}"]
+        cells += [f"{r[o]:.4g} ({100 * r[f'err_{o}']:.1f} %)" for o in observables]
+        cells += [f"{100 * r['max_err']:.1f} %", "yes" if r["pareto"] else ""]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def figure(table: pd.DataFrame, label: str, path: str | Path, title: str) -> Path:
+    """Largest relative error against run time (the reference left out), Pareto front joined."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = table[table["max_err"] > 0]
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.scatter(data["wall_seconds"], 100 * data["max_err"], color="C0")
+    for _, r in data.iterrows():
+        ax.annotate(
+            str(r[label]),
+            (r["wall_seconds"], 100 * r["max_err"]),
+            fontsize=7,
+            xytext=(3, 3),
+            textcoords="offset points",
+        )
+    front = data[data["pareto"]].sort_values("wall_seconds")
+    ax.plot(front["wall_seconds"], 100 * front["max_err"], color="C1", label="Pareto front")
+    for tol in (1, 5):
+        ax.axhline(tol, color="grey", lw=0.8, ls=":")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("run time [s]")
+    ax.set_ylabel("largest relative error [%]")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

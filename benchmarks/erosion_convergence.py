@@ -1,0 +1,134 @@
+"""Run time against error of the erosion scene (seed 001): the time step.
+
+The default sweep's bed (made here with its generator settings), two points
+of the default sweep (low and high inertial number); every variant runs both
+points with the scene's own run function (rule erosion_run), 0.4 s of shear,
+relaxation, sampling and snapshots at fixed times (25 ms, 1 ms, 10 ms).
+Observables: K_e (mean of the two agglomerates), the bed's mean contact
+forces <f_n>/(<d>^2 sigma_p) and <f_t>/(<d>^2 sigma_p) (compute
+contact/forces) and the wall's sigma_zz/sigma_p.  Reference: the smallest dt.
+
+    .venv/bin/python benchmarks/erosion_convergence.py --jobs 2
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import pandas as pd
+
+import convergence as cv
+from agglo.scenes import erosion as sc
+
+ROOT = Path(__file__).resolve().parents[1]
+BED = {
+    "d_min": 8e-4,
+    "cell_over_dmin": 11.0,
+    "height_over_dmin": 26.0,
+    "sigma_p": 100.0,
+    "kn": 1000.0,
+    "gn": 0.05,
+    "prepare_steps": 20000,
+    "heights": [0.3, 0.7],
+    "n_wet": 60,
+}
+FIXED = {"eta": 0.001, "drupt_over_dmin": 0.125, "kn": 1000.0, "gn": 0.05, "shear_time": 0.4}
+POINTS = {
+    "lo": {"gamma": 0.072, "shear_velocity": 0.1},
+    "hi": {"gamma": 0.072, "shear_velocity": 0.6},
+}
+OBSERVABLES = ["K_e", "fn_dry_star", "ft_dry_star", "sigma_zz_over_sigma_p"]
+
+
+def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, float | str]:
+    """One point under one variant."""
+    label, point_name, fixed, bed_dir, out_root = args
+    bed = Path(bed_dir)
+    out = Path(out_root) / f"{label}_{point_name}"
+    outputs = {k: str(out / f"{k}.csv") for k in ("summary", "series", "erosion")}
+    outputs["params"] = str(out / "params.json")
+    s = sc.run_point(
+        POINTS[point_name],
+        {**FIXED, **fixed},
+        {"timeout_s": 7200},
+        bed / "bed.data",
+        bed / "bed.json",
+        outputs,
+    ).iloc[0]
+    return {
+        "variant": label,
+        "point": point_name,
+        "wall_seconds": float(s["wall_seconds"]),
+        "K_e": float(s["K_e"]),
+        "fn_dry_star": float(s["fn_dry_star"]),
+        "ft_dry_star": float(s["ft_dry_star"]),
+        "sigma_zz_over_sigma_p": float(s["sigma_zz"]) / BED["sigma_p"],
+        "I": float(s["I"]),
+    }
+
+
+def variant_settings(dt: float) -> dict[str, float]:
+    """Scene parameters at one dt: relaxation 25 ms, samples every 1 ms, snapshots every 10 ms."""
+    return {
+        "dt": dt,
+        "relax_steps": int(round(0.025 / dt)),
+        "every": int(round(1e-3 / dt)),
+        "snap_every": int(round(1e-2 / dt)),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dts", default="5e-6,2.5e-6,1.25e-6,6.25e-7", help="time steps [s]")
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--figure", default=str(ROOT / "docs" / "figures" / "erosion_convergence.png"))
+    args = parser.parse_args()
+    dts = [float(x) for x in args.dts.split(",")]
+    variants = {f"dt={dt:g}": variant_settings(dt) for dt in dts}
+    with tempfile.TemporaryDirectory() as tmpname:
+        tmp = Path(tmpname)
+        sc.build_bed(BED, tmp / "bed" / "bed.data", tmp / "bed" / "bed.json")
+        tasks = [
+            (label, p, fixed, str(tmp / "bed"), str(tmp)) for label, fixed in variants.items() for p in POINTS
+        ]
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            rows = pd.DataFrame(list(pool.map(run_one, tasks)))
+    table = []
+    for label, fixed in variants.items():
+        sel = rows[rows["variant"] == label]
+        row: dict[str, float | str] = {
+            "variant": label,
+            **fixed,
+            "wall_seconds": float(sel["wall_seconds"].sum()),
+        }
+        for _, r in sel.iterrows():
+            for o in OBSERVABLES:
+                row[f"{o}_{r['point']}"] = r[o]
+        table.append(row)
+    table = pd.DataFrame(table)
+    observables = [f"{o}_{p}" for p in POINTS for o in OBSERVABLES]
+    result = cv.errors(table, observables, int(table["dt"].idxmin()))
+    print("### Time step (0.4 s of shear)\n")
+    print(
+        "Points: "
+        + "; ".join(f"{p} = " + ", ".join(f"{k} {v:g}" for k, v in q.items()) for p, q in POINTS.items())
+    )
+    print()
+    print(cv.markdown(result, ["dt"], observables))
+    for tol in (0.01, 0.05):
+        best = cv.cheapest_within(result, tol)
+        what = (
+            "none" if best is None else f"{best['variant']} ({best['cost']:.2f} x the reference's run time)"
+        )
+        print(f"\ncheapest within {100 * tol:.0f} %: {what}")
+    path = cv.figure(
+        result, "variant", args.figure, "erosion: largest error of K_e, <f_n>, <f_t>, sigma_zz vs run time"
+    )
+    print(f"\nfigure: {path.relative_to(ROOT)}")
+
+
+if __name__ == "__main__":
+    main()

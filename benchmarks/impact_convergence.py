@@ -1,0 +1,189 @@
+"""Run time against error of the impact scene (seed 003): time step, run length, sampling.
+
+One 600-particle agglomerate (the default sweep's generator settings), two
+points of the default sweep at the ends of its I_CS range; every variant
+runs both points with the scene's own run function (rule impact_run).
+Observables: sigma_p/sigma_c (Eq. 11 over the capillary bonds, the five
+largest samples of a 4 us sampling), D_stop/D_0 and Z_lost.
+
+- ``--study dt``: the time step at a fixed 10 ms after release, 1 ms of
+  relaxation and 2 us sampling (the 4 us series is every second sample);
+  reference: the smallest dt.
+- ``--study length``: the run length at one dt (``--dt``), reference the
+  longest run.
+- ``--study sampling``: sigma_p from one run (``--dt``) sampled every
+  1 us, subsampled to 2, 4, 8 and 20 us: a reading of the paper, not a
+  numerical error (finer sampling finds higher peaks).
+
+Prints markdown tables (errors against the reference, Pareto front, the
+cheapest variants within 1 % and 5 %) and draws docs/figures/impact_convergence.png
+(``--study dt``).
+
+    .venv/bin/python benchmarks/impact_convergence.py --study dt --jobs 2
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import pandas as pd
+
+import convergence as cv
+from agglo.analysis import impact as obs
+from agglo.scenes import impact as sc
+
+ROOT = Path(__file__).resolve().parents[1]
+AGGLOMERATE = {
+    "n": 600,
+    "d_min": 6e-4,
+    "density": 2600.0,
+    "phi": 0.62,
+    "seed": 1,
+    "compaction_steps": 10000,
+    "compaction_relax_steps": 3000,
+}
+POINTS = {
+    "low I_CS": {"gamma": 14.4, "eta": 1.0, "v0": 1.0},
+    "high I_CS": {"gamma": 1.0, "eta": 0.01, "v0": 4.0},
+}
+FIXED = {"drupt_over_dmin": 0.1}
+OBSERVABLES = ["sigma_p_over_sigma_c", "D_stop_over_D0", "Z_lost"]
+
+
+def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, float]:
+    """One point under one variant; returns the observables (sigma_p at a 4 us sampling)."""
+    label, point_name, fixed, agg_dir, out_root = args
+    agg = Path(agg_dir)
+    out = Path(out_root) / f"{label}_{point_name.replace(' ', '_')}"
+    outputs = {k: str(out / f"{k}.csv") for k in ("summary", "series", "stress")}
+    outputs["params"] = str(out / "params.json")
+    summary = sc.run_point(
+        POINTS[point_name],
+        {**FIXED, **fixed},
+        {"timeout_s": 7200},
+        agg / "agglomerate.data",
+        agg / "generator.json",
+        outputs,
+    ).iloc[0]
+    stress = pd.read_csv(outputs["stress"])
+    dt = float(fixed["dt"])
+    stride = max(int(round(4e-6 / (dt * float(fixed["every"])))), 1)
+    sub = stress.iloc[::stride]
+    s_p = obs.peak_strength(sub)[0]
+    return {
+        "variant": label,
+        "point": point_name,
+        "wall_seconds": float(summary["wall_seconds"]),
+        "sigma_p_over_sigma_c": s_p / float(summary["sigma_c"]),
+        "D_stop_over_D0": float(summary["D_stop_over_D0"]),
+        "Z_lost": float(summary["Z_lost"]),
+        "I_CS": float(summary["I_CS"]),
+        "stress_csv": outputs["stress"],
+        "sigma_c": float(summary["sigma_c"]),
+    }
+
+
+def variant_settings(dt: float, impact_time: float, sample: float) -> dict[str, float]:
+    """Scene parameters of one variant: 1 ms of relaxation, sampling every ``sample`` seconds."""
+    return {
+        "dt": dt,
+        "impact_time": impact_time,
+        "relax_steps": int(round(1e-3 / dt)),
+        "every": max(int(round(sample / dt)), 1),
+    }
+
+
+def run_variants(variants: dict[str, dict[str, float]], jobs: int, tmp: Path) -> pd.DataFrame:
+    """Every variant on every point (the agglomerate made once); one row per variant and point."""
+    agg = tmp / "agglomerate"
+    agg.mkdir(parents=True, exist_ok=True)
+    sc.generate_agglomerate(AGGLOMERATE, agg / "agglomerate.data", agg / "generator.json")
+    tasks = [(label, p, fixed, str(agg), str(tmp)) for label, fixed in variants.items() for p in POINTS]
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        rows = list(pool.map(run_one, tasks))
+    return pd.DataFrame(rows)
+
+
+def combine(rows: pd.DataFrame, variants: dict[str, dict[str, float]]) -> pd.DataFrame:
+    """One row per variant: run time summed over the points, observables per point as columns."""
+    out = []
+    for label, fixed in variants.items():
+        sel = rows[rows["variant"] == label]
+        row: dict[str, float | str] = {
+            "variant": label,
+            **fixed,
+            "wall_seconds": float(sel["wall_seconds"].sum()),
+        }
+        for _, r in sel.iterrows():
+            tag = "lo" if r["point"] == "low I_CS" else "hi"
+            for o in OBSERVABLES:
+                row[f"{o}_{tag}"] = r[o]
+        out.append(row)
+    return pd.DataFrame(out)
+
+
+def report(table: pd.DataFrame, settings: list[str], reference: int, title: str) -> pd.DataFrame:
+    """Errors against the reference, the markdown table and the cheapest variants."""
+    observables = [f"{o}_{tag}" for tag in ("lo", "hi") for o in OBSERVABLES]
+    result = cv.errors(table, observables, reference)
+    print(f"### {title}\n")
+    print("Points: lo = " + ", ".join(f"{k} {v:g}" for k, v in POINTS["low I_CS"].items()))
+    print("; hi = " + ", ".join(f"{k} {v:g}" for k, v in POINTS["high I_CS"].items()) + "\n")
+    print(cv.markdown(result, settings, observables))
+    for tol in (0.01, 0.05):
+        best = cv.cheapest_within(result, tol)
+        what = (
+            "none" if best is None else f"{best['variant']} ({best['cost']:.2f} x the reference's run time)"
+        )
+        print(f"\ncheapest within {100 * tol:.0f} %: {what}")
+    print()
+    return result
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--study", choices=("dt", "length", "sampling"), default="dt")
+    parser.add_argument("--dts", default="2e-7,1.4e-7,1e-7,5e-8,2.5e-8", help="time steps of --study dt [s]")
+    parser.add_argument("--dt", type=float, default=1e-7, help="time step of --study length/sampling [s]")
+    parser.add_argument("--times", default="0.005,0.01,0.02,0.04", help="run lengths of --study length [s]")
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--figure", default=str(ROOT / "docs" / "figures" / "impact_convergence.png"))
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmpname:
+        tmp = Path(tmpname)
+        if args.study == "dt":
+            dts = [float(x) for x in args.dts.split(",")]
+            variants = {f"dt={dt:g}": variant_settings(dt, 0.01, 2e-6) for dt in dts}
+            table = combine(run_variants(variants, args.jobs, tmp), variants)
+            ref = int(table["dt"].idxmin())
+            result = report(table, ["dt"], ref, "Time step (10 ms after release)")
+            path = cv.figure(
+                result, "variant", args.figure, "impact: largest error of sigma_p, D_stop, Z_lost vs run time"
+            )
+            print(f"figure: {path.relative_to(ROOT)}")
+        elif args.study == "length":
+            times = [float(x) for x in args.times.split(",")]
+            variants = {f"T={t * 1e3:g} ms": variant_settings(args.dt, t, 2e-6) for t in times}
+            table = combine(run_variants(variants, args.jobs, tmp), variants)
+            ref = int(table["impact_time"].idxmax())
+            report(table, ["impact_time"], ref, f"Run length after release (dt = {args.dt:g} s)")
+        else:
+            variants = {"sampled 1 us": variant_settings(args.dt, 0.01, 1e-6)}
+            rows = run_variants(variants, args.jobs, tmp)
+            print(f"### sigma_p/sigma_c against the sampling interval (dt = {args.dt:g} s, 10 ms)\n")
+            print("| sampling [us] | " + " | ".join(rows["point"]) + " |")
+            print("|---|" + "---|" * len(rows))
+            for us in (1, 2, 4, 8, 20):
+                cells = []
+                for _, r in rows.iterrows():
+                    stress = pd.read_csv(r["stress_csv"]).iloc[::us]
+                    cells.append(f"{obs.peak_strength(stress)[0] / r['sigma_c']:.3g}")
+                print(f"| {us} | " + " | ".join(cells) + " |")
+            print()
+
+
+if __name__ == "__main__":
+    main()
