@@ -11,6 +11,11 @@ largest samples of a 4 us sampling), D_stop/D_0 and Z_lost.
   reference: the smallest dt.
 - ``--study length``: the run length at one dt (``--dt``), reference the
   longest run.
+- ``--study size``: the agglomerate's size (``--sizes`` particles) at one
+  point (gamma_s 14.4 N/m, eta 10 mPa s, v0 3 m/s, which comes to rest
+  within about 11 ms at 1000 particles), each run until the deposit is at rest
+  (at most 40 ms), at ``--dt``; no reference (a different agglomerate is a
+  different system): the table shows the trend.
 - ``--study sampling``: sigma_p from one run (``--dt``) sampled every
   1 us, subsampled to 2, 4, 8 and 20 us: a reading of the paper, not a
   numerical error (finer sampling finds higher peaks).
@@ -96,6 +101,45 @@ def variant_settings(dt: float, impact_time: float, sample: float) -> dict[str, 
     }
 
 
+def run_sizes(sizes: list[int], dt: float, tmp: Path) -> pd.DataFrame:
+    """One point run to rest with agglomerates of each size (made here with the same settings)."""
+    point = {"gamma": 14.4, "eta": 0.01, "v0": 3.0}
+    rows = []
+    for n in sizes:
+        agg = tmp / f"agg{n}"
+        agg.mkdir(parents=True, exist_ok=True)
+        info = sc.generate_agglomerate(
+            {**AGGLOMERATE, "n": n}, agg / "agglomerate.data", agg / "generator.json"
+        )
+        fixed = {
+            **FIXED,
+            **variant_settings(dt, 0.04, 4e-6),
+            "rest_check_steps": int(round(1e-3 / dt)),
+        }
+        out = tmp / f"n{n}"
+        outputs = {k: str(out / f"{k}.csv") for k in ("summary", "series", "stress")}
+        outputs["params"] = str(out / "params.json")
+        s = sc.run_point(
+            point, fixed, {"timeout_s": 7200}, agg / "agglomerate.data", agg / "generator.json", outputs
+        )
+        r = s.iloc[0]
+        rows.append(
+            {
+                "n": n,
+                "D0 [mm]": 1e3 * float(r["D0"]),
+                "I_CS": float(r["I_CS"]),
+                "sigma_p_over_sigma_c": float(r["sigma_p_over_sigma_c"]),
+                "D_stop_over_D0": float(r["D_stop_over_D0"]),
+                "Z_lost": float(r["Z_lost"]),
+                "at_rest": float(r["at_rest"]),
+                "t_end [ms]": 1e3 * float(r["t_end"]),
+                "wall_seconds": float(r["wall_seconds"]),
+                "packing_fraction": float(info["packing_fraction"]),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
 def run_variants(variants: dict[str, dict[str, float]], jobs: int, tmp: Path) -> pd.DataFrame:
     """Every variant on every point (the agglomerate made once); one row per variant and point."""
     agg = tmp / "agglomerate"
@@ -145,9 +189,12 @@ def report(table: pd.DataFrame, settings: list[str], reference: int, title: str)
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--study", choices=("dt", "length", "sampling"), default="dt")
+    parser.add_argument("--study", choices=("dt", "length", "size", "sampling"), default="dt")
+    parser.add_argument("--sizes", default="250,500,1000,2000", help="particles of --study size")
     parser.add_argument("--dts", default="2e-7,1.4e-7,1e-7,5e-8,2.5e-8", help="time steps of --study dt [s]")
-    parser.add_argument("--dt", type=float, default=1e-7, help="time step of --study length/sampling [s]")
+    parser.add_argument(
+        "--dt", type=float, default=5e-8, help="time step of --study length/size/sampling [s]"
+    )
     parser.add_argument("--times", default="0.005,0.01,0.02,0.04", help="run lengths of --study length [s]")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--figure", default=str(ROOT / "docs" / "figures" / "impact_convergence.png"))
@@ -170,6 +217,16 @@ def main() -> None:
             table = combine(run_variants(variants, args.jobs, tmp), variants)
             ref = int(table["impact_time"].idxmax())
             report(table, ["impact_time"], ref, f"Run length after release (dt = {args.dt:g} s)")
+        elif args.study == "size":
+            table = run_sizes([int(x) for x in args.sizes.split(",")], args.dt, tmp)
+            print(
+                f"### Agglomerate size (gamma_s 14.4 N/m, eta 10 mPa s, v0 3 m/s, dt = {args.dt:g} s, to rest)\n"
+            )
+            print("| " + " | ".join(table.columns) + " |")
+            print("|" + "---|" * len(table.columns))
+            for _, r in table.iterrows():
+                print("| " + " | ".join(f"{v:.4g}" for v in r.to_numpy()) + " |")
+            print()
         else:
             variants = {"sampled 1 us": variant_settings(args.dt, 0.01, 1e-6)}
             rows = run_variants(variants, args.jobs, tmp)

@@ -11,6 +11,7 @@ kept from the previous rewrite.
     .venv/bin/python benchmarks/run_all.py                 # all
     .venv/bin/python benchmarks/run_all.py --only wet_cost,lubrication_dt
     .venv/bin/python benchmarks/run_all.py --list
+    .venv/bin/python benchmarks/run_all.py --saved impact_convergence=out.md   # a saved output
 """
 
 from __future__ import annotations
@@ -51,6 +52,16 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "shear_fragmentation_scale": ([], None, "seed 000 scene: scale-down effects"),
     "raft_engines": ([], None, "seed 002 scene: LIGGGHTS against YADE"),
     "compression_speed": ([], None, "seed 004 scene: plate speed"),
+    "impact_convergence": (
+        ["--study", "dt", "--jobs", "1"],
+        "figures/impact_convergence.png",
+        "seed 003 scene: run time against error (time step)",
+    ),
+    "erosion_convergence": (
+        ["--jobs", "1"],
+        "figures/erosion_convergence.png",
+        "seed 001 scene: run time against error (time step)",
+    ),
 }
 
 
@@ -77,32 +88,41 @@ def machine() -> str:
     )
 
 
-def run(name: str) -> str:
+def run(name: str, saved: Path | None = None) -> str:
+    """Run one benchmark (or take ``saved``, the stdout of the same command run before) and
+    return its markdown block."""
     args, figure, what = BENCHMARKS[name]
     script = script_of(name)
     command = [sys.executable, str(script), *args]
     shown = " ".join([".venv/bin/python", str(script.relative_to(ROOT)), *args])
-    print(f"== {name}: {shown}", flush=True)
-    start = time.perf_counter()
-    proc = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
-    wall = time.perf_counter() - start
-    body = proc.stdout.strip()
+    if saved is not None:
+        body, returncode = saved.read_text().strip(), 0
+        when = _dt.datetime.fromtimestamp(saved.stat().st_mtime).strftime("%Y-%m-%d %H:%M")
+        timing = f"output of a run finished {when}"
+    else:
+        print(f"== {name}: {shown}", flush=True)
+        start = time.perf_counter()
+        proc = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
+        body, returncode = proc.stdout.strip(), proc.returncode
+        timing = f"{time.perf_counter() - start:.0f} s"
     # keep the script's markdown and summary lines, not the engines' chatter
     lines: list[str] = []
     for ln in body.splitlines():
-        if ln.startswith(("== ", "progress:", "figure:")):
+        if ln.startswith(
+            ("== ", "progress:", "figure:", "impact run ", "erosion run ", "agglomerate:", "erosion bed:")
+        ):
             continue
         if ln.startswith("|") and lines and not lines[-1].startswith("|") and lines[-1] != "":
             lines.append("")  # a markdown table needs a blank line before it
         lines.append(ln)
     status = (
         ""
-        if proc.returncode == 0
-        else f"\n\n**failed (exit {proc.returncode})**; last output:\n\n```\n{body[-2000:]}\n```"
+        if returncode == 0
+        else f"\n\n**failed (exit {returncode})**; last output:\n\n```\n{body[-2000:]}\n```"
     )
-    fig = f"\n\n![{name}]({figure})" if figure and proc.returncode == 0 else ""
+    fig = f"\n\n![{name}]({figure})" if figure and returncode == 0 else ""
     return (
-        f"<!-- bench {name} -->\n### {name}: {what}\n\n`{shown}` ({wall:.0f} s)\n\n"
+        f"<!-- bench {name} -->\n### {name}: {what}\n\n`{shown}` ({timing})\n\n"
         + "\n".join(lines)
         + status
         + fig
@@ -128,16 +148,27 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", help="comma-separated names (default: all)")
     parser.add_argument("--list", action="store_true", help="list the benchmarks and exit")
+    parser.add_argument(
+        "--saved",
+        action="append",
+        default=[],
+        metavar="NAME=FILE",
+        help="take NAME's block from FILE, the saved stdout of its command, instead of running it",
+    )
     args = parser.parse_args()
     if args.list:
         for name, (a, _, what) in BENCHMARKS.items():
             print(f"{name}: {what} ({' '.join(a) or 'defaults'})")
         return 0
+    saved = dict(item.split("=", 1) for item in args.saved)
     names = list(BENCHMARKS) if not args.only else [n.strip() for n in args.only.split(",")]
-    unknown = [n for n in names if n not in BENCHMARKS]
+    unknown = [n for n in [*names, *saved] if n not in BENCHMARKS]
     if unknown:
         parser.error(f"unknown benchmark(s) {unknown}; --list shows them")
-    results = {name: run(name) for name in names}
+    if args.saved and not args.only:
+        names = []
+    results = {name: run(name) for name in names if name not in saved}
+    results.update({name: run(name, Path(path)) for name, path in saved.items()})
     rewrite(results)
     print(f"rewrote {DOC}")
     return 0

@@ -1,4 +1,4 @@
-"""Command line: ``agglo doctor | main-job | make | run | dt | analyse | figure``."""
+"""Command line: ``agglo doctor | main-job | validate | make | run | dt | analyse | figure``."""
 
 from __future__ import annotations
 
@@ -197,6 +197,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     job = sub.add_parser("main-job", help="the README's main job (the default sweep of every scene)")
     job.add_argument("--out", default="results/main-job", help="output folder (default: %(default)s)")
+    val = sub.add_parser(
+        "validate",
+        help="run a scene's validation sweep (workflows/config/validate_SCENE.yaml) into docs/validation/",
+    )
+    val.add_argument("scene", choices=("impact", "erosion"))
+    val.add_argument("--cores", type=int, default=None, help="cores for Snakemake (default: all)")
     sub.add_parser("make", help="make an agglomerate or bed (`agglo make --help`)", add_help=False)
     sub.add_parser("run", help="run one scene point (`agglo run --help`)", add_help=False)
     sub.add_parser("dt", help="time-step limits of a LIGGGHTS deck (`agglo dt --help`)", add_help=False)
@@ -222,6 +228,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .mainjob import main_job
 
         return main_job(args.out)
+    if args.command == "validate":
+        from .validation import validate
+
+        return validate(args.scene, cores=args.cores)
     if args.command == "analyse":
         from .commands import analyse
 

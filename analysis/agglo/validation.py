@@ -1,0 +1,195 @@
+"""Validation sweeps: ``agglo validate SCENE`` runs ``workflows/config/validate_<scene>.yaml``
+and writes its results under ``docs/validation/<scene>/`` next to the published fits."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from .paths import repo_root
+
+# scene -> (fit table, master-curve figure), relative to the sweep's results folder
+OUTPUTS: dict[str, tuple[str, str]] = {
+    "impact": ("impact/fit.csv", "figures/impact_master_curves.png"),
+    "erosion": ("erosion/fit.csv", "figures/erosion_master_curve.png"),
+}
+
+
+def fit_markdown(fit: pd.DataFrame) -> str:
+    """The fit table as markdown: quantity, parameter, fitted value ± its standard error, published.
+
+    Parameters
+    ----------
+    fit : pandas.DataFrame
+        Columns ``parameter value stderr published`` and optionally ``quantity``.
+    """
+    head = "| quantity | parameter | fitted (± 1σ) | published |\n|---|---|---|---|"
+    rows = []
+    for _, r in fit.iterrows():
+        value = "not fitted" if pd.isna(r["value"]) else f"{r['value']:.3g} ± {r['stderr']:.2g}"
+        published = "" if pd.isna(r.get("published")) else f"{r['published']:g}"
+        rows.append(f"| {r.get('quantity', '')} | {r['parameter']} | {value} | {published} |")
+    return "\n".join([head, *rows])
+
+
+# readings of seed 003's sigma_p: column -> what it is
+IMPACT_READINGS: dict[str, str] = {
+    "sigma_p": "Eq. 11 over the capillary bonds, five largest samples (the scene's sigma_p)",
+    "sigma_p_all_pairs": "Eq. 11 over every interacting pair, five largest samples",
+    "sigma_p_around_peak": "over the bonds, the five samples around the largest in time",
+    "sigma_p_tau1e-4": "over the bonds, five largest of samples every t g/v0 = 1e-4",
+    "sigma_p_tau1e-3": "over the bonds, five largest of samples every t g/v0 = 1e-3",
+}
+
+
+def impact_readings(runs: list[tuple[pd.Series, pd.DataFrame]], g: float = 9.81) -> pd.DataFrame:
+    """sigma_p/sigma_c of every impact run under each reading of seed 003 (``IMPACT_READINGS``).
+
+    Parameters
+    ----------
+    runs : list of (pandas.Series, pandas.DataFrame)
+        Per run its one-row summary (``gamma eta v0 sigma_c I_CS``) and its stress
+        table (``t sigma_zz sigma_zz_all_pairs``).
+    g : float
+        Gravity, for the sampling intervals given in units of v0/g (the paper's time axis).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``gamma eta v0 I_CS`` and one ``<reading>_over_sigma_c`` column per reading.
+    """
+    from .analysis.impact import peak_strength
+
+    rows = []
+    for run, stress in runs:
+        point = {k: float(run[k]) for k in ("gamma", "eta", "v0")}
+        row = {**point, "I_CS": float(run["I_CS"])}
+        row["sigma_p"] = peak_strength(stress)[0]
+        row["sigma_p_all_pairs"] = peak_strength(stress.assign(sigma_zz=stress["sigma_zz_all_pairs"]))[0]
+        row["sigma_p_around_peak"] = peak_strength(stress, reading="around_peak")[0]
+        dt_sample = float(np.median(np.diff(stress["t"].to_numpy())))
+        for name, tau in (("sigma_p_tau1e-4", 1e-4), ("sigma_p_tau1e-3", 1e-3)):
+            stride = max(int(round(tau * point["v0"] / g / dt_sample)), 1)
+            row[name] = peak_strength(stress.iloc[::stride])[0]
+        for key in IMPACT_READINGS:
+            row[f"{key}_over_sigma_c"] = row.pop(key) / float(run["sigma_c"])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def readings_fits(readings: pd.DataFrame) -> pd.DataFrame:
+    """The quadratic master curve of seed 003 (Eq. 14) fitted to each reading of sigma_p."""
+    from .analysis import fitting
+
+    out = []
+    for key, what in IMPACT_READINGS.items():
+        try:
+            fit = fitting.fit_quadratic(readings["I_CS"], readings[f"{key}_over_sigma_c"])
+            values = dict(zip(fit["parameter"], fit["value"]))
+            errors = dict(zip(fit["parameter"], fit["stderr"]))
+        except (ValueError, RuntimeError, TypeError):
+            values, errors = {}, {}
+        ratio = readings[f"{key}_over_sigma_c"] / fitting.quadratic(readings["I_CS"], 95.0, 8.10, 0.17)
+        out.append(
+            {
+                "reading": key,
+                "what": what,
+                **{p: values.get(p, np.nan) for p in ("a", "b", "c")},
+                **{f"{p}_err": errors.get(p, np.nan) for p in ("a", "b", "c")},
+                "median_over_published": float(np.median(ratio)),
+            }
+        )
+    return pd.DataFrame(out)
+
+
+def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
+    """Copy a finished validation sweep's summary, fit and figure into ``dest`` and write ``fit.md``.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written.
+    """
+    if scene not in OUTPUTS:
+        raise ValueError(f"scene = {scene!r} has no validation sweep: one of {sorted(OUTPUTS)}")
+    results, dest = Path(results), Path(dest)
+    fit_rel, fig_rel = OUTPUTS[scene]
+    sources = {
+        "summary.csv": results / scene / "summary.csv",
+        "fit.csv": results / fit_rel,
+        Path(fig_rel).name: results / fig_rel,
+    }
+    missing = [str(p) for p in sources.values() if not p.exists()]
+    if missing:
+        raise FileNotFoundError(f"the validation sweep of {scene} has not written {missing}")
+    dest.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, src in sources.items():
+        shutil.copyfile(src, dest / name)
+        written.append(dest / name)
+    (dest / "fit.md").write_text(fit_markdown(pd.read_csv(sources["fit.csv"])) + "\n")
+    written.append(dest / "fit.md")
+    if scene == "impact":
+        from .workflow import atomic_write_csv
+
+        runs = [
+            (pd.read_csv(folder / "summary.csv").iloc[0], pd.read_csv(folder / "sigma_zz.csv"))
+            for folder in sorted((results / "impact" / "runs").iterdir())
+            if (folder / "sigma_zz.csv").exists() and (folder / "summary.csv").exists()
+        ]
+        readings = impact_readings(runs)
+        atomic_write_csv(dest / "readings.csv", readings)
+        atomic_write_csv(dest / "readings_fit.csv", readings_fits(readings))
+        written += [dest / "readings.csv", dest / "readings_fit.csv"]
+    return written
+
+
+def validate(scene: str, cores: int | None = None, dest: str | Path | None = None) -> int:
+    """Run the validation sweep of ``scene`` with Snakemake, then :func:`collect` it.
+
+    Parameters
+    ----------
+    scene : str
+        ``impact`` or ``erosion``.
+    cores : int, optional
+        Cores for Snakemake (default: all).
+    dest : str or pathlib.Path, optional
+        Where the results go (default ``docs/validation/<scene>``).
+
+    Returns
+    -------
+    int
+        Exit status of Snakemake (0 when the results were collected).
+    """
+    if scene not in OUTPUTS:
+        raise ValueError(f"scene = {scene!r} has no validation sweep: one of {sorted(OUTPUTS)}")
+    root = repo_root()
+    config = root / "workflows" / "config" / f"validate_{scene}.yaml"
+    results = root / yaml.safe_load(config.read_text())["results"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "--snakefile",
+        str(root / "Snakefile"),
+        "--directory",
+        str(root),
+        "--cores",
+        str(cores) if cores else "all",
+        "--configfile",
+        str(config),
+        "--keep-going",
+        "--rerun-incomplete",
+    ]
+    status = subprocess.call(cmd, cwd=root)
+    if status != 0:
+        return status
+    for path in collect(scene, results, dest or root / "docs" / "validation" / scene):
+        print(f"validation: {path}")
+    return 0
