@@ -172,30 +172,29 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
             "shear_time": 0.1,
             "kn": 1e3,
             "gn": 0.05,
-            "dt": 5e-6,
-            "relax_steps": 2000,
-            "every": 100,
-            "snap_every": 2000,
+            "dt": 2.5e-6,
+            "relax_steps": 4000,
+            "every": 200,
+            "snap_every": 4000,
         },
-        {"timeout_s": 300, "vtk_every": 10000},
+        {"timeout_s": 300, "vtk_every": 20000},
         tmp_path / "bed.data",
         tmp_path / "bed.json",
         out,
     )
     row = summary.iloc[0]
     assert row["sigma_zz"] == pytest.approx(100.0, rel=0.1)
-    # the bed's contact stress from the integrated forces carries a load of the same order,
-    # in the same direction; in this 0.1 s run its time average is not converged: it moved
-    # between 1.1 and 2 sigma_p (sigma_xz_bed between 0.5 and 2.5 times the wall's) when the
-    # shear velocity changed by 1e-6 relative (docs/scenes/erosion.md), while the wall's
-    # sigma_zz stayed within 3 % of sigma_p
-    assert 50.0 < row["sigma_zz_bed"] < 300.0
-    assert row["sigma_xz"] / 3 < row["sigma_xz_bed"] < 3 * row["sigma_xz"]
-    # the dry bed's contacts (compute contact/forces): repulsive, of the order of sigma_p d^2;
-    # |f_t| is not bounded by mu f_n: LIGGGHTS' tangential damping is added unbounded below
-    # the Coulomb limit of the spring (docs/scenes/erosion.md)
+    # the bed's contact stress from the integrated forces carries sigma_p too, and the wall's
+    # shear stress: measured 107-108 Pa and within 4 % of the wall's sigma_xz for shear
+    # velocities 1e-6 and 2e-6 apart (at the old 5e-6 s step, above the tangential contact
+    # limit, sigma_zz_bed had moved between 1.1 and 2 sigma_p: docs/scenes/erosion.md)
+    assert row["sigma_zz_bed"] == pytest.approx(100.0, rel=0.15)
+    assert row["sigma_xz_bed"] == pytest.approx(row["sigma_xz"], rel=0.25)
+    # the dry bed's contacts (compute contact/forces): repulsive, of the order of sigma_p d^2,
+    # their mean tangential force below mu = 0.3 times the mean normal force (measured 0.22;
+    # it was 0.6 above the tangential limit)
     assert row["n_contacts_dry"] > 100
-    assert 0 < row["ft_dry"] < row["fn_dry"]
+    assert 0 < row["ft_dry"] < 0.3 * row["fn_dry"]
     assert 0.1 < row["fn_dry_star"] < 10
     from agglo.pictures import is_blank
 

@@ -30,10 +30,13 @@ def tiny_config(results: Path, **engine: object) -> dict:
                     "eta": 0.1,
                     "v0": 2.0,
                     "drupt_over_dmin": 0.1,
+                    # tests of the workflow, not of the physics: a step of 2/3 of the
+                    # tangential contact limit (stable, 2x the default) keeps them short
+                    "dt": 1e-7,
                     "relax_steps": 500,
                     "impact_time": 0.0015,
-                    "every": 20,
-                    "pair_every": 100,
+                    "every": 40,
+                    "pair_every": 200,
                 },
                 "sweep": {"gamma": [1.0, 14.4], "v0": [1.0, 4.0]},
             }

@@ -1,7 +1,7 @@
 # Default sweep: the README's main job (a few minutes on 2 cores).
-# Scaled down from seed 003: 600 particles instead of 31,470, a 10x larger
-# time step (2e-7 s, ~25 steps per contact period), short runs; see
-# docs/scenes/impact.md.
+# Scaled down from seed 003: 400 particles instead of 31,470, a 2.5x larger
+# time step (5e-8 s, a third of the tangential contact limit of the smallest
+# spheres: docs/scenes/impact.md "Time step"), 10 ms after release.
 results: results
 engine:
   mpi_ranks: 1
@@ -9,7 +9,7 @@ engine:
 scenes:
   impact:
     agglomerate:
-      n: 600
+      n: 400
       d_min: 6.0e-4
       density: 2600.0
       phi: 0.62
@@ -21,13 +21,13 @@ scenes:
       eta: 0.1
       v0: 2.0
       drupt_over_dmin: 0.1
-      dt: 2.0e-7
-      relax_steps: 5000
+      dt: 5.0e-8
+      relax_steps: 20000
       impact_time: 0.01
-      every: 20
+      every: 80
       pair_every: 0
     sweep:
-      gamma: [1.0, 4.0, 14.4]
+      gamma: [1.0, 14.4]
       eta: [0.01, 1.0]
       v0: [1.0, 2.5, 4.0]
   erosion:
@@ -51,13 +51,15 @@ scenes:
       drupt_over_dmin: 0.125
       kn: 1000.0
       gn: 0.05
-      dt: 5.0e-6
-      relax_steps: 5000
+      # 0.65 of the tangential contact limit of the smallest dry spheres
+      # (5e-6 s was above it: docs/scenes/erosion.md "Time step")
+      dt: 2.5e-6
+      relax_steps: 10000
       shear_time: 0.4
-      every: 200
-      snap_every: 2000
+      every: 400
+      snap_every: 4000
     sweep:
-      gamma: [0.036, 0.072, 0.144, 0.288]
+      gamma: [0.036, 0.072, 0.288]
       shear_velocity: [0.1, 0.3, 0.6]
   shear_fragmentation:
     # Scaled down from seed 000 (see docs/scenes/shear_fragmentation.md):
