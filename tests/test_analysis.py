@@ -306,3 +306,19 @@ def test_proximity_pairs_join_particles_within_reach() -> None:
     assert len(proximity_pairs(snap, reach=0.25)) == 3
     with pytest.raises(ValueError, match="reach"):
         proximity_pairs(snap, reach=-1.0)
+
+
+def test_erosion_window_of_a_fast_erosion() -> None:
+    """An agglomerate eroded beyond C_e = 0.6 before the run's steady part (C_e = 2 t on
+    t in [0, 1], steady part from 0.3, C_e > 0.6 from t = 0.305): the window starts at 0.3 x 0.305 and
+    the rate is the slope 2; a slow one keeps the run's steady part."""
+    from agglo.analysis.erosion import erosion_rate, erosion_window_start
+
+    t = np.linspace(0.0, 1.0, 201)
+    fast = 2.0 * t
+    start = erosion_window_start(t, fast, 0.3, 0.3, c_max=0.6)
+    assert start == pytest.approx(0.3 * t[np.argmax(fast > 0.6)], abs=1e-12)  # first sample beyond 0.6
+    assert erosion_rate(t, fast, start, c_max=0.6)[0] == pytest.approx(2.0, rel=1e-9)
+    assert erosion_window_start(t, 0.5 * t, 0.3, 0.3, c_max=0.6) == 0.3
+    with pytest.raises(ValueError, match="first samples"):
+        erosion_window_start(t, np.where(t > 0.005, 1.0, 0.0), 0.3, 0.3, c_max=0.6)

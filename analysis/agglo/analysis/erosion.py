@@ -126,6 +126,34 @@ def erosion_rate(
     return float(coef[0]), err
 
 
+def erosion_window_start(
+    t: np.ndarray, c_e: np.ndarray, t_start: float, steady_fraction: float, c_max: float = 1.0
+) -> float:
+    """Start of the window K_e is fitted over: ``t_start`` (the steady part of the run) when
+    at least 5 samples after it have ``C_e <= c_max``; for an agglomerate eroded beyond
+    ``c_max`` before that, the same fraction of the time it took to reach ``c_max`` (the
+    steady part of its erosion), so that a fast erosion still has a rate.
+
+    Raises
+    ------
+    ValueError
+        When fewer than 3 samples have ``C_e <= c_max`` at all (eroded within the first samples).
+    """
+    t = np.asarray(t, dtype=float)
+    c = np.asarray(c_e, dtype=float)
+    if ((t >= t_start) & (c <= c_max)).sum() >= 5:
+        return float(t_start)
+    below = np.flatnonzero(c > c_max)
+    t_cut = t[below[0]] if len(below) else t[-1]
+    start = float(t[0] + steady_fraction * (t_cut - t[0]))
+    if ((t >= start) & (c <= c_max)).sum() < 3:
+        raise ValueError(
+            f"the agglomerate's C_e exceeded {c_max:g} at t = {t_cut:g} s, within the first samples: "
+            "no erosion rate (sample more often: `every`)"
+        )
+    return start
+
+
 def erosion_steadiness(
     t: np.ndarray | pd.Series, c_e: np.ndarray | pd.Series, t_start: float, c_max: float = 1.0
 ) -> float:
@@ -202,7 +230,10 @@ def summarize(
     (seed 001 Fig. 3), and ``n_contacts_dry`` their number, time averaged
     over the steady part.  The steady flow is taken as
     the part after ``steady_fraction`` of the run; the erosion rate uses it
-    up to ``C_e = 0.6`` (before the agglomerate is used up).
+    up to ``C_e = 0.6`` (before the agglomerate is used up), or, for an
+    agglomerate eroded beyond 0.6 before the steady part, the part after
+    ``steady_fraction`` of the time it took (``K_e_t_start_<name>``, see
+    :func:`erosion_window_start`).
     """
     t = series["t"].to_numpy()
     t_start = t[0] + steady_fraction * (t[-1] - t[0])
@@ -211,11 +242,13 @@ def summarize(
     rates = []
     for name, n in n_wet.items():
         c_e = series[f"eroded_{name}"] / n
-        k, err = erosion_rate(series["t"], c_e, t_start, c_max=0.6)
+        start = erosion_window_start(t, c_e.to_numpy(), t_start, steady_fraction, c_max=0.6)
+        row[f"K_e_t_start_{name}"] = start
+        k, err = erosion_rate(series["t"], c_e, start, c_max=0.6)
         row[f"K_e_{name}"] = k
         row[f"K_e_{name}_err"] = err
-        row[f"K_e_secant_{name}"] = erosion_rate(series["t"], c_e, t_start, c_max=0.6, reading="secant")[0]
-        row[f"K_e_steadiness_{name}"] = erosion_steadiness(series["t"], c_e, t_start, c_max=0.6)
+        row[f"K_e_secant_{name}"] = erosion_rate(series["t"], c_e, start, c_max=0.6, reading="secant")[0]
+        row[f"K_e_steadiness_{name}"] = erosion_steadiness(series["t"], c_e, start, c_max=0.6)
         rates.append(k)
         row[f"C_e_final_{name}"] = float(series[f"eroded_{name}"].iloc[-1] / n)
     row["K_e"] = float(np.mean(rates))
