@@ -270,7 +270,7 @@ def test_at_rest_detector_of_the_impact_deck(
     folder, _ = agglomerate
     variables = {
         "data": str(folder / "agg.data"),
-        "nrelax": 200,
+        "nrelax": 20000,  # 1 ms (the scene default): relaxed, free flight keeps its energy
         "nimpact": 4000,
         "restchunk": 500,
         "restwindow": 3,
