@@ -5,13 +5,13 @@ from __future__ import annotations
 
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import yaml
 
+from .mainjob import snakemake_command
 from .paths import repo_root
 
 # scene -> (fit table, master-curve figure), relative to the sweep's results folder
@@ -172,21 +172,7 @@ def validate(scene: str, cores: int | None = None, dest: str | Path | None = Non
     root = repo_root()
     config = root / "workflows" / "config" / f"validate_{scene}.yaml"
     results = root / yaml.safe_load(config.read_text())["results"]
-    cmd = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "--snakefile",
-        str(root / "Snakefile"),
-        "--directory",
-        str(root),
-        "--cores",
-        str(cores) if cores else "all",
-        "--configfile",
-        str(config),
-        "--keep-going",
-        "--rerun-incomplete",
-    ]
+    cmd = snakemake_command(config, cores)
     status = subprocess.call(cmd, cwd=root)
     if status != 0:
         return status
