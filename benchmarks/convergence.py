@@ -120,3 +120,58 @@ def figure(table: pd.DataFrame, label: str, path: str | Path, title: str) -> Pat
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+def run_outputs(folder: str | Path, tables: Sequence[str]) -> dict[str, str]:
+    """The ``outputs`` mapping a scene's ``run_point`` writes: ``<table>.csv`` each, ``params.json``."""
+    folder = Path(folder)
+    return {**{k: str(folder / f"{k}.csv") for k in tables}, "params": str(folder / "params.json")}
+
+
+def combine(
+    rows: pd.DataFrame, variants: dict[str, dict[str, float]], observables: Sequence[str]
+) -> pd.DataFrame:
+    """One row per variant from one row per variant and point: the variant's settings, the run
+    time summed over the points and each observable of point ``p`` as column ``<observable>_<p>``."""
+    out = []
+    for label, fixed in variants.items():
+        sel = rows[rows["variant"] == label]
+        row: dict[str, float | str] = {
+            "variant": label,
+            **fixed,
+            "wall_seconds": float(sel["wall_seconds"].sum()),
+        }
+        for _, r in sel.iterrows():
+            for o in observables:
+                row[f"{o}_{r['point']}"] = r[o]
+        out.append(row)
+    return pd.DataFrame(out)
+
+
+def report(
+    table: pd.DataFrame,
+    settings: Sequence[str],
+    reference: int,
+    title: str,
+    points: dict[str, dict[str, float]],
+    observables: Sequence[str],
+) -> pd.DataFrame:
+    """Print the errors against the reference (markdown), the points and the cheapest variants
+    within 1 % and 5 %; returns :func:`errors`' table."""
+    columns = [f"{o}_{p}" for p in points for o in observables]
+    result = errors(table, columns, reference)
+    print(f"### {title}\n")
+    print(
+        "Points: "
+        + "; ".join(f"{p} = " + ", ".join(f"{k} {v:g}" for k, v in q.items()) for p, q in points.items())
+    )
+    print()
+    print(markdown(result, settings, columns))
+    for tol in (0.01, 0.05):
+        best = cheapest_within(result, tol)
+        what = (
+            "none" if best is None else f"{best['variant']} ({best['cost']:.2f} x the reference's run time)"
+        )
+        print(f"\ncheapest within {100 * tol:.0f} %: {what}")
+    print()
+    return result

@@ -47,9 +47,7 @@ def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, floa
     """One point under one variant."""
     label, point_name, fixed, bed_dir, out_root = args
     bed = Path(bed_dir)
-    out = Path(out_root) / f"{label}_{point_name}"
-    outputs = {k: str(out / f"{k}.csv") for k in ("summary", "series", "erosion")}
-    outputs["params"] = str(out / "params.json")
+    outputs = cv.run_outputs(Path(out_root) / f"{label}_{point_name}", ("summary", "series", "erosion"))
     s = sc.run_point(
         POINTS[point_name],
         {**FIXED, **fixed},
@@ -96,34 +94,9 @@ def main() -> None:
         ]
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
             rows = pd.DataFrame(list(pool.map(run_one, tasks)))
-    table = []
-    for label, fixed in variants.items():
-        sel = rows[rows["variant"] == label]
-        row: dict[str, float | str] = {
-            "variant": label,
-            **fixed,
-            "wall_seconds": float(sel["wall_seconds"].sum()),
-        }
-        for _, r in sel.iterrows():
-            for o in OBSERVABLES:
-                row[f"{o}_{r['point']}"] = r[o]
-        table.append(row)
-    table = pd.DataFrame(table)
-    observables = [f"{o}_{p}" for p in POINTS for o in OBSERVABLES]
-    result = cv.errors(table, observables, int(table["dt"].idxmin()))
-    print("### Time step (0.4 s of shear)\n")
-    print(
-        "Points: "
-        + "; ".join(f"{p} = " + ", ".join(f"{k} {v:g}" for k, v in q.items()) for p, q in POINTS.items())
-    )
-    print()
-    print(cv.markdown(result, ["dt"], observables))
-    for tol in (0.01, 0.05):
-        best = cv.cheapest_within(result, tol)
-        what = (
-            "none" if best is None else f"{best['variant']} ({best['cost']:.2f} x the reference's run time)"
-        )
-        print(f"\ncheapest within {100 * tol:.0f} %: {what}")
+    table = cv.combine(rows, variants, OBSERVABLES)
+    ref = int(table["dt"].idxmin())
+    result = cv.report(table, ["dt"], ref, "Time step (0.4 s of shear)", POINTS, OBSERVABLES)
     path = cv.figure(
         result, "variant", args.figure, "erosion: largest error of K_e, <f_n>, <f_t>, sigma_zz vs run time"
     )

@@ -50,9 +50,9 @@ AGGLOMERATE = {
     "compaction_steps": 10000,
     "compaction_relax_steps": 3000,
 }
-POINTS = {
-    "low I_CS": {"gamma": 14.4, "eta": 1.0, "v0": 1.0},
-    "high I_CS": {"gamma": 1.0, "eta": 0.01, "v0": 4.0},
+POINTS = {  # low and high I_CS
+    "lo": {"gamma": 14.4, "eta": 1.0, "v0": 1.0},
+    "hi": {"gamma": 1.0, "eta": 0.01, "v0": 4.0},
 }
 FIXED = {"drupt_over_dmin": 0.1}
 OBSERVABLES = ["sigma_p_over_sigma_c", "D_stop_over_D0", "Z_lost"]
@@ -62,9 +62,7 @@ def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, floa
     """One point under one variant; returns the observables (sigma_p at a 4 us sampling)."""
     label, point_name, fixed, agg_dir, out_root = args
     agg = Path(agg_dir)
-    out = Path(out_root) / f"{label}_{point_name.replace(' ', '_')}"
-    outputs = {k: str(out / f"{k}.csv") for k in ("summary", "series", "stress")}
-    outputs["params"] = str(out / "params.json")
+    outputs = cv.run_outputs(Path(out_root) / f"{label}_{point_name}", ("summary", "series", "stress"))
     summary = sc.run_point(
         POINTS[point_name],
         {**FIXED, **fixed},
@@ -116,9 +114,7 @@ def run_sizes(sizes: list[int], dt: float, tmp: Path) -> pd.DataFrame:
             **variant_settings(dt, 0.04, 4e-6),
             "rest_check_steps": int(round(1e-3 / dt)),
         }
-        out = tmp / f"n{n}"
-        outputs = {k: str(out / f"{k}.csv") for k in ("summary", "series", "stress")}
-        outputs["params"] = str(out / "params.json")
+        outputs = cv.run_outputs(tmp / f"n{n}", ("summary", "series", "stress"))
         s = sc.run_point(
             point, fixed, {"timeout_s": 7200}, agg / "agglomerate.data", agg / "generator.json", outputs
         )
@@ -151,42 +147,6 @@ def run_variants(variants: dict[str, dict[str, float]], jobs: int, tmp: Path) ->
     return pd.DataFrame(rows)
 
 
-def combine(rows: pd.DataFrame, variants: dict[str, dict[str, float]]) -> pd.DataFrame:
-    """One row per variant: run time summed over the points, observables per point as columns."""
-    out = []
-    for label, fixed in variants.items():
-        sel = rows[rows["variant"] == label]
-        row: dict[str, float | str] = {
-            "variant": label,
-            **fixed,
-            "wall_seconds": float(sel["wall_seconds"].sum()),
-        }
-        for _, r in sel.iterrows():
-            tag = "lo" if r["point"] == "low I_CS" else "hi"
-            for o in OBSERVABLES:
-                row[f"{o}_{tag}"] = r[o]
-        out.append(row)
-    return pd.DataFrame(out)
-
-
-def report(table: pd.DataFrame, settings: list[str], reference: int, title: str) -> pd.DataFrame:
-    """Errors against the reference, the markdown table and the cheapest variants."""
-    observables = [f"{o}_{tag}" for tag in ("lo", "hi") for o in OBSERVABLES]
-    result = cv.errors(table, observables, reference)
-    print(f"### {title}\n")
-    print("Points: lo = " + ", ".join(f"{k} {v:g}" for k, v in POINTS["low I_CS"].items()))
-    print("; hi = " + ", ".join(f"{k} {v:g}" for k, v in POINTS["high I_CS"].items()) + "\n")
-    print(cv.markdown(result, settings, observables))
-    for tol in (0.01, 0.05):
-        best = cv.cheapest_within(result, tol)
-        what = (
-            "none" if best is None else f"{best['variant']} ({best['cost']:.2f} x the reference's run time)"
-        )
-        print(f"\ncheapest within {100 * tol:.0f} %: {what}")
-    print()
-    return result
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--study", choices=("dt", "length", "size", "sampling"), default="dt")
@@ -204,9 +164,9 @@ def main() -> None:
         if args.study == "dt":
             dts = [float(x) for x in args.dts.split(",")]
             variants = {f"dt={dt:g}": variant_settings(dt, 0.01, 2e-6) for dt in dts}
-            table = combine(run_variants(variants, args.jobs, tmp), variants)
+            table = cv.combine(run_variants(variants, args.jobs, tmp), variants, OBSERVABLES)
             ref = int(table["dt"].idxmin())
-            result = report(table, ["dt"], ref, "Time step (10 ms after release)")
+            result = cv.report(table, ["dt"], ref, "Time step (10 ms after release)", POINTS, OBSERVABLES)
             path = cv.figure(
                 result, "variant", args.figure, "impact: largest error of sigma_p, D_stop, Z_lost vs run time"
             )
@@ -214,9 +174,10 @@ def main() -> None:
         elif args.study == "length":
             times = [float(x) for x in args.times.split(",")]
             variants = {f"T={t * 1e3:g} ms": variant_settings(args.dt, t, 2e-6) for t in times}
-            table = combine(run_variants(variants, args.jobs, tmp), variants)
+            table = cv.combine(run_variants(variants, args.jobs, tmp), variants, OBSERVABLES)
             ref = int(table["impact_time"].idxmax())
-            report(table, ["impact_time"], ref, f"Run length after release (dt = {args.dt:g} s)")
+            title = f"Run length after release (dt = {args.dt:g} s)"
+            cv.report(table, ["impact_time"], ref, title, POINTS, OBSERVABLES)
         elif args.study == "size":
             table = run_sizes([int(x) for x in args.sizes.split(",")], args.dt, tmp)
             print(

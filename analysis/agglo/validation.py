@@ -95,7 +95,10 @@ def readings_fits(readings: pd.DataFrame) -> pd.DataFrame:
             errors = dict(zip(fit["parameter"], fit["stderr"]))
         except (ValueError, RuntimeError, TypeError):
             values, errors = {}, {}
-        ratio = readings[f"{key}_over_sigma_c"] / fitting.quadratic(readings["I_CS"], 95.0, 8.10, 0.17)
+        pub = fitting.PUBLISHED["impact_strength"]
+        ratio = readings[f"{key}_over_sigma_c"] / fitting.quadratic(
+            readings["I_CS"], pub["a"], pub["b"], pub["c"]
+        )
         out.append(
             {
                 "reading": key,
