@@ -302,3 +302,83 @@ def test_at_rest_detector_of_the_impact_deck(
     else:
         assert (rest, step) == (0, 4000)
         assert float(words[5]) == pytest.approx(1.0, rel=0.05)  # free flight keeps its energy
+
+
+@pytest.mark.parametrize("vntol, stops", [(1e-2, True), (1e-12, False)])
+def test_shape_at_rest_detector_of_the_impact_deck(
+    tmp_path: Path,
+    agglo_launcher: Path,
+    agglomerate: tuple[Path, dict],
+    vntol: float,
+    stops: bool,
+) -> None:
+    """At rest in shape (restshape 1): the free flight of the energy test above, whose kinetic
+    energy never falls (the energy criterion never stops it), is at rest in shape once the
+    bridged pairs' mean relative normal speed (the time series' vn_bonds, averaged over each
+    chunk's samples) has been below vntol x v0 at three checks in a row without a lost bridge: the run stops
+    at the first such check; with vntol below the relaxed agglomerate's residual motion it
+    runs to its maximum."""
+    folder, _ = agglomerate
+    variables = {
+        "data": str(folder / "agg.data"),
+        "nrelax": 20000,
+        "nimpact": 4000,
+        "restchunk": 500,
+        "restwindow": 3,
+        "restshape": 1,
+        "vntol": vntol,
+        "v0": 0.2,
+        "g": 0.0,
+        "hdrop": 5e-3,
+        "every": 100,
+        "dt": 5e-8,
+    }
+    deck = Path(__file__).resolve().parents[1] / "workflows" / "decks" / "impact.in"
+    run_deck(deck, tmp_path, variables, timeout=120)
+    words = (tmp_path / "rest.txt").read_text().split()
+    rest, step = int(words[1]), int(words[3])
+    series = pd.read_csv(tmp_path / "timeseries.txt", sep=r"\s+")
+    by_step = series.set_index((series["t"] / 5e-8).round().astype(int))
+    from agglo.io import read_dump
+
+    at_release = float(read_dump(tmp_path / "release.dump")["c_br[2]"].sum())
+    lost = [at_release] + [by_step["lost"].loc[500 * i] for i in range(1, step // 500 + 1)]
+    # the speed of a check: the mean of the chunk's five samples (every 100 steps)
+    speed = [0.0] + [
+        float(by_step["vn_bonds"].loc[[500 * (i - 1) + 100 * k for k in range(1, 6)]].mean())
+        for i in range(1, step // 500 + 1)
+    ]
+    calm = [False] + [v <= vntol * 0.2 for v in speed[1:]]
+    assert float(words[7]) == pytest.approx(speed[-1] / 0.2, rel=1e-6)
+    assert float(words[5]) == pytest.approx(1.0, rel=0.05)  # free flight: the energy is kept
+    assert (by_step["vn_bonds"] > 0).all()  # a relaxed agglomerate still moves inside
+    if stops:
+        first = next(
+            i for i in range(3, len(lost)) if len(set(lost[i - 3 : i + 1])) == 1 and all(calm[i - 2 : i + 1])
+        )
+        assert (rest, step) == (1, 500 * first) and step < 4000
+    else:
+        assert (rest, step) == (0, 4000)
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        ({"rest_criterion": "calm"}, "rest_criterion = 'calm' is not allowed"),
+        (
+            {"rest_criterion": "shape", "rest_check_steps": 1000, "every": 300},
+            "rest_check_steps = 1000 is not a multiple of every = 300",
+        ),
+    ],
+)
+def test_rest_settings_that_the_deck_cannot_run_are_refused(
+    agglomerate: tuple[Path, dict], extra: dict, message: str
+) -> None:
+    """An unknown at-rest criterion, and a shape test whose checks fall between the time
+    series' samples (the force passes it reads), stop with the parameter named."""
+    folder, info = agglomerate
+    with pytest.raises(ValueError, match=message.replace("(", r"\(")):
+        deck_variables({**_impact_params(), **extra}, info, str(folder / "agg.data"))
+    # energy-based checks need no alignment with the samples
+    ok = deck_variables({**_impact_params(), "rest_check_steps": 1000, "every": 300}, info, "x")
+    assert ok["restshape"] == 0 and ok["restchunk"] == 1000

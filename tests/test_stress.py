@@ -21,6 +21,7 @@ from agglo.liggghts import run_deck
 from conftest import DECKS
 
 DECK = DECKS / "stress_identity.in"
+DT_BRIDGED = 2e-7  # the time step of contact_forces_bridged.in
 COMPONENTS = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]  # xx yy zz xy xz yz
 
 
@@ -179,12 +180,13 @@ def test_contact_forces_of_the_bridged_pairs_and_their_tensor(
     force on B and the contact's the force on C: at every step W_bridged = (x_B - x_A) (x)
     f_B and W_all = W_bridged + (x_C - x_A) (x) f_C, to 1e-9 of their size; the bridged
     count is 1 while f_B is not zero, the touching count 1 while C overlaps A.  np 2 puts B
-    on the other rank (a ghost pair counted half on each)."""
+    on the other rank (a ghost pair counted half on each).  The mean relative normal speed
+    <|v_n|> is that of the pairs counted, from the half-step velocities."""
     out = run_deck(DECKS / "contact_forces_bridged.in", tmp_path, {"n": 1200}, nprocs=ranks, timeout=60)
     rows = {}
     for line in out.output.splitlines():
         parts = line.split()
-        if len(parts) == 17 and parts[0].isdigit():
+        if len(parts) == 19 and parts[0].isdigit():
             rows[int(parts[0])] = np.array([float(p) for p in parts[1:]])
     assert sorted(rows) == list(range(1201))
     frames = {int(s): f.set_index("id") for s, f in read_dump(tmp_path / "pos.dump").groupby("step")}
@@ -207,6 +209,17 @@ def test_contact_forces_of_the_bridged_pairs_and_their_tensor(
         np.testing.assert_allclose(w_br, bridge, rtol=0, atol=1e-9 * scale, err_msg=f"step {step}")
         np.testing.assert_allclose(w_all, bridge + contact, rtol=0, atol=1e-9 * scale, err_msg=f"step {step}")
         assert fnl_br == pytest.approx(float(bridge[:3].sum()), rel=1e-9, abs=1e-300)  # f.l, the trace
+        # <|v_n|>: a step's force pass sees velocity Verlet's half-step velocities, v - dt/2 f/m
+        # of the dumped end-of-step ones; the setup pass (step 0) the dumped ones
+        half = 0.5 * DT_BRIDGED if step > 0 else 0.0
+        v = {
+            k: pos.loc[k, ["vx", "vy", "vz"]].to_numpy() - half * f[k] / pos.loc[k, "mass"] for k in (1, 2, 3)
+        }
+
+        vn = {k: abs(float(np.dot(v[k] - v[1], (x[k] - x[1]) / np.linalg.norm(x[k] - x[1])))) for k in (2, 3)}
+        speeds = [vn[2]] * int(held) + [vn[3]] * int(touching)
+        assert row[16] == pytest.approx(np.mean(speeds) if speeds else 0.0, rel=1e-9, abs=1e-15), step
+        assert row[17] == pytest.approx(vn[2] if held else 0.0, rel=1e-9, abs=1e-15), step
         assert n_br == int(held) and n_touch == int(touching) and n_all == int(held) + int(touching), step
         if held and touching:
             phases["bridge and contact"] += 1

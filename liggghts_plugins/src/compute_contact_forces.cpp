@@ -45,7 +45,7 @@ ComputeContactForces::ComputeContactForces(LAMMPS *lmp, int &iarg, int narg, cha
   size_vector = NV;
   extvector = -1;
   for (int k = 0; k < NV; ++k) extlist_[k] = 1;
-  extlist_[1] = extlist_[2] = extlist_[3] = 0;  // the means
+  extlist_[1] = extlist_[2] = extlist_[3] = extlist_[11] = 0;  // the means
   extlist = extlist_;
   vector = values_;
   timeflag = 1;  // matchstep: the virial is computed on the steps the compute is wanted
@@ -101,6 +101,10 @@ void ComputeContactForces::add_pair(const void *pair, int i, int j, int nlocal, 
   sums_[8] += w * delx * fy;
   sums_[9] += w * delx * fz;
   sums_[10] += w * dely * fz;
+  // relative normal speed (v_i - v_j).n with the velocities the force pass sees (half a step
+  // ahead of the positions in velocity Verlet): zero for any rigid motion of the pair
+  const double *vi = atom->v[i], *vj = atom->v[j];
+  sums_[11] += w * std::fabs((vi[0] - vj[0]) * nx + (vi[1] - vj[1]) * ny + (vi[2] - vj[2]) * nz);
 }
 
 void ComputeContactForces::compute_vector() {
@@ -118,5 +122,6 @@ void ComputeContactForces::compute_vector() {
   MPI_Allreduce(sums_, all, NV, MPI_DOUBLE, MPI_SUM, world);
   values_[0] = all[0];
   for (int k = 1; k < 4; ++k) values_[k] = all[0] > 0. ? all[k] / all[0] : 0.;
-  for (int k = 4; k < NV; ++k) values_[k] = all[k];
+  for (int k = 4; k < 11; ++k) values_[k] = all[k];
+  values_[11] = all[0] > 0. ? all[11] / all[0] : 0.;
 }

@@ -22,6 +22,11 @@
  *   [6..11] W_ab = sum l_a f_b over the pairs counted, ab = xx yy zz xy xz yz
  *       (extensive; l = x_i - x_j, f the force on i: > 0 in compression;
  *       sigma = W / V, with `contacts all` the pair virial's components)
+ *   [12] <|v_n|> mean relative normal speed |(v_i - v_j).n| of the pairs counted,
+ *       with the velocities of the force pass (half a step after the last
+ *       positions' velocities in velocity Verlet); zero for a rigid motion of
+ *       the pairs (translation, rotation), so the deformation rate of a
+ *       cluster, not its motion as a body (the impact deck's shape at-rest test)
  * The forces are the pair style's total pair force (contact, friction,
  * cohesion, lubrication); walls (fix wall/gran, meshes) are not pairs.
  */
@@ -49,7 +54,7 @@ class ComputeContactForces : public Compute {
 
  private:
   enum { TOUCHING, ALL, BRIDGED };
-  static const int NV = 11;
+  static const int NV = 12;
   int select_;
   const void *pair_;
   bigint pass_step_;

@@ -29,6 +29,7 @@ TIMESERIES_COLUMNS = [
     "vy_cm",
     "ke",
     "ke_rot",
+    "vn_bonds",
 ]
 STRESS_PAIRS = ("bonds", "all")
 PEAK_READINGS = ("largest", "around_peak")

@@ -38,7 +38,10 @@ FIXED_DEFAULTS: dict[str, float] = {
     "rest_window": 5,
     "rest_ke_tol": 1e-4,
     "rest_z_tol": 1e-3,
+    "rest_vn_tol": 1e-4,
 }
+# at-rest criteria of the impact deck (rest_criterion): kinetic energy, or shape
+REST_CRITERIA = ("energy", "shape")
 AGGLOMERATE_DEFAULTS: dict[str, float] = {
     "density": 2600.0,
     "phi": 0.62,
@@ -114,6 +117,19 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
     d_min = float(info["d_min"])
     m_min = float(info["density"]) * math.pi / 6 * d_min**3
     dt = float(params["dt"])
+    criterion = str(params.get("rest_criterion", REST_CRITERIA[0]))
+    if criterion not in REST_CRITERIA:
+        raise ValueError(
+            f"impact run: rest_criterion = {criterion!r} is not allowed (use one of {REST_CRITERIA})"
+        )
+    chunk, every = int(params.get("rest_check_steps", FIXED_DEFAULTS["rest_check_steps"])), int(
+        params["every"]
+    )
+    if criterion == "shape" and chunk > 0 and chunk % every:
+        raise ValueError(
+            f"impact run: rest_check_steps = {chunk} is not a multiple of every = {every}, which "
+            "rest_criterion 'shape' needs (the check reads the time series' force pass)"
+        )
     return {
         "data": data,
         "gamma": float(params["gamma"]),
@@ -135,10 +151,12 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
         "every": int(params["every"]),
         "pairevery": int(params["pair_every"]),
         "skin": 0.2 * d_min,
-        "restchunk": int(params.get("rest_check_steps", FIXED_DEFAULTS["rest_check_steps"])),
+        "restchunk": chunk,
         "restwindow": int(params.get("rest_window", FIXED_DEFAULTS["rest_window"])),
         "ketol": float(params.get("rest_ke_tol", FIXED_DEFAULTS["rest_ke_tol"])),
         "ztol": float(params.get("rest_z_tol", FIXED_DEFAULTS["rest_z_tol"])),
+        "restshape": int(criterion == "shape"),
+        "vntol": float(params.get("rest_vn_tol", FIXED_DEFAULTS["rest_vn_tol"])),
     }
 
 
