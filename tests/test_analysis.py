@@ -288,7 +288,7 @@ def test_peak_strength_readings_differ_where_the_peak_is_a_spike() -> None:
 def test_proximity_pairs_join_particles_within_reach() -> None:
     """Unequal spheres: 1-2 touch (overlap), 2-3 at a gap of 0.05 (within reach 0.1), 3-4 at
     0.2 (beyond); the deposit is the cluster {1, 2, 3}, from the bottom of 1 to the top of 3."""
-    from agglo.analysis.impact import deposit_height, proximity_pairs
+    from agglo.analysis.impact import deposit_height, deposit_members, proximity_pairs
 
     snap = pd.DataFrame(
         {
@@ -303,6 +303,7 @@ def test_proximity_pairs_join_particles_within_reach() -> None:
     pairs = proximity_pairs(snap, reach=0.1)
     assert sorted(map(tuple, pairs[["id_i", "id_j"]].to_numpy().tolist())) == [(1, 2), (2, 3)]
     assert deposit_height(snap, pairs) == pytest.approx(4.95 - 0.0)
+    assert list(deposit_members(snap, pairs)["id"]) == [1, 2, 3]
     assert len(proximity_pairs(snap, reach=0.25)) == 3
     with pytest.raises(ValueError, match="reach"):
         proximity_pairs(snap, reach=-1.0)

@@ -243,6 +243,8 @@ def test_impact_run_under_mpi_matches_serial(
         ).iloc[0]
     assert rows[2]["v_i"] == pytest.approx(rows[1]["v_i"], rel=1e-4)
     assert rows[2]["D0"] == pytest.approx(rows[1]["D0"], rel=1e-3)
+    # 1.2 ms after the release the agglomerate has just touched the plane: one piece
+    assert rows[1]["deposit_fraction"] == rows[2]["deposit_fraction"] == 1.0
     # the bond network at release is the same (the stress peaks of an
     # 80-particle agglomerate are too chaotic to compare across decompositions)
     release = {n: pd.read_csv(tmp_path / f"np{n}" / "stress.csv").iloc[0] for n in (1, 2)}
@@ -314,7 +316,7 @@ def test_shape_at_rest_detector_of_the_impact_deck(
 ) -> None:
     """At rest in shape (restshape 1): the free flight of the energy test above, whose kinetic
     energy never falls (the energy criterion never stops it), is at rest in shape once the
-    bridged pairs' mean relative normal speed (the time series' vn_bonds, averaged over each
+    interacting pairs' mean relative normal speed (the time series' vn_all, averaged over each
     chunk's samples) has been below vntol x v0 at three checks in a row without a lost bridge: the run stops
     at the first such check; with vntol below the relaxed agglomerate's residual motion it
     runs to its maximum."""
@@ -345,13 +347,13 @@ def test_shape_at_rest_detector_of_the_impact_deck(
     lost = [at_release] + [by_step["lost"].loc[500 * i] for i in range(1, step // 500 + 1)]
     # the speed of a check: the mean of the chunk's five samples (every 100 steps)
     speed = [0.0] + [
-        float(by_step["vn_bonds"].loc[[500 * (i - 1) + 100 * k for k in range(1, 6)]].mean())
+        float(by_step["vn_all"].loc[[500 * (i - 1) + 100 * k for k in range(1, 6)]].mean())
         for i in range(1, step // 500 + 1)
     ]
     calm = [False] + [v <= vntol * 0.2 for v in speed[1:]]
     assert float(words[7]) == pytest.approx(speed[-1] / 0.2, rel=1e-6)
     assert float(words[5]) == pytest.approx(1.0, rel=0.05)  # free flight: the energy is kept
-    assert (by_step["vn_bonds"] > 0).all()  # a relaxed agglomerate still moves inside
+    assert (by_step["vn_all"] > 0).all()  # a relaxed agglomerate still moves inside
     if stops:
         first = next(
             i for i in range(3, len(lost)) if len(set(lost[i - 3 : i + 1])) == 1 and all(calm[i - 2 : i + 1])

@@ -30,7 +30,7 @@ scenes:
       impact_time: 0.08
       rest_check_steps: 20000
       rest_window: 5
-      # at rest in shape: the bridged pairs' mean relative normal speed below
+      # at rest in shape: the interacting pairs' mean relative normal speed below
       # 1e-4 v0 and no bridge lost for 5 ms (a deposit that rolls as a body,
       # fragments in flight, never meet a kinetic-energy test)
       rest_criterion: shape

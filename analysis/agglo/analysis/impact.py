@@ -30,6 +30,7 @@ TIMESERIES_COLUMNS = [
     "ke",
     "ke_rot",
     "vn_bonds",
+    "vn_all",
 ]
 STRESS_PAIRS = ("bonds", "all")
 PEAK_READINGS = ("largest", "around_peak")
@@ -196,6 +197,15 @@ def proximity_pairs(snapshot: pd.DataFrame, reach: float) -> pd.DataFrame:
     return pd.DataFrame({"id_i": ids[keep[:, 0]], "id_j": ids[keep[:, 1]]})
 
 
+def deposit_members(snapshot: pd.DataFrame, pairs: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The rows of a per-atom snapshot that make the deposit (:func:`deposit_height`'s selection):
+    the largest cluster of ``pairs`` or, without pairs, the particles that still hold a bridge."""
+    if pairs is not None and len(pairs):
+        members = largest_cluster(snapshot["id"].to_numpy(), pairs)
+        return snapshot[snapshot["id"].isin(members)]
+    return snapshot[snapshot["c_br[1]"] >= 1]
+
+
 def deposit_height(snapshot: pd.DataFrame, pairs: pd.DataFrame | None = None) -> float:
     """Height D of the agglomerate in a per-atom snapshot.
 
@@ -211,11 +221,7 @@ def deposit_height(snapshot: pd.DataFrame, pairs: pd.DataFrame | None = None) ->
     pairs : pandas.DataFrame, optional
         Columns ``id_i id_j`` of the interacting pairs at the snapshot's step.
     """
-    if pairs is not None and len(pairs):
-        members = largest_cluster(snapshot["id"].to_numpy(), pairs)
-        held = snapshot[snapshot["id"].isin(members)]
-    else:
-        held = snapshot[snapshot["c_br[1]"] >= 1]
+    held = deposit_members(snapshot, pairs)
     if held.empty:
         return float("nan")
     return float((held["z"] + held["radius"]).max() - (held["z"] - held["radius"]).min())
@@ -303,7 +309,7 @@ def summarize(
 ) -> pd.DataFrame:
     """One-row summary of an impact run.
 
-    Columns: ``v_i t_i D0 D_stop_over_D0 Z_lost sigma_p sigma_p_std sigma_c
+    Columns: ``v_i t_i D0 D_stop_over_D0 D_stop_all_over_D0 deposit_fraction Z_lost sigma_p sigma_p_std sigma_c
     sigma_p_over_sigma_c N_b_peak sigma_p_all_pairs sigma_p_around_peak gdot
     Ca St I_CS``.  ``Z_lost`` counts the bridges lost since the drop
     started, per particle (each lost bridge counts for both particles, as a
@@ -319,17 +325,23 @@ def summarize(
     the largest cluster of particles closer than ``reach`` in the ``release``
     and ``final`` snapshots (:func:`deposit_height`): particles and fragments
     that rebound or fly off do not count; ``D_stop_all_over_D0`` keeps the
-    height of all particles (the series' lowest and highest point).  Without
-    ``reach`` both come from the series.
+    height of all particles (the series' lowest and highest point), and
+    ``deposit_fraction`` is the share of the particles in that final cluster
+    (small: the agglomerate shattered, and D_stop is the height of its
+    largest piece).  Without ``reach`` both heights come from the series
+    (and ``deposit_fraction`` is NaN).
     """
     v_i, t_i = impact_velocity(series, g)
     d0_all = float(series["z_top"].iloc[0] - series["z_low"].iloc[0])
     d_stop_all = float(series["z_top"].iloc[-1] - series["z_low"].iloc[-1])
     if reach is not None:
         d0 = deposit_height(release, proximity_pairs(release, reach))
-        d_stop = deposit_height(final, proximity_pairs(final, reach))
+        final_pairs = proximity_pairs(final, reach)
+        d_stop = deposit_height(final, final_pairs)
+        fraction = len(deposit_members(final, final_pairs)) / n_particles
     else:
         d0, d_stop = d0_all, d_stop_all
+        fraction = float("nan")
     z_lost = float((series["lost"].iloc[-1] - series["lost"].iloc[0]) / n_particles)
     if "W_zz_bonds" in series:
         stress = sigma_zz_series(series, volume, "bonds")
@@ -354,6 +366,7 @@ def summarize(
                 "D0": d0,
                 "D_stop_over_D0": d_stop / d0,
                 "D_stop_all_over_D0": d_stop_all / d0_all,
+                "deposit_fraction": fraction,
                 "Z_lost": z_lost,
                 "sigma_p": s_p,
                 "sigma_p_std": s_p_std,
