@@ -11,7 +11,8 @@ draws error against run time.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -174,4 +175,55 @@ def report(
         )
         print(f"\ncheapest within {100 * tol:.0f} %: {what}")
     print()
+    return result
+
+
+def axis_variants(
+    defaults: dict[str, float], axes: dict[str, Sequence[float]], reference: dict[str, float]
+) -> dict[str, dict[str, float]]:
+    """Variants of a study over several settings at once: the scene's defaults, each setting
+    varied alone over its values (the others at their defaults), and the reference (every
+    setting at its most accurate value, ``reference``).  Labels ``default``, ``<name>=<value>``
+    and ``reference``; every variant carries every setting."""
+    out: dict[str, dict[str, float]] = {"default": dict(defaults)}
+    for name, values in axes.items():
+        if name not in defaults:
+            raise ValueError(f"axis {name!r} has no default among {sorted(defaults)}")
+        for v in values:
+            if v != defaults[name]:
+                out[f"{name}={v:g}"] = {**defaults, name: v}
+    out["reference"] = {**defaults, **reference}
+    return out
+
+
+def run_variants(
+    run_one: Callable[[tuple], dict[str, float | str]],
+    variants: dict[str, dict[str, float]],
+    points: Sequence[str],
+    jobs: int,
+    *extra: str,
+) -> pd.DataFrame:
+    """Every variant on every point through ``run_one((label, point, settings, *extra))`` (a
+    module-level function: it runs in a process pool of ``jobs``); one row per variant and point."""
+    tasks = [(label, p, fixed, *extra) for label, fixed in variants.items() for p in points]
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        return pd.DataFrame(list(pool.map(run_one, tasks)))
+
+
+def axis_study(
+    rows: pd.DataFrame,
+    variants: dict[str, dict[str, float]],
+    points: dict[str, dict[str, float]],
+    observables: Sequence[str],
+    title: str,
+    figure_path: str | Path,
+    figure_title: str,
+) -> pd.DataFrame:
+    """:func:`combine`, :func:`report` against the ``reference`` variant and :func:`figure`
+    of an :func:`axis_variants` study; prints the figure's path, returns the errors' table."""
+    table = combine(rows, variants, observables)
+    ref = int(table.index[table["variant"] == "reference"][0])
+    result = report(table, ["variant"], ref, title, points, observables)
+    path = figure(result, "variant", figure_path, figure_title)
+    print(f"figure: {path.name}\n")
     return result

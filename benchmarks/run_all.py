@@ -39,10 +39,11 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
         "richefeu/capillary/viscous on a lattice block",
     ),
     "wet_cost": (["--n", "5730", "--steps", "3000", "--repeat", "3"], None, "wet models, same pairs as dry"),
+    "machine_scaling": ([], None, "the machine: what two processes at once get (2-rank ceiling)"),
     "wet_cost_21k_np2": (
-        ["--n", "21000", "--steps", "1000", "--repeat", "1", "--np", "2"],
+        ["--n", "21000", "--steps", "3000", "--repeat", "2", "--np", "1,2"],
         None,
-        "wet models, 21 000 spheres, 2 ranks",
+        "wet models, 21 000 spheres, serial and 2 ranks (speed-up)",
     ),
     "lubrication_dt": ([], None, "lubrication schemes: error against dt, isolated pair"),
     "lubrication_packing": ([], None, "lubrication schemes: error against dt in a packing"),
@@ -61,6 +62,26 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
         ["--jobs", "1"],
         "figures/erosion_convergence.png",
         "seed 001 scene: run time against error (time step)",
+    ),
+    "erosion_sensitivity": (
+        ["--jobs", "2"],
+        None,
+        "seed 001 scene: contact stiffness and liquid volume against the erosion rate",
+    ),
+    "shear_fragmentation_convergence": (
+        ["--jobs", "1"],
+        "figures/shear_fragmentation_convergence.png",
+        "seed 000 scene: run time against error (time step, run length)",
+    ),
+    "raft_convergence": (
+        ["--jobs", "1"],
+        "figures/raft_convergence.png",
+        "seed 002 scene: run time against error (time step, sampled strain)",
+    ),
+    "compression_convergence": (
+        ["--jobs", "1"],
+        "figures/compression_convergence.png",
+        "seed 004 scene: run time against error (time step, plate speed)",
     ),
 }
 

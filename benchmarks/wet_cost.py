@@ -8,7 +8,7 @@ contacts; LIGGGHTS' own easo/capillary/viscous on the same particles in the
 same script.  Each case runs ``--repeat`` times round-robin; the best loop
 time (and pair time) is reported as a ratio to plain Hertz + history.
 
-    .venv/bin/python benchmarks/wet_cost.py [--n 5730] [--steps 3000] [--repeat 3] [--np 1]
+    .venv/bin/python benchmarks/wet_cost.py [--n 5730] [--steps 3000] [--repeat 3] [--np 1 | --np 1,2]
 """
 
 from __future__ import annotations
@@ -65,35 +65,51 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=5730)
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--np", type=int, default=1, dest="nprocs")
+    parser.add_argument(
+        "--np", default="1", dest="nprocs", help="MPI ranks, or a list (1,2): one table each and the speed-up"
+    )
     args = parser.parse_args()
+    ranks = [int(x) for x in str(args.nprocs).split(",")]
     with tempfile.TemporaryDirectory() as tmp:
         data = Path(tmp) / "ball.data"
         n = make_ball(args.n, data)
-        best = {k: (np.inf, np.inf) for k in CASES}
-        pairs: dict[str, tuple[float, float]] = {}
-        for rep in range(args.repeat):
-            for name, case in CASES.items():
-                out = run_deck(
-                    DECK,
-                    Path(tmp) / f"{rep}",
-                    {"data": data, "nsteps": args.steps, **case},
-                    nprocs=args.nprocs,
-                    timeout=1800,
+        loops: dict[int, dict[str, float]] = {}
+        for nprocs in ranks:
+            best = {k: (np.inf, np.inf) for k in CASES}
+            pairs: dict[str, tuple[float, float]] = {}
+            for rep in range(args.repeat):
+                for name, case in CASES.items():
+                    out = run_deck(
+                        DECK,
+                        Path(tmp) / f"{nprocs}_{rep}",
+                        {"data": data, "nsteps": args.steps, **case},
+                        nprocs=nprocs,
+                        timeout=1800,
+                    )
+                    loop, pair = times(out.output)
+                    pairs[name] = counts(out.output)
+                    best[name] = (min(best[name][0], loop), min(best[name][1], pair))
+            loops[nprocs] = {name: loop for name, (loop, _) in best.items()}
+            base_loop, base_pair = best[next(iter(CASES))]
+            print(f"{n} spheres, {args.steps} steps, {nprocs} rank(s), best of {args.repeat}")
+            print("| case | loop time [s] | ratio | pair time [s] | pair ratio | contacts | bridges |")
+            print("|---|---|---|---|---|---|---|")
+            for name, (loop, pair) in best.items():
+                nc, nb = pairs[name]
+                print(
+                    f"| {name} | {loop:.3f} | {loop / base_loop:.2f} | {pair:.3f} | {pair / base_pair:.2f} "
+                    f"| {nc / 2:.0f} | {nb / 2:.0f} |"
                 )
-                loop, pair = times(out.output)
-                pairs[name] = counts(out.output)
-                best[name] = (min(best[name][0], loop), min(best[name][1], pair))
-        base_loop, base_pair = best[next(iter(CASES))]
-        print(f"{n} spheres, {args.steps} steps, {args.nprocs} rank(s), best of {args.repeat}")
-        print("| case | loop time [s] | ratio | pair time [s] | pair ratio | contacts | bridges |")
-        print("|---|---|---|---|---|---|---|")
-        for name, (loop, pair) in best.items():
-            nc, nb = pairs[name]
-            print(
-                f"| {name} | {loop:.3f} | {loop / base_loop:.2f} | {pair:.3f} | {pair / base_pair:.2f} "
-                f"| {nc / 2:.0f} | {nb / 2:.0f} |"
-            )
+            print()
+        if len(ranks) > 1:
+            first = ranks[0]
+            print(f"Speed-up against {first} rank(s) (loop time of {first} / loop time of k ranks):\n")
+            print("| case | " + " | ".join(f"{k} ranks" for k in ranks[1:]) + " |")
+            print("|---|" + "---|" * (len(ranks) - 1))
+            for name in CASES:
+                cells = [f"{loops[first][name] / loops[k][name]:.2f}" for k in ranks[1:]]
+                print(f"| {name} | " + " | ".join(cells) + " |")
+            print()
 
 
 if __name__ == "__main__":

@@ -1,0 +1,110 @@
+"""What sets the erosion rate's amplitude (seed 001, docs/validation/erosion.md): contact
+stiffness and liquid volume, one point at a time.
+
+The validation sweep's fit has A = 0.285 against the published 0.045.  This
+script runs one point of the default sweep (xi = 2: gamma_s = 0.072 N/m,
+sigma_p = 100 Pa; v = 0.3 m/s) on the default sweep's bed, with the scene's
+own run function, under the changes the paper makes and this project's
+scale-down does not:
+
+- the contact stiffness k_n (the scene's 1e3 N/m, then 1e4 and 1e5 N/m,
+  towards the paper's 1e6): the damping coefficients scaled by
+  sqrt(k_n) (the same restitution), the time step by 1/sqrt(k_n) (the same
+  fraction of the contact limit);
+- the rupture distance d_rupt/d_min (the scene's 0.125; the paper's range
+  0.075-0.175), i.e. the bridge volume.
+
+Prints K_e/gdot, I and I_m of each run and the ratio of K_e/gdot to the
+default run's; K_e of one run scatters by about +-35 % (the two
+agglomerates of a run and changes of the time step, docs/scenes/erosion.md),
+so only factors well beyond that identify a cause.
+
+    .venv/bin/python benchmarks/erosion_sensitivity.py --jobs 2
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import pandas as pd
+
+import convergence as cv
+from agglo.analysis import fitting
+from agglo.analysis.dimensionless import modified_inertial_number
+from agglo.scenes import erosion as sc
+from erosion_convergence import BED, variant_settings
+
+POINT = {"gamma": 0.072, "shear_velocity": 0.3}
+BASE = {"eta": 0.001, "drupt_over_dmin": 0.125, "kn": 1000.0, "gn": 0.05, "shear_time": 0.4}
+DT = 2.5e-6  # the scene's step at k_n = 1e3 N/m
+
+
+def stiffer(kn: float) -> dict[str, float]:
+    """k_n with the same restitution and the same fraction of the contact limit."""
+    s = math.sqrt(kn / BASE["kn"])
+    return {"kn": kn, "gn": BASE["gn"] * s, **variant_settings(DT / s)}
+
+
+CASES = {
+    "scene (k_n 1e3 N/m, d_rupt 0.125 d_min)": variant_settings(DT),
+    "k_n 1e4 N/m": stiffer(1e4),
+    "k_n 1e5 N/m": stiffer(1e5),
+    "d_rupt 0.075 d_min": {**variant_settings(DT), "drupt_over_dmin": 0.075},
+    "d_rupt 0.175 d_min": {**variant_settings(DT), "drupt_over_dmin": 0.175},
+}
+
+
+def run_one(args: tuple[int, str, dict[str, float], str, str]) -> dict[str, float | str]:
+    """One case."""
+    index, label, settings, bed_dir, out_root = args
+    bed = Path(bed_dir)
+    folder = Path(out_root) / f"case{index}"
+    outputs = cv.run_outputs(folder, ("summary", "series", "erosion"))
+    s = sc.run_point(
+        POINT, {**BASE, **settings}, {"timeout_s": 7200}, bed / "bed.data", bed / "bed.json", outputs
+    ).iloc[0]
+    return {
+        "case": label,
+        "K_e_over_gdot": float(s["K_e_over_gdot"]),
+        "K_e_A": float(s["K_e_A"]),
+        "K_e_B": float(s["K_e_B"]),
+        "I": float(s["I"]),
+        "St": float(s["St"]),
+        "xi": float(s["xi"]),
+        "wall_seconds": float(s["wall_seconds"]),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--jobs", type=int, default=2)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmpname:
+        tmp = Path(tmpname)
+        sc.build_bed(BED, tmp / "bed" / "bed.data", tmp / "bed" / "bed.json")
+        tasks = [
+            (k, label, settings, str(tmp / "bed"), str(tmp))
+            for k, (label, settings) in enumerate(CASES.items())
+        ]
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            table = pd.DataFrame(list(pool.map(run_one, tasks)))
+    beta = fitting.PUBLISHED["erosion"]["beta"]
+    table["I_m"] = modified_inertial_number(table["I"], table["St"], table["xi"], beta)
+    base = table.iloc[0]
+    print("### Erosion: contact stiffness and liquid volume (gamma_s 0.072 N/m, v 0.3 m/s, 0.4 s)\n")
+    print("| case | K_e/gdot | / scene | K_e A, B [1/s] | I | I_m | run time [s] |")
+    print("|---|---|---|---|---|---|---|")
+    for _, r in table.iterrows():
+        print(
+            f"| {r['case']} | {r['K_e_over_gdot']:.4g} | {r['K_e_over_gdot'] / base['K_e_over_gdot']:.2f} | "
+            f"{r['K_e_A']:.3g}, {r['K_e_B']:.3g} | {r['I']:.3g} | {r['I_m']:.3g} | {r['wall_seconds']:.0f} |"
+        )
+    print()
+
+
+if __name__ == "__main__":
+    main()
