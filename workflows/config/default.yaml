@@ -1,7 +1,7 @@
 # Default sweep: the README's main job (a few minutes on 2 cores).
 # Scaled down from seed 003: 400 particles instead of 31,470, a 2.5x larger
 # time step (5e-8 s, a third of the tangential contact limit of the smallest
-# spheres: docs/scenes/impact.md "Time step"), 10 ms after release.
+# spheres: docs/scenes/impact.md "Time step"), until at rest (at most 15 ms).
 results: results
 engine:
   mpi_ranks: 1
@@ -23,7 +23,12 @@ scenes:
       drupt_over_dmin: 0.1
       dt: 5.0e-8
       relax_steps: 20000
-      impact_time: 0.01
+      # until the deposit is at rest in shape (checked every 1 ms, 5 calm
+      # checks in a row), at most 15 ms after the release
+      impact_time: 0.015
+      rest_check_steps: 20000
+      rest_window: 5
+      rest_criterion: shape
       every: 80
       pair_every: 0
     sweep:

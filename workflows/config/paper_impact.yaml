@@ -28,7 +28,12 @@ scenes:
       mu: 0.5
       dt: 2.0e-8
       relax_steps: 200000
-      impact_time: 0.03
+      # until the deposit is at rest in shape (as the validation sweep),
+      # checked every 1 ms, at most 80 ms
+      impact_time: 0.08
+      rest_check_steps: 50000
+      rest_window: 5
+      rest_criterion: shape
       every: 200
       pair_every: 0
     sweep:
