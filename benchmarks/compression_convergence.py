@@ -50,12 +50,7 @@ def run_one(args: tuple[str, str, dict[str, float], str, str, str]) -> dict[str,
     s = sc.run_point(
         POINTS[point_name], {**FIXED, **settings}, {"timeout_s": 7200}, prefix, outputs, which=engine
     ).iloc[0]
-    return {
-        "variant": label,
-        "point": point_name,
-        "wall_seconds": float(s["wall_seconds"]),
-        **{o: float(s[o]) for o in OBSERVABLES},
-    }
+    return cv.variant_row(label, point_name, s, OBSERVABLES)
 
 
 def main() -> None:

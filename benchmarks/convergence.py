@@ -123,6 +123,19 @@ def figure(table: pd.DataFrame, label: str, path: str | Path, title: str) -> Pat
     return path
 
 
+def variant_row(
+    label: str, point: str, summary: pd.Series, observables: Sequence[str], *extra: str
+) -> dict[str, float | str]:
+    """One row of a study: the variant, the point, the run time and the observables (and the
+    ``extra`` columns) of a scene's one-row summary."""
+    return {
+        "variant": label,
+        "point": point,
+        "wall_seconds": float(summary["wall_seconds"]),
+        **{o: float(summary[o]) for o in (*observables, *extra)},
+    }
+
+
 def run_outputs(folder: str | Path, tables: Sequence[str]) -> dict[str, str]:
     """The ``outputs`` mapping a scene's ``run_point`` writes: ``<table>.csv`` each, ``params.json``."""
     folder = Path(folder)

@@ -37,14 +37,7 @@ def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, floa
     label, point_name, settings, out_root, engine = args
     outputs = cv.run_outputs(Path(out_root) / f"{label}_{point_name}", ("summary", "clusters", "euler"))
     s = sc.run_point(POINTS[point_name], {**FIXED, **settings}, {"timeout_s": 7200}, engine, outputs).iloc[0]
-    return {
-        "variant": label,
-        "point": point_name,
-        "wall_seconds": float(s["wall_seconds"]),
-        "N_c_stderr": float(s["N_c_stderr"]),
-        "delta_stderr": float(s["delta_stderr"]),
-        **{o: float(s[o]) for o in OBSERVABLES},
-    }
+    return cv.variant_row(label, point_name, s, OBSERVABLES, "N_c_stderr", "delta_stderr")
 
 
 def main() -> None:

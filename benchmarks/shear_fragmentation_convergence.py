@@ -52,12 +52,7 @@ def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, floa
     s = sc.run_point(
         POINTS[point_name], fixed, {"timeout_s": 7200}, agg / "agg.csv", agg / "agg.json", outputs
     ).iloc[0]
-    return {
-        "variant": label,
-        "point": point_name,
-        "wall_seconds": float(s["wall_seconds"]),
-        **{o: float(s[o]) for o in OBSERVABLES},
-    }
+    return cv.variant_row(label, point_name, s, OBSERVABLES)
 
 
 def main() -> None:

@@ -251,6 +251,28 @@ def test_impact_run_under_mpi_matches_serial(
     assert release[1]["n_pairs"] == release[2]["n_pairs"]
 
 
+def _free_flight(folder: Path, tmp_path: Path, rest: dict) -> tuple[list[str], pd.DataFrame]:
+    """The impact deck's free flight with at-rest checks (g = 0, 0.2 m/s, 5 mm above the plane,
+    relaxed for 1 ms, checks every 500 steps, a window of 3, at most 4000 steps; ``rest`` sets
+    the criterion): the words of rest.txt and the time series."""
+    variables = {
+        "data": str(folder / "agg.data"),
+        "nrelax": 20000,  # 1 ms (the scene default): relaxed, free flight keeps its energy
+        "nimpact": 4000,
+        "restchunk": 500,
+        "restwindow": 3,
+        "v0": 0.2,
+        "g": 0.0,
+        "hdrop": 5e-3,
+        "every": 100,
+        "dt": 5e-8,
+        **rest,
+    }
+    run_deck(DECK, tmp_path, variables, timeout=120)
+    words = (tmp_path / "rest.txt").read_text().split()
+    return words, pd.read_csv(tmp_path / "timeseries.txt", sep=r"\s+")
+
+
 @pytest.mark.parametrize(
     "ketol, ztol, stops",
     [(10.0, 1.0, True), (1e-4, 1e-3, False)],
@@ -269,26 +291,8 @@ def test_at_rest_detector_of_the_impact_deck(
     first check after three in a row without a lost bridge (found here from the time series)
     and reports rest; with the default tolerances it is not at rest and runs to its maximum
     (4000 steps)."""
-    folder, _ = agglomerate
-    variables = {
-        "data": str(folder / "agg.data"),
-        "nrelax": 20000,  # 1 ms (the scene default): relaxed, free flight keeps its energy
-        "nimpact": 4000,
-        "restchunk": 500,
-        "restwindow": 3,
-        "ketol": ketol,
-        "ztol": ztol,
-        "v0": 0.2,
-        "g": 0.0,
-        "hdrop": 5e-3,
-        "every": 100,
-        "dt": 5e-8,
-    }
-    deck = Path(__file__).resolve().parents[1] / "workflows" / "decks" / "impact.in"
-    run_deck(deck, tmp_path, variables, timeout=120)
-    words = (tmp_path / "rest.txt").read_text().split()
+    words, series = _free_flight(agglomerate[0], tmp_path, {"ketol": ketol, "ztol": ztol})
     rest, step = int(words[1]), int(words[3])
-    series = pd.read_csv(tmp_path / "timeseries.txt", sep=r"\s+")
     assert series["t"].iloc[-1] == pytest.approx(step * 5e-8)
     if stops:
         # a lost bridge (if any is lost in flight) restarts the window: the first check
@@ -320,26 +324,8 @@ def test_shape_at_rest_detector_of_the_impact_deck(
     chunk's samples) has been below vntol x v0 at three checks in a row without a lost bridge: the run stops
     at the first such check; with vntol below the relaxed agglomerate's residual motion it
     runs to its maximum."""
-    folder, _ = agglomerate
-    variables = {
-        "data": str(folder / "agg.data"),
-        "nrelax": 20000,
-        "nimpact": 4000,
-        "restchunk": 500,
-        "restwindow": 3,
-        "restshape": 1,
-        "vntol": vntol,
-        "v0": 0.2,
-        "g": 0.0,
-        "hdrop": 5e-3,
-        "every": 100,
-        "dt": 5e-8,
-    }
-    deck = Path(__file__).resolve().parents[1] / "workflows" / "decks" / "impact.in"
-    run_deck(deck, tmp_path, variables, timeout=120)
-    words = (tmp_path / "rest.txt").read_text().split()
+    words, series = _free_flight(agglomerate[0], tmp_path, {"restshape": 1, "vntol": vntol})
     rest, step = int(words[1]), int(words[3])
-    series = pd.read_csv(tmp_path / "timeseries.txt", sep=r"\s+")
     by_step = series.set_index((series["t"] / 5e-8).round().astype(int))
     from agglo.io import read_dump
 
