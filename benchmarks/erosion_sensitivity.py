@@ -1,5 +1,5 @@
 """What sets the erosion rate's amplitude (seed 001, docs/validation/erosion.md): contact
-stiffness and liquid volume, one point at a time.
+stiffness, liquid volume and confining stress, one change at a time.
 
 The validation sweep's fit has A = 0.285 against the published 0.045.  This
 script runs one point of the default sweep (xi = 2: gamma_s = 0.072 N/m,
@@ -12,7 +12,11 @@ scale-down does not:
   sqrt(k_n) (the same restitution), the time step by 1/sqrt(k_n) (the same
   fraction of the contact limit);
 - the rupture distance d_rupt/d_min (the scene's 0.125; the paper's range
-  0.075-0.175), i.e. the bridge volume.
+  0.075-0.175), i.e. the bridge volume;
+- the confining stress sigma_p (which the paper does not give; the
+  scene's 100 Pa, then 1000 Pa on a bed made at that stress) at the same
+  cohesion index, inertial number and k_n/(sigma_p d): gamma_s x 10, the
+  shear velocity x 10^1/2 over the same strain.
 
 Prints K_e/gdot, I and I_m of each run and the ratio of K_e/gdot to the
 default run's; K_e of one run scatters by about +-35 % (the two
@@ -49,23 +53,43 @@ def stiffer(kn: float) -> dict[str, float]:
     return {"kn": kn, "gn": BASE["gn"] * s, **variant_settings(DT / s)}
 
 
-CASES = {
-    "scene (k_n 1e3 N/m, d_rupt 0.125 d_min)": variant_settings(DT),
-    "k_n 1e4 N/m": stiffer(1e4),
-    "k_n 1e5 N/m": stiffer(1e5),
-    "d_rupt 0.075 d_min": {**variant_settings(DT), "drupt_over_dmin": 0.075},
-    "d_rupt 0.175 d_min": {**variant_settings(DT), "drupt_over_dmin": 0.175},
+def confined(factor: float) -> tuple[dict[str, float], dict[str, float], dict[str, float]]:
+    """sigma_p times ``factor`` at the same xi, I and k_n/(sigma_p d): the bed's and the run's
+    settings and the point (gamma_s times factor, v times factor^1/2, the same strain)."""
+    s = math.sqrt(factor)
+    bed = {
+        "sigma_p": BED["sigma_p"] * factor,
+        "kn": BED["kn"] * factor,
+        "gn": BED["gn"] * s,
+        "prepare_steps": int(round(BED["prepare_steps"] * s)),  # the same preparation time
+    }
+    run = {**stiffer(BASE["kn"] * factor), "shear_time": BASE["shear_time"] / s}
+    point = {"gamma": POINT["gamma"] * factor, "shear_velocity": POINT["shear_velocity"] * s}
+    return bed, run, point
+
+
+CASES: dict[str, tuple[dict[str, float], dict[str, float], dict[str, float]]] = {
+    "scene (k_n 1e3 N/m, d_rupt 0.125 d_min)": ({}, variant_settings(DT), POINT),
+    "k_n 1e4 N/m": ({}, stiffer(1e4), POINT),
+    "k_n 1e5 N/m": ({}, stiffer(1e5), POINT),
+    "d_rupt 0.075 d_min": ({}, {**variant_settings(DT), "drupt_over_dmin": 0.075}, POINT),
+    "d_rupt 0.175 d_min": ({}, {**variant_settings(DT), "drupt_over_dmin": 0.175}, POINT),
+    "sigma_p 1000 Pa (same xi, I, k_n/(sigma_p d))": confined(10.0),
 }
 
 
-def run_one(args: tuple[int, str, dict[str, float], str, str]) -> dict[str, float | str]:
-    """One case."""
-    index, label, settings, bed_dir, out_root = args
-    bed = Path(bed_dir)
+def run_one(args: tuple[int, str, str, str]) -> dict[str, float | str]:
+    """One case (on the shared bed, or on its own when it changes the bed)."""
+    index, label, bed_dir, out_root = args
+    bed_changes, settings, point = CASES[label]
     folder = Path(out_root) / f"case{index}"
+    bed = Path(bed_dir)
+    if bed_changes:
+        bed = folder / "bed"
+        sc.build_bed({**BED, **bed_changes}, bed / "bed.data", bed / "bed.json")
     outputs = cv.run_outputs(folder, ("summary", "series", "erosion"))
     s = sc.run_point(
-        POINT, {**BASE, **settings}, {"timeout_s": 7200}, bed / "bed.data", bed / "bed.json", outputs
+        point, {**BASE, **settings}, {"timeout_s": 7200}, bed / "bed.data", bed / "bed.json", outputs
     ).iloc[0]
     return {
         "case": label,
@@ -86,16 +110,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmpname:
         tmp = Path(tmpname)
         sc.build_bed(BED, tmp / "bed" / "bed.data", tmp / "bed" / "bed.json")
-        tasks = [
-            (k, label, settings, str(tmp / "bed"), str(tmp))
-            for k, (label, settings) in enumerate(CASES.items())
-        ]
+        tasks = [(k, label, str(tmp / "bed"), str(tmp)) for k, label in enumerate(CASES)]
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
             table = pd.DataFrame(list(pool.map(run_one, tasks)))
     beta = fitting.PUBLISHED["erosion"]["beta"]
     table["I_m"] = modified_inertial_number(table["I"], table["St"], table["xi"], beta)
     base = table.iloc[0]
-    print("### Erosion: contact stiffness and liquid volume (gamma_s 0.072 N/m, v 0.3 m/s, 0.4 s)\n")
+    print("### Erosion: contact stiffness, liquid volume, confining stress (xi = 2, v 0.3 m/s, 0.4 s)\n")
     print("| case | K_e/gdot | / scene | K_e A, B [1/s] | I | I_m | run time [s] |")
     print("|---|---|---|---|---|---|---|")
     for _, r in table.iterrows():
