@@ -192,19 +192,23 @@ def report(
 
 
 def axis_variants(
-    defaults: dict[str, float], axes: dict[str, Sequence[float]], reference: dict[str, float]
-) -> dict[str, dict[str, float]]:
+    defaults: dict[str, float | str],
+    axes: dict[str, Sequence[float | str]],
+    reference: dict[str, float | str],
+) -> dict[str, dict[str, float | str]]:
     """Variants of a study over several settings at once: the scene's defaults, each setting
     varied alone over its values (the others at their defaults), and the reference (every
     setting at its most accurate value, ``reference``).  Labels ``default``, ``<name>=<value>``
-    and ``reference``; every variant carries every setting."""
-    out: dict[str, dict[str, float]] = {"default": dict(defaults)}
+    and ``reference``; every variant carries every setting.  A reference equal to the
+    defaults is a repeat of the default run (its run-to-run spread)."""
+    out: dict[str, dict[str, float | str]] = {"default": dict(defaults)}
     for name, values in axes.items():
         if name not in defaults:
             raise ValueError(f"axis {name!r} has no default among {sorted(defaults)}")
         for v in values:
             if v != defaults[name]:
-                out[f"{name}={v:g}"] = {**defaults, name: v}
+                shown = f"{v:g}" if isinstance(v, (int, float)) else str(v)
+                out[f"{name}={shown}"] = {**defaults, name: v}
     out["reference"] = {**defaults, **reference}
     return out
 

@@ -16,7 +16,9 @@ scale-down does not:
 - the confining stress sigma_p (which the paper does not give; the
   scene's 100 Pa, then 1000 Pa on a bed made at that stress) at the same
   cohesion index, inertial number and k_n/(sigma_p d): gamma_s x 10, the
-  shear velocity x 10^1/2 over the same strain.
+  shear velocity x 10^1/2 over the same strain;
+- the contact damping at the paper's damping ratio (0.68 for two d_min
+  spheres from its Table 1, against the scene's 1.34).
 
 Prints K_e/gdot, I and I_m of each run and the ratio of K_e/gdot to the
 default run's; K_e of one run scatters by about +-35 % (the two
@@ -45,6 +47,9 @@ from erosion_convergence import BED, variant_settings
 POINT = {"gamma": 0.072, "shear_velocity": 0.3}
 BASE = {"eta": 0.001, "drupt_over_dmin": 0.125, "kn": 1000.0, "gn": 0.05, "shear_time": 0.4}
 DT = 2.5e-6  # the scene's step at k_n = 1e3 N/m
+# gamma_n / (2 sqrt(k_n m*)) for two d_min spheres: the paper's (0.8 N s/m, 1e6 N/m) over the scene's
+M_STAR = 0.5 * 2600.0 * math.pi / 6 * 8e-4**3
+PAPER_ZETA = (0.8 / (2 * math.sqrt(1e6 * M_STAR))) / (BASE["gn"] / (2 * math.sqrt(BASE["kn"] * M_STAR)))
 
 
 def stiffer(kn: float) -> dict[str, float]:
@@ -75,6 +80,13 @@ CASES: dict[str, tuple[dict[str, float], dict[str, float], dict[str, float]]] = 
     "d_rupt 0.075 d_min": ({}, {**variant_settings(DT), "drupt_over_dmin": 0.075}, POINT),
     "d_rupt 0.175 d_min": ({}, {**variant_settings(DT), "drupt_over_dmin": 0.175}, POINT),
     "sigma_p 1000 Pa (same xi, I, k_n/(sigma_p d))": confined(10.0),
+    # seed 001 Table 1: gamma_n = 0.8 N s/m on k_n = 1e6 N/m, a damping ratio of 0.68 for two
+    # d_min spheres; the scene's 0.05 N s/m on 1e3 N/m is 1.34 (overdamped)
+    "gamma_n, gamma_t for the paper's damping ratio": (
+        {},
+        {**variant_settings(DT), "gn": BASE["gn"] * PAPER_ZETA},
+        POINT,
+    ),
 }
 
 

@@ -16,6 +16,11 @@ largest samples of a 4 us sampling), D_stop/D_0 and Z_lost.
   within about 11 ms at 1000 particles), each run until the deposit is at rest
   (at most 40 ms), at ``--dt``; no reference (a different agglomerate is a
   different system): the table shows the trend.
+- ``--study settings``: the neighbour skin (0.1, 0.2, 0.4 d_min) and the
+  lubrication scheme (stable, explicit) at ``--dt``, 10 ms after release;
+  the reference is a repeat of the default (skin 0.2 d_min, stable): the
+  skin changes only the cost (and the trajectory at round-off), the
+  scheme the lubrication's discretisation.
 - ``--study sampling``: sigma_p from one run (``--dt``) sampled every
   1 us, subsampled to 2, 4, 8 and 20 us: a reading of the paper, not a
   numerical error (finer sampling finds higher peaks).
@@ -149,7 +154,7 @@ def run_variants(variants: dict[str, dict[str, float]], jobs: int, tmp: Path) ->
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--study", choices=("dt", "length", "size", "sampling"), default="dt")
+    parser.add_argument("--study", choices=("dt", "length", "size", "settings", "sampling"), default="dt")
     parser.add_argument("--sizes", default="250,500,1000,2000", help="particles of --study size")
     parser.add_argument("--dts", default="2e-7,1.4e-7,1e-7,5e-8,2.5e-8", help="time steps of --study dt [s]")
     parser.add_argument(
@@ -178,6 +183,28 @@ def main() -> None:
             ref = int(table["impact_time"].idxmax())
             title = f"Run length after release (dt = {args.dt:g} s)"
             cv.report(table, ["impact_time"], ref, title, POINTS, OBSERVABLES)
+        elif args.study == "settings":
+            base = variant_settings(args.dt, 0.01, 2e-6)
+            axes = {"skin_over_dmin": [0.1, 0.2, 0.4], "lubrication": ["stable", "explicit"]}
+            variants = {
+                k: {**base, **v}
+                for k, v in cv.axis_variants(
+                    {"skin_over_dmin": 0.2, "lubrication": "stable"},
+                    axes,
+                    {"skin_over_dmin": 0.2, "lubrication": "stable"},
+                ).items()
+            }
+            rows = run_variants(variants, args.jobs, tmp)
+            title = f"Neighbour skin and lubrication scheme (dt = {args.dt:g} s, 10 ms)"
+            cv.axis_study(
+                rows,
+                variants,
+                POINTS,
+                OBSERVABLES,
+                title,
+                ROOT / "docs" / "figures" / "impact_settings.png",
+                "impact: largest error against a repeat of the default vs run time",
+            )
         elif args.study == "size":
             table = run_sizes([int(x) for x in args.sizes.split(",")], args.dt, tmp)
             print(

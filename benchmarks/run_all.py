@@ -58,6 +58,11 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
         "figures/impact_convergence.png",
         "seed 003 scene: run time against error (time step)",
     ),
+    "impact_settings": (
+        ["--study", "settings", "--jobs", "1"],
+        "figures/impact_settings.png",
+        "seed 003 scene: neighbour skin and lubrication scheme against run time",
+    ),
     "erosion_convergence": (
         ["--jobs", "1"],
         "figures/erosion_convergence.png",
@@ -86,9 +91,14 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
 }
 
 
+# benchmarks that are a second study of another one's script
+SCRIPT_OF = {"impact_settings": "impact_convergence"}
+
+
 def script_of(name: str) -> Path:
-    """The script of a benchmark: its name, or the name before ``_21k`` (a second size)."""
-    return HERE / f"{name.split('_21k')[0]}.py"
+    """The script of a benchmark: its name, the name before ``_21k`` (a second size) or
+    ``SCRIPT_OF``'s entry (a second study)."""
+    return HERE / f"{SCRIPT_OF.get(name, name.split('_21k')[0])}.py"
 
 
 def machine() -> str:

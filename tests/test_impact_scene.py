@@ -357,16 +357,22 @@ def test_shape_at_rest_detector_of_the_impact_deck(
             {"rest_criterion": "shape", "rest_check_steps": 1000, "every": 300},
             "rest_check_steps = 1000 is not a multiple of every = 300",
         ),
+        ({"lubrication": "implicit"}, "lubrication = 'implicit' is not allowed"),
+        ({"skin_over_dmin": 0.0}, "skin_over_dmin = 0.0 is not allowed"),
     ],
 )
 def test_rest_settings_that_the_deck_cannot_run_are_refused(
     agglomerate: tuple[Path, dict], extra: dict, message: str
 ) -> None:
-    """An unknown at-rest criterion, and a shape test whose checks fall between the time
-    series' samples (the force passes it reads), stop with the parameter named."""
+    """An unknown at-rest criterion, a shape test whose checks fall between the time series'
+    samples (the force passes it reads), an unknown lubrication scheme and a skin that is not
+    positive stop with the parameter named; the scheme and the skin reach the deck."""
     folder, info = agglomerate
     with pytest.raises(ValueError, match=message.replace("(", r"\(")):
         deck_variables({**_impact_params(), **extra}, info, str(folder / "agg.data"))
     # energy-based checks need no alignment with the samples
     ok = deck_variables({**_impact_params(), "rest_check_steps": 1000, "every": 300}, info, "x")
     assert ok["restshape"] == 0 and ok["restchunk"] == 1000
+    assert ok["lubrication"] == "stable" and ok["skin"] == pytest.approx(0.2 * info["d_min"])
+    other = deck_variables({**_impact_params(), "lubrication": "explicit", "skin_over_dmin": 0.4}, info, "x")
+    assert other["lubrication"] == "explicit" and other["skin"] == pytest.approx(0.4 * info["d_min"])

@@ -120,6 +120,8 @@ definitions:
           rest_z_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "at rest: top height moved by less than this times the initial height per check (and no bridge lost)"}
           rest_criterion: {type: string, enum: [energy, shape], default: energy, description: "at rest by kinetic energy and top height (energy), or in shape: the mean relative normal speed of every interacting pair (contacts and bridges) below rest_vn_tol x v0 and no bridge lost (shape: a deposit rolling as a body counts as at rest)"}
           rest_vn_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "at rest in shape: mean relative normal speed of the interacting pairs below this times v0 (rest_criterion shape)"}
+          lubrication: {type: string, enum: [stable, explicit], default: stable, description: "lubrication scheme of the bridges (richefeu/capillary/viscous lubrication): stable or explicit"}
+          skin_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.2, description: "neighbour skin / d_min"}
           every: {type: integer, minimum: 1, default: 80, description: "steps between time-series samples (and sigma_zz; 80 x 5e-8 s = 4 us)"}
           pair_every: {type: integer, minimum: 0, default: 0, description: "steps between pair dumps of compute pair/gran/local (0: none; sigma_zz comes from the integrated forces)"}
       sweep:

@@ -39,9 +39,12 @@ FIXED_DEFAULTS: dict[str, float] = {
     "rest_ke_tol": 1e-4,
     "rest_z_tol": 1e-3,
     "rest_vn_tol": 1e-4,
+    "skin_over_dmin": 0.2,
 }
 # at-rest criteria of the impact deck (rest_criterion): kinetic energy, or shape
 REST_CRITERIA = ("energy", "shape")
+# lubrication schemes of richefeu/capillary/viscous (lubrication): the first is the default
+LUBRICATION_SCHEMES = ("stable", "explicit")
 AGGLOMERATE_DEFAULTS: dict[str, float] = {
     "density": 2600.0,
     "phi": 0.62,
@@ -117,6 +120,15 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
     d_min = float(info["d_min"])
     m_min = float(info["density"]) * math.pi / 6 * d_min**3
     dt = float(params["dt"])
+    scheme = str(params.get("lubrication", LUBRICATION_SCHEMES[0]))
+    if scheme not in LUBRICATION_SCHEMES:
+        raise ValueError(
+            f"impact run: lubrication = {scheme!r} is not allowed (use one of {LUBRICATION_SCHEMES})"
+        )
+    if not float(params.get("skin_over_dmin", FIXED_DEFAULTS["skin_over_dmin"])) > 0:
+        raise ValueError(
+            f"impact run: skin_over_dmin = {params['skin_over_dmin']!r} is not allowed (must be > 0)"
+        )
     criterion = str(params.get("rest_criterion", REST_CRITERIA[0]))
     if criterion not in REST_CRITERIA:
         raise ValueError(
@@ -150,7 +162,8 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
         "nimpact": int(round(float(params["impact_time"]) / dt)),
         "every": int(params["every"]),
         "pairevery": int(params["pair_every"]),
-        "skin": 0.2 * d_min,
+        "skin": float(params.get("skin_over_dmin", FIXED_DEFAULTS["skin_over_dmin"])) * d_min,
+        "lubrication": scheme,
         "restchunk": chunk,
         "restwindow": int(params.get("rest_window", FIXED_DEFAULTS["rest_window"])),
         "ketol": float(params.get("rest_ke_tol", FIXED_DEFAULTS["rest_ke_tol"])),
