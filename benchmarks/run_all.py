@@ -71,7 +71,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "erosion_sensitivity": (
         ["--jobs", "2"],
         None,
-        "seed 001 scene: contact stiffness and liquid volume against the erosion rate",
+        "seed 001 scene: the erosion rate against stiffness, damping, liquid volume, sigma_p",
     ),
     "shear_fragmentation_convergence": (
         ["--jobs", "1"],
