@@ -15,10 +15,7 @@ from __future__ import annotations
 
 import argparse
 import tempfile
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-
-import pandas as pd
 
 import convergence as cv
 from agglo.scenes import erosion as sc
@@ -89,11 +86,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmpname:
         tmp = Path(tmpname)
         sc.build_bed(BED, tmp / "bed" / "bed.data", tmp / "bed" / "bed.json")
-        tasks = [
-            (label, p, fixed, str(tmp / "bed"), str(tmp)) for label, fixed in variants.items() for p in POINTS
-        ]
-        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-            rows = pd.DataFrame(list(pool.map(run_one, tasks)))
+        rows = cv.run_variants(run_one, variants, list(POINTS), args.jobs, str(tmp / "bed"), str(tmp))
     table = cv.combine(rows, variants, OBSERVABLES)
     ref = int(table["dt"].idxmin())
     result = cv.report(table, ["dt"], ref, "Time step (0.4 s of shear)", POINTS, OBSERVABLES)

@@ -36,7 +36,6 @@ from __future__ import annotations
 
 import argparse
 import tempfile
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import pandas as pd
@@ -146,10 +145,7 @@ def run_variants(variants: dict[str, dict[str, float]], jobs: int, tmp: Path) ->
     agg = tmp / "agglomerate"
     agg.mkdir(parents=True, exist_ok=True)
     sc.generate_agglomerate(AGGLOMERATE, agg / "agglomerate.data", agg / "generator.json")
-    tasks = [(label, p, fixed, str(agg), str(tmp)) for label, fixed in variants.items() for p in POINTS]
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        rows = list(pool.map(run_one, tasks))
-    return pd.DataFrame(rows)
+    return cv.run_variants(run_one, variants, list(POINTS), jobs, str(agg), str(tmp))
 
 
 def main() -> None:

@@ -125,18 +125,16 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
         raise ValueError(
             f"impact run: lubrication = {scheme!r} is not allowed (use one of {LUBRICATION_SCHEMES})"
         )
-    if not float(params.get("skin_over_dmin", FIXED_DEFAULTS["skin_over_dmin"])) > 0:
-        raise ValueError(
-            f"impact run: skin_over_dmin = {params['skin_over_dmin']!r} is not allowed (must be > 0)"
-        )
+    skin = float(params.get("skin_over_dmin", FIXED_DEFAULTS["skin_over_dmin"]))
+    if not skin > 0:
+        raise ValueError(f"impact run: skin_over_dmin = {skin!r} is not allowed (must be > 0)")
     criterion = str(params.get("rest_criterion", REST_CRITERIA[0]))
     if criterion not in REST_CRITERIA:
         raise ValueError(
             f"impact run: rest_criterion = {criterion!r} is not allowed (use one of {REST_CRITERIA})"
         )
-    chunk, every = int(params.get("rest_check_steps", FIXED_DEFAULTS["rest_check_steps"])), int(
-        params["every"]
-    )
+    chunk = int(params.get("rest_check_steps", FIXED_DEFAULTS["rest_check_steps"]))
+    every = int(params["every"])
     if criterion == "shape" and chunk > 0 and chunk % every:
         raise ValueError(
             f"impact run: rest_check_steps = {chunk} is not a multiple of every = {every}, which "
@@ -160,9 +158,9 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
         "nrelax": int(params["relax_steps"]),
         "relaxdamp": m_min / (500 * dt),
         "nimpact": int(round(float(params["impact_time"]) / dt)),
-        "every": int(params["every"]),
+        "every": every,
         "pairevery": int(params["pair_every"]),
-        "skin": float(params.get("skin_over_dmin", FIXED_DEFAULTS["skin_over_dmin"])) * d_min,
+        "skin": skin * d_min,
         "lubrication": scheme,
         "restchunk": chunk,
         "restwindow": int(params.get("rest_window", FIXED_DEFAULTS["rest_window"])),
