@@ -38,7 +38,11 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
         None,
         "richefeu/capillary/viscous on a lattice block",
     ),
-    "wet_cost": (["--n", "5730", "--steps", "3000", "--repeat", "3"], None, "wet models, same pairs as dry"),
+    "wet_cost": (
+        ["--n", "5730", "--steps", "3000", "--repeat", "3", "--instructions", "200"],
+        None,
+        "wet models, same pairs as dry (loop time and instructions)",
+    ),
     "machine_scaling": ([], None, "the machine: what two processes at once get (2-rank ceiling)"),
     "wet_cost_21k_np2": (
         ["--n", "21000", "--steps", "3000", "--repeat", "2", "--np", "1,2"],

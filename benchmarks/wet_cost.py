@@ -8,13 +8,24 @@ contacts; LIGGGHTS' own easo/capillary/viscous on the same particles in the
 same script.  Each case runs ``--repeat`` times round-robin; the best loop
 time (and pair time) is reported as a ratio to plain Hertz + history.
 
+Loop times on a shared virtual machine move by 10-25 % between runs of the
+same deck.  ``--instructions`` adds a measure that does not: the
+instructions executed per step (valgrind's cachegrind, Debian package
+``valgrind``; the difference of a run of ``S0 + S`` and one of ``S0``
+steps, so that start-up and set-up cancel), as a ratio to plain Hertz.  It
+counts work, not memory stalls: the two columns together say what a
+ratio is made of.
+
     .venv/bin/python benchmarks/wet_cost.py [--n 5730] [--steps 3000] [--repeat 3] [--np 1 | --np 1,2]
+        [--instructions 200]
 """
 
 from __future__ import annotations
 
 import argparse
 import re
+import shutil
+import subprocess
 import tempfile
 from pathlib import Path
 
@@ -23,6 +34,7 @@ import pandas as pd
 from agglo import bpm
 from agglo.generator import write_data
 from agglo.liggghts import run_deck
+from agglo.paths import launcher
 
 DECK = Path(__file__).resolve().parent / "decks" / "wet_ball.in"
 CASES = {
@@ -60,6 +72,24 @@ def times(output: str) -> tuple[float, float]:
     return loop, pair
 
 
+def instructions(data: Path, case: dict[str, object], steps: int, start: int = 100) -> float:
+    """Instructions per step of ``case`` (cachegrind): runs of ``start + steps`` and ``start``
+    steps, difference over ``steps``."""
+    valgrind = shutil.which("valgrind")
+    if valgrind is None:
+        raise SystemExit("--instructions needs valgrind (Debian package valgrind)")
+
+    def count(n: int) -> int:
+        args = [valgrind, "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
+        args += [str(launcher()), "-in", str(DECK), "-log", "none", "-screen", "none"]
+        for key, value in {"data": data, "nsteps": n, **case}.items():
+            args += ["-var", key, str(value)]
+        done = subprocess.run(args, capture_output=True, text=True, check=True, cwd=data.parent)
+        return int(re.findall(r"I\s+refs:\s+([0-9,]+)", done.stderr)[-1].replace(",", ""))
+
+    return (count(start + steps) - count(start)) / steps
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=5730)
@@ -67,6 +97,13 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument(
         "--np", default="1", dest="nprocs", help="MPI ranks, or a list (1,2): one table each and the speed-up"
+    )
+    parser.add_argument(
+        "--instructions",
+        type=int,
+        default=0,
+        metavar="S",
+        help="also count the instructions per step over S steps (valgrind; serial)",
     )
     args = parser.parse_args()
     ranks = [int(x) for x in str(args.nprocs).split(",")]
@@ -100,6 +137,15 @@ def main() -> None:
                     f"| {name} | {loop:.3f} | {loop / base_loop:.2f} | {pair:.3f} | {pair / base_pair:.2f} "
                     f"| {nc / 2:.0f} | {nb / 2:.0f} |"
                 )
+            print()
+        if args.instructions > 0:
+            per_step = {name: instructions(data, case, args.instructions) for name, case in CASES.items()}
+            base = per_step[next(iter(CASES))]
+            print(f"{n} spheres, instructions per step over {args.instructions} steps (cachegrind, serial)\n")
+            print("| case | instructions per step | ratio |")
+            print("|---|---|---|")
+            for name, value in per_step.items():
+                print(f"| {name} | {value:.4g} | {value / base:.3f} |")
             print()
         if len(ranks) > 1:
             first = ranks[0]

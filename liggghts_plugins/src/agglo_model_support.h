@@ -12,6 +12,14 @@
 #ifndef AGGLO_MODEL_SUPPORT_H
 #define AGGLO_MODEL_SUPPORT_H
 
+// a per-pair function called from two places that the compiler would
+// otherwise keep out of line (a call with eight arguments per bridge)
+#if defined(__GNUC__)
+#define AGGLO_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define AGGLO_ALWAYS_INLINE inline
+#endif
+
 #include <mpi.h>
 #include <cmath>
 #include <cstdio>

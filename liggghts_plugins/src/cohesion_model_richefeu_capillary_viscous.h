@@ -75,7 +75,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         pass_updates_(false),
         last_ri_(-1.), last_rj_(-1.), cap_R_(0.), inv_lambda_(0.),
         gamma_(0.), theta_(0.), vb_(0.), eta_(0.), delta0_(0.), cdecay_(0.9),
-        kappa_(0.), drupt_(0.), lam_pref_(0.), lub_pref_(0.), log_delta0_(0.),
+        kappa_(0.), drupt_(0.), lam_pref_(0.), lub_pref_(0.), log_delta0_(0.), inv_dt_(0.), counts_(0), nlocal_(0),
         fix_counts_(0) {
     if (!is_wall_) {
       // both are symmetric in i, j: newton flag "0"
@@ -157,11 +157,28 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (!active_ || !fix_counts_) return;
     double **counts = fix_counts_->array_atom;
     const int nlocal = atom->nlocal;
-    for (int k = 0; k < nlocal; ++k) {
-      counts[k][2] = counts[k][0];
-      counts[k][0] = 0.;
+    counts_ = counts;  // for countActive: fixed within a pass
+    nlocal_ = nlocal;
+    if (do_lub_ && lubrication_ == LUB_STABLE) {
+      // column 2: the weight max(n, 1)/m of the bridges n a particle had at
+      // the previous step, once per particle and pass instead of a mass
+      // lookup and three divisions per bridge (see inverseLubricationMass)
+      const double *rmass = atom->rmass;
+      const double *mass = atom->mass;
+      const int *type = atom->type;
+      for (int k = 0; k < nlocal; ++k) {
+        const double n = counts[k][0] > 1. ? counts[k][0] : 1.;
+        counts[k][2] = n / (rmass ? rmass[k] : mass[type[k]]);
+        counts[k][0] = 0.;
+      }
+      fix_counts_->do_forward_comm();
+      inv_dt_ = 1. / update->dt;
+    } else {
+      for (int k = 0; k < nlocal; ++k) {
+        counts[k][2] = counts[k][0];
+        counts[k][0] = 0.;
+      }
     }
-    if (do_lub_ && lubrication_ == LUB_STABLE) fix_counts_->do_forward_comm();
   }
 
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {
@@ -178,8 +195,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (!bridgeActive(hist, gap, true, store, sidata.i, sidata.j)) return;
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
     countActive(sidata.i, sidata.j);
-    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj,
-                                lubricationMass(sidata.i, sidata.j, sidata.mi, sidata.mj), hist, store);
+    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj, sidata.i, sidata.j, hist, store);
     addForce(Fn, sidata.en, i_forces, j_forces);
   }
 
@@ -202,15 +218,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
     double **v = atom->v;
     const double vn = (v[i][0] - v[j][0]) * en[0] + (v[i][1] - v[j][1]) * en[1] + (v[i][2] - v[j][2]) * en[2];
-    double mi, mj;
-    if (atom->rmass) {
-      mi = atom->rmass[i];
-      mj = atom->rmass[j];
-    } else {
-      mi = atom->mass[scdata.itype];
-      mj = atom->mass[scdata.jtype];
-    }
-    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, lubricationMass(i, j, mi, mj), hist, store);
+    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, i, j, hist, store);
     scdata.has_force_update = true;
     addForce(Fn, en, i_forces, j_forces);
   }
@@ -255,7 +263,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   inline double phi(double gap) const { return gap > 0. ? std::log(gap + delta0_) : log_delta0_ + gap / delta0_; }
 
   /* normal force of a bridge (capillary + lubrication), > 0 repulsive */
-  inline double pairForce(double gap, double vclose, double ri, double rj, double meff, double *hist, bool store) {
+  AGGLO_ALWAYS_INLINE double pairForce(double gap, double vclose, double ri, double rj, int i, int j, double *hist, bool store) {
     double F = 0.;
     const double R2 = ri * rj;
     if (do_cap_) {
@@ -286,8 +294,9 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
           hist[state_offset_] = STATE_BRIDGE_GAP;
         }
       } else {
-        const double dt = update->dt;
         if (!store && stateOf(hist) == STATE_BRIDGE_GAP) return F + hist[lubforce_offset_];
+        const double dt = update->dt;
+        const double inv_m = inverseLubricationMass(i, j);
         double J;  // impulse over this step, > 0 repulsive
         // the history keeps phi of the last gap: one logarithm per step
         const double phig = phi(gap);
@@ -295,12 +304,11 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
           // exact impulse of the law along the displacement of the last step
           J = cprime * (hist[gap_offset_] - phig);
           // a viscous force never drives the relative motion and never
-          // reverses it within one step
-          const double Jmax = meff * std::fabs(vclose);
+          // reverses it within one step (|J| <= m |v|)
           if (J * vclose <= 0.)
-            J = relaxImpulse(cprime, gap, vclose, meff, dt);
-          else if (std::fabs(J) > Jmax)
-            J = J > 0. ? Jmax : -Jmax;
+            J = relaxImpulse(cprime, gap, vclose, inv_m, dt);
+          else if (std::fabs(J) * inv_m > std::fabs(vclose))
+            J = vclose / inv_m;
         } else {
           // first pass of a bridge: no displacement inside it yet; the
           // displacement of this step is paid for by the next pass.  A pass
@@ -309,11 +317,12 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
           if (!store) return F;
           J = 0.;
         }
-        J = landingImpulse(J, cprime, gap, phig, vclose, meff, dt);
-        F += J / dt;
+        J = landingImpulse(J, cprime, gap, phig, vclose, inv_m, dt);
+        const double Flub = J * inv_dt_;
+        F += Flub;
         if (store) {
           hist[gap_offset_] = phig;
-          hist[lubforce_offset_] = J / dt;
+          hist[lubforce_offset_] = Flub;
           hist[state_offset_] = STATE_BRIDGE_GAP;
         }
       }
@@ -321,17 +330,15 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     return F;
   }
 
-  /* Mass that bounds the stable lubrication impulse of a pair:
-   * mu = 1 / (n_i/m_i + n_j/m_j), n = bridges of the particle at the previous
-   * step (>= 1).  For an isolated pair it is the reduced mass m*; with n
-   * bridges per particle the impulses of all its bridges together cannot
-   * reverse its motion (row sums of the damping matrix stay below 2/dt). */
-  inline double lubricationMass(int i, int j, double mi, double mj) const {
-    if (!(do_lub_ && lubrication_ == LUB_STABLE)) return mi * mj / (mi + mj);
+  /* Inverse of the mass that bounds the stable lubrication impulse of a
+   * pair: 1/mu = n_i/m_i + n_j/m_j, n = bridges of the particle at the
+   * previous step (>= 1; the weights n/m are set per particle by beginPass).
+   * For an isolated pair mu is the reduced mass m*; with n bridges per
+   * particle the impulses of all its bridges together cannot reverse its
+   * motion (row sums of the damping matrix stay below 2/dt). */
+  inline double inverseLubricationMass(int i, int j) const {
     double **c = fix_counts_->array_atom;
-    const double ni = c[i][2] > 1. ? c[i][2] : 1.;
-    const double nj = c[j][2] > 1. ? c[j][2] : 1.;
-    return 1. / (ni / mi + nj / mj);
+    return c[i][2] + c[j][2];
   }
 
   /* Keep the next step from carrying the pair past the gap at which the law
@@ -342,31 +349,33 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
    * then exact at any dt.  The law's impulse over the next displacement is
    * at most c' |dd| / (max(d_min, 0) + delta0): below the momentum m |v| when
    * c' dt < m (max(d_min, 0) + delta0), so the usual case costs no exp/log. */
-  inline double landingImpulse(double J, double cprime, double gap, double phig, double vclose, double meff,
+  inline double landingImpulse(double J, double cprime, double gap, double phig, double vclose, double inv_m,
                                double dt) const {
-    const double vnext = vclose - J / meff;
+    const double vnext = vclose - J * inv_m;
     if (vnext == 0.) return J;
     const double next = gap - vnext * dt;
     const double dmin = next < gap ? next : gap;
-    if (cprime * dt < meff * ((dmin > 0. ? dmin : 0.) + delta0_)) return J;
-    const double target = phig - vnext * meff / cprime;
+    if (cprime * dt * inv_m < (dmin > 0. ? dmin : 0.) + delta0_) return J;
+    const double target = phig - vnext / (inv_m * cprime);
     const double rest = target >= log_delta0_ ? std::exp(target) - delta0_ : delta0_ * (target - log_delta0_);
-    if ((vnext > 0. && next < rest) || (vnext < 0. && next > rest)) return meff * (vclose - (gap - rest) / dt);
+    if ((vnext > 0. && next < rest) || (vnext < 0. && next > rest)) return (vclose - (gap - rest) / dt) / inv_m;
     return J;
   }
 
   /* impulse that relaxes v_n of an isolated pair exactly over dt under
    * m* dv/dt = -c v with c frozen at the present gap */
-  inline double relaxImpulse(double cprime, double gap, double vclose, double meff, double dt) const {
+  inline double relaxImpulse(double cprime, double gap, double vclose, double inv_m, double dt) const {
     const double c = cprime / ((gap > 0. ? gap : 0.) + delta0_);
-    return meff * vclose * (-std::expm1(-c * dt / meff));
+    return vclose * (-std::expm1(-c * dt * inv_m)) / inv_m;
   }
 
   inline void addForce(double Fn, const double *en, ForceData &i_forces, ForceData &j_forces) const {
     agglo::addNormalForce(Fn, en, i_forces, j_forces);
   }
   inline void countActive(int i, int j) {
-    agglo::countPair(fix_counts_, 0, i, j, atom->nlocal);
+    // i is local in the pair loop; j may be a ghost (counted by its owner)
+    counts_[i][0] += 1.;
+    if (j < nlocal_) counts_[j][0] += 1.;
     agglo::tally::mark_bridged(i, j);  // for compute contact/forces ... contacts bridged
   }
   inline void countLost(int i, int j) { agglo::countPair(fix_counts_, 1, i, j, atom->nlocal); }
@@ -389,6 +398,9 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   double last_ri_, last_rj_, cap_R_, inv_lambda_;
   double gamma_, theta_, vb_, eta_, delta0_, cdecay_;
   double kappa_, drupt_, lam_pref_, lub_pref_, log_delta0_;
+  double inv_dt_;    // 1/dt of the pass (stable lubrication)
+  double **counts_;  // the bridge counters and nlocal of the pass (beginPass)
+  int nlocal_;
   std::vector<char> wet_;
   FixPropertyAtom *fix_counts_;
 };
