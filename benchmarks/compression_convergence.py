@@ -1,4 +1,4 @@
-"""Run time against error of the compression scene (seed 004): time step and plate speed.
+"""Run time against error of the compression scene (seed 004): time step, plate speed, skin.
 
 The default sweep's bonded agglomerate (a 1.6 mm sphere of 144 spheres,
 half of the bonds of material 2), two points of the default sweep (E_D/E_C
@@ -7,7 +7,9 @@ compression_run) in LIGGGHTS (``--engine yade`` for YADE).  Settings:
 ``dt_safety`` (the fraction of the bond network's period / Rayleigh time
 the step is) and the plate ``speed`` [m/s].  Observables: breakage force,
 stiffness, strain at breakage, breakage energy.  Reference: dt_safety 0.05
-at 0.005 m/s.
+at 0.005 m/s.  In LIGGGHTS also the neighbour skin (``skin_over_rmax``, the
+scene's 0.2; YADE's Verlet distance is its own), which changes the cost and
+the results only through round-off.
 
     .venv/bin/python benchmarks/compression_convergence.py --jobs 2
 """
@@ -40,6 +42,7 @@ POINTS = {"soft": {"Eb2": 0.25 * EB1}, "stiff": {"Eb2": 4.0 * EB1}}
 OBSERVABLES = ["breakage_force", "stiffness", "breakage_strain", "breakage_energy"]
 DEFAULTS = {"dt_safety": 0.2, "speed": 0.02}
 AXES = {"dt_safety": [0.4, 0.2, 0.1], "speed": [0.04, 0.02, 0.01]}
+SKINS = [0.1, 0.2, 0.4]  # skin_over_rmax, LIGGGHTS only
 REFERENCE = {"dt_safety": 0.05, "speed": 0.005}
 
 
@@ -59,7 +62,12 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--figure", default=str(ROOT / "docs" / "figures" / "compression_convergence.png"))
     args = parser.parse_args()
-    variants = cv.axis_variants(DEFAULTS, AXES, REFERENCE)
+    if args.engine == "liggghts":
+        variants = cv.axis_variants(
+            {**DEFAULTS, "skin_over_rmax": 0.2}, {**AXES, "skin_over_rmax": SKINS}, REFERENCE
+        )
+    else:
+        variants = cv.axis_variants(DEFAULTS, AXES, REFERENCE)
     with tempfile.TemporaryDirectory() as tmpname:
         tmp = Path(tmpname)
         sc.generate_agglomerate(AGGLOMERATE, tmp / "agg")
@@ -71,7 +79,7 @@ def main() -> None:
         variants,
         POINTS,
         OBSERVABLES,
-        f"Time step and plate speed ({args.engine})",
+        f"Time step, plate speed{' and skin' if args.engine == 'liggghts' else ''} ({args.engine})",
         args.figure,
         f"compression ({args.engine}): largest error of F_b, K, strain, E_b vs run time",
     )

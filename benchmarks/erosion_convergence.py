@@ -1,4 +1,4 @@
-"""Run time against error of the erosion scene (seed 001): the time step.
+"""Run time against error of the erosion scene (seed 001): the time step and the neighbour skin.
 
 The default sweep's bed (made here with its generator settings), two points
 of the default sweep (low and high inertial number); every variant runs both
@@ -7,6 +7,9 @@ relaxation, sampling and snapshots at fixed times (25 ms, 1 ms, 10 ms).
 Observables: K_e (mean of the two agglomerates), the bed's mean contact
 forces <f_n>/(<d>^2 sigma_p) and <f_t>/(<d>^2 sigma_p) (compute
 contact/forces) and the wall's sigma_zz/sigma_p.  Reference: the smallest dt.
+The skin (``skin_over_dmin``, the scene's 0.3) varies at the scene's dt: it
+changes the cost, and the results only through round-off (LIGGGHTS rebuilds
+the lists before any pair can be missed), which a sheared bed amplifies.
 
     .venv/bin/python benchmarks/erosion_convergence.py --jobs 2
 """
@@ -37,6 +40,7 @@ POINTS = {
     "lo": {"gamma": 0.072, "shear_velocity": 0.1},
     "hi": {"gamma": 0.072, "shear_velocity": 0.6},
 }
+SCENE_DT = 2.5e-6  # workflows/config/default.yaml
 OBSERVABLES = ["K_e", "fn_dry_star", "ft_dry_star", "sigma_zz_over_sigma_p"]
 
 
@@ -78,18 +82,29 @@ def variant_settings(dt: float) -> dict[str, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dts", default="5e-6,2.5e-6,1.25e-6,6.25e-7", help="time steps [s]")
+    parser.add_argument(
+        "--skins",
+        default="0.15,0.6",
+        help="neighbour skins / d_min at the scene's dt (the default 0.3 is its run)",
+    )
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--figure", default=str(ROOT / "docs" / "figures" / "erosion_convergence.png"))
     args = parser.parse_args()
     dts = [float(x) for x in args.dts.split(",")]
-    variants = {f"dt={dt:g}": variant_settings(dt) for dt in dts}
+    skin0 = float(sc.FIXED_DEFAULTS["skin_over_dmin"])
+    variants = {f"dt={dt:g}": {**variant_settings(dt), "skin_over_dmin": skin0} for dt in dts}
+    for skin in (float(x) for x in args.skins.split(",") if x.strip()):
+        if skin != skin0:
+            variants[f"skin_over_dmin={skin:g}"] = {**variant_settings(SCENE_DT), "skin_over_dmin": skin}
     with tempfile.TemporaryDirectory() as tmpname:
         tmp = Path(tmpname)
         sc.build_bed(BED, tmp / "bed" / "bed.data", tmp / "bed" / "bed.json")
         rows = cv.run_variants(run_one, variants, list(POINTS), args.jobs, str(tmp / "bed"), str(tmp))
     table = cv.combine(rows, variants, OBSERVABLES)
     ref = int(table["dt"].idxmin())
-    result = cv.report(table, ["dt"], ref, "Time step (0.4 s of shear)", POINTS, OBSERVABLES)
+    result = cv.report(
+        table, ["dt", "skin_over_dmin"], ref, "Time step and skin (0.4 s of shear)", POINTS, OBSERVABLES
+    )
     path = cv.figure(
         result, "variant", args.figure, "erosion: largest error of K_e, <f_n>, <f_t>, sigma_zz vs run time"
     )

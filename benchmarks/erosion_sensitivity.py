@@ -93,10 +93,11 @@ CASES: dict[str, tuple[dict[str, float], dict[str, float], dict[str, float]]] = 
         POINT,
     ),
     # the bed around the same agglomerates of 60: the cell's width and the bed's height doubled
-    # (the taller bed at the same nominal shear rate v/h, prepared for as many sound crossings)
+    # (the taller bed at the same nominal shear rate v/h; its compaction needs 4x the steps to
+    # reach the default bed's packing fraction: benchmarks/erosion_bed_height.py)
     "cell 22 d_min (x 2 wide)": ({"cell_over_dmin": 2 * BED["cell_over_dmin"]}, variant_settings(DT), POINT),
     "bed 52 d_min tall, v x 2": (
-        {"height_over_dmin": 2 * BED["height_over_dmin"], "prepare_steps": 2 * BED["prepare_steps"]},
+        {"height_over_dmin": 2 * BED["height_over_dmin"], "prepare_steps": 4 * BED["prepare_steps"]},
         variant_settings(DT),
         {**POINT, "shear_velocity": 2 * POINT["shear_velocity"]},
     ),
@@ -107,7 +108,7 @@ LONG_CASES: dict[str, tuple[dict[str, float], dict[str, float], dict[str, float]
         {
             "cell_over_dmin": 2 * BED["cell_over_dmin"],
             "height_over_dmin": 2 * BED["height_over_dmin"],
-            "prepare_steps": 2 * BED["prepare_steps"],
+            "prepare_steps": 4 * BED["prepare_steps"],
         },
         variant_settings(DT),
         {**POINT, "shear_velocity": 2 * POINT["shear_velocity"]},

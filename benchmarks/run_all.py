@@ -75,7 +75,12 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "erosion_sensitivity": (
         ["--jobs", "2"],
         None,
-        "seed 001 scene: the erosion rate against stiffness, damping, liquid volume, sigma_p",
+        "seed 001 scene: the erosion rate against stiffness, damping, liquid volume, sigma_p, bed size",
+    ),
+    "erosion_bed_compaction": (
+        ["--study", "compaction", "--jobs", "2"],
+        None,
+        "seed 001 scene: the erosion rate against the bed's compaction (two beds each)",
     ),
     "shear_fragmentation_convergence": (
         ["--jobs", "1"],
@@ -96,7 +101,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
 
 
 # benchmarks that are a second study of another one's script
-SCRIPT_OF = {"impact_settings": "impact_convergence"}
+SCRIPT_OF = {"impact_settings": "impact_convergence", "erosion_bed_compaction": "erosion_bed"}
 
 
 def script_of(name: str) -> Path:

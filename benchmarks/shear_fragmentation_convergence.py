@@ -1,4 +1,4 @@
-"""Run time against error of the shear-fragmentation scene (seed 000): time step and run length.
+"""Run time against error of the shear-fragmentation scene (seed 000): time step, run length, skin.
 
 The default sweep's CCA agglomerate (256 spheres), two points of the default
 sweep at the ends of its Fa range (a = 1 um, A = 1e-20 J, gdot = 2/s and
@@ -8,7 +8,9 @@ shear_fragmentation_run) until quasi-stationary.  Settings: ``dt_safety``
 ``min_strain`` (the strain before the steadiness test may stop the run;
 ``max_strain`` is kept at 4x it).  Observables: the scene's steady means —
 fragment count, R_g/a of the largest fragment, its packing density and
-coordination.  Reference: dt_safety 0.05 with min_strain 20.
+coordination.  Reference: dt_safety 0.05 with min_strain 20.  The neighbour
+skin (``skin_over_a``, the scene's 0.5) changes the cost, and the results
+only through round-off.
 
     .venv/bin/python benchmarks/shear_fragmentation_convergence.py --jobs 2
 """
@@ -38,8 +40,8 @@ POINTS = {
     "hi": {"radius": 1e-6, "hamaker": 1e-20, "gdot": 18.0},
 }
 OBSERVABLES = list(sc.OBSERVABLES)
-DEFAULTS = {"dt_safety": 0.2, "min_strain": 10.0}
-AXES = {"dt_safety": [0.4, 0.2, 0.1], "min_strain": [5.0, 10.0, 20.0]}
+DEFAULTS = {"dt_safety": 0.2, "min_strain": 10.0, "skin_over_a": 0.5}
+AXES = {"dt_safety": [0.4, 0.2, 0.1], "min_strain": [5.0, 10.0, 20.0], "skin_over_a": [0.25, 0.5, 1.0]}
 REFERENCE = {"dt_safety": 0.05, "min_strain": 20.0}
 
 
@@ -72,7 +74,7 @@ def main() -> None:
         variants,
         POINTS,
         OBSERVABLES,
-        "Time step and run length (to quasi-stationary)",
+        "Time step, run length (to quasi-stationary) and neighbour skin",
         args.figure,
         "shear fragmentation: largest error of n_frag, R_g, phi, Z vs run time",
     )

@@ -313,3 +313,29 @@ def test_doctor_reports_everything() -> None:
     for word in ("LIGGGHTS", "YADE", "mpirun", "Snakemake", "liggghts-agglo launcher"):
         assert word in proc.stdout
     assert shutil.which("dpkg-query")
+
+
+def test_screen_output_arrives_as_it_is_written(tmp_path: Path, agglo_launcher: Path) -> None:
+    """A line LIGGGHTS prints reaches the driver (progress, a run killed on its time limit) when
+    it is printed, not when the launcher exits: two lines 2 s apart arrive about 2 s apart (a
+    block-buffered pipe delivered both at the exit)."""
+    import time
+
+    deck = tmp_path / "two_lines.in"
+    deck.write_text('print "first line"\nshell sleep 2\nprint "second line"\n')
+
+    class Arrivals:
+        def __init__(self) -> None:
+            self.t: dict[str, float] = {}
+
+        def feed(self, line: str) -> None:
+            if line.strip() in ("first line", "second line"):
+                self.t[line.strip()] = time.time()
+
+        def finish(self) -> None:
+            pass
+
+    seen = Arrivals()
+    run_deck(deck, tmp_path / "run", progress=seen, timeout=60)  # type: ignore[arg-type]
+    assert set(seen.t) == {"first line", "second line"}
+    assert seen.t["second line"] - seen.t["first line"] > 1.5

@@ -218,6 +218,12 @@ def run_deck(
     """
     exe = str(executable) if executable else str(launcher())
     cmd: list[str] = mpirun_prefix(nprocs)
+    # LIGGGHTS' screen output to a pipe is block-buffered: its thermo lines would come in
+    # bursts (a progress estimate from the first burst was 30x too long) and a run killed
+    # on its time limit would lose the last of them; line buffering keeps them in step
+    stdbuf = shutil.which("stdbuf")
+    if stdbuf:
+        cmd += [stdbuf, "-oL"]
     cmd += [exe, "-in", str(Path(deck).resolve()), "-log", "log.liggghts", "-echo", "none"]
     for name, value in (variables or {}).items():
         text = repr(float(value)) if isinstance(value, float) else str(value)

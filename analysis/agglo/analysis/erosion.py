@@ -281,6 +281,9 @@ def summarize(
         row["fn_dry_star"] = row["fn_dry"] / (d_mean**2 * sigma_p)
         row["ft_dry_star"] = row["ft_dry"] / (d_mean**2 * sigma_p)
     gdot = row["gdot"] if np.isfinite(row["gdot"]) and row["gdot"] > 0 else row["gdot_nominal"]
+    if not (np.isfinite(gdot) and gdot > 0):
+        # a bed that did not shear (the plate never moved): report it, do not lose the run
+        gdot = float("nan")
     row["I"] = float(inertial_number(gdot, d_mean, rho, sigma_p))
     row["St"] = float(stokes_number(rho, gdot, d_mean, eta)) if eta > 0 else float("inf")
     row["xi"] = float(cohesion_index(gamma, 0.0, sigma_p, d_mean))

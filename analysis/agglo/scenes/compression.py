@@ -64,6 +64,7 @@ FIXED_DEFAULTS: dict[str, float] = {
     "strain": 0.15,
     "dt_safety": 0.2,
     "samples": 300,
+    "skin_over_rmax": 0.2,
 }
 
 
@@ -236,7 +237,7 @@ def run_point(
     if which not in ("liggghts", "yade"):
         raise ValueError(f"compression run: engine {which!r} is not allowed (liggghts or yade)")
     p = {**FIXED_DEFAULTS, **dict(fixed), **{k: float(v) for k, v in point.items()}}
-    for key in ("speed", "strain", "Ep1", "Ep2", "Eb1", "Eb2"):
+    for key in ("speed", "strain", "Ep1", "Ep2", "Eb1", "Eb2", "skin_over_rmax"):
         if not p[key] > 0:
             raise ValueError(f"compression run: {key} = {p[key]!r} is not allowed (must be > 0)")
     prefix = Path(prefix)
@@ -282,7 +283,7 @@ def run_point(
         "nsteps": nsteps,
         "every": max(1, nsteps // int(p["samples"])),
         "cutoff": 1.2 * float(agg["longest_bond"]) + 2 * float(agg["r_max"]),
-        "skin": 0.2 * float(agg["r_max"]),
+        "skin": float(p["skin_over_rmax"]) * float(agg["r_max"]),
     }
     atomic_write_json(
         outputs["params"], {"parameters": p, "deck_variables": variables, "agglomerate": agg, "engine": which}

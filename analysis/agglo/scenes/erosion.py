@@ -45,6 +45,7 @@ FIXED_DEFAULTS: dict[str, float] = {
     "every": 200,
     "snap_every": 5000,
     "density_ratio": 1.0,
+    "skin_over_dmin": 0.3,
 }
 
 
@@ -231,7 +232,7 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, Any], data: s
         "nsteps": int(round(float(params["shear_time"]) / float(params["dt"]))),
         "every": int(params["every"]),
         "snapevery": int(params["snap_every"]),
-        "skin": 0.3 * d_min,
+        "skin": float(params["skin_over_dmin"]) * d_min,
     }
 
 
@@ -265,6 +266,10 @@ def run_point(
     ]
     if missing:
         raise ValueError(f"erosion run: parameters {missing} are neither fixed nor swept")
+    if not float(params["skin_over_dmin"]) > 0:
+        raise ValueError(
+            f"erosion run: skin_over_dmin = {params['skin_over_dmin']!r} is not allowed (must be > 0)"
+        )
     bed = json.loads(Path(info).read_text())
     out_dir = Path(outputs["summary"]).parent
     work = out_dir / ".liggghts"
