@@ -161,6 +161,8 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
         tmp_path / "bed.json",
     )
     assert info["n_wet"] == {"A": 25, "B": 25}
+    # the preparation's thermo output carries the top plate's height (compaction_drift)
+    assert math.isfinite(info["compaction_drift"])
     out = {k: str(tmp_path / "run" / f"{k}.csv") for k in ("summary", "series", "erosion")}
     out["params"] = str(tmp_path / "run" / "params.json")
     summary = run_point(
@@ -376,3 +378,17 @@ def test_rest_settings_that_the_deck_cannot_run_are_refused(
     assert ok["lubrication"] == "stable" and ok["skin"] == pytest.approx(0.2 * info["d_min"])
     other = deck_variables({**_impact_params(), "lubrication": "explicit", "skin_over_dmin": 0.4}, info, "x")
     assert other["lubrication"] == "explicit" and other["skin"] == pytest.approx(0.4 * info["d_min"])
+
+
+def test_compaction_drift_reads_the_top_plate_over_the_last_half() -> None:
+    """The shrinkage of the top plate's height between the first thermo line at half the
+    preparation and the last one: z 1.3 -> 1.2 (half) -> 1.0 (end) gives 0.2; a plate at rest 0;
+    an output without thermo lines NaN."""
+    from agglo.scenes.erosion import compaction_drift
+
+    lines = ["Step Atoms KinEng v_ztop", "0 900 0.0 1.3", "1000 900 1e-6 1.25", "2000 900 1e-7 1.2"]
+    lines += ["3000 900 1e-8 1.1", "4000 900 1e-9 1.0", "Loop time of 1.0 on 1 procs for 4000 steps"]
+    assert compaction_drift("\n".join(lines)) == pytest.approx(0.2)
+    rest = ["Step Atoms KinEng v_ztop"] + [f"{k * 1000} 900 0.0 0.0125" for k in range(5)]
+    assert compaction_drift("\n".join(rest)) == 0.0
+    assert math.isnan(compaction_drift("no thermo here"))

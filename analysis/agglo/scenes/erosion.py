@@ -143,7 +143,7 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     dt = 0.05 * 2 * math.pi * math.sqrt(mass / kn)
     start = time.time()
     n_top = 2 * n_cell * n_cell
-    run_deck(
+    prepared = run_deck(
         repo_root() / "workflows" / "decks" / "erosion_prepare.in",
         work,
         {
@@ -199,15 +199,56 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
         "n_wet": wet_counts,
         "sigma_p": float(c["sigma_p"]),
         "packing_fraction": float(np.sum(np.pi / 6 * beds["d"] ** 3) / (lx * lx * height)),
+        "compaction_drift": compaction_drift(prepared.output),
         "prepare_seconds": time.time() - start,
     }
     atomic_write_json(info, report)
     shutil.rmtree(work, ignore_errors=True)
+    drift = report["compaction_drift"]
+    still = (
+        f"; still compacting: the gap shrank by {100 * drift:.1f} % over the last half of the "
+        f"{int(c['prepare_steps'])} preparation steps (give more prepare_steps for a compacted bed)"
+        if drift > COMPACTED_DRIFT
+        else ""
+    )
     print(
         f"erosion bed: {report['n_bed']} particles, gap {height / d_min:.1f} d_min, packing fraction "
-        f"{report['packing_fraction']:.3f}, agglomerates {wet_counts}"
+        f"{report['packing_fraction']:.3f}, agglomerates {wet_counts}{still}"
     )
     return report
+
+
+# a bed whose gap shrinks by less than this over the last half of its preparation is compacted
+COMPACTED_DRIFT = 0.002
+
+
+def compaction_drift(output: str) -> float:
+    """Relative shrinkage of the top plate's height over the last half of the preparation.
+
+    Parameters
+    ----------
+    output : str
+        Screen output of ``erosion_prepare.in`` (thermo columns step, atoms, ke, top plate z).
+
+    Returns
+    -------
+    float
+        ``(z(half) - z(end)) / z(end)`` of the top plate (the bottom face is at 0); NaN when
+        the output has fewer than two thermo lines.
+    """
+    rows = []
+    for line in output.splitlines():
+        words = line.split()
+        if len(words) == 4:
+            try:
+                rows.append((int(words[0]), float(words[3])))
+            except ValueError:
+                continue
+    if len(rows) < 2:
+        return float("nan")
+    last_step, z_end = rows[-1]
+    z_half = next(z for step, z in rows if step >= 0.5 * last_step)
+    return (z_half - z_end) / z_end
 
 
 def deck_variables(params: Mapping[str, float], info: Mapping[str, Any], data: str) -> dict[str, object]:
