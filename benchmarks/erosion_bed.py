@@ -12,8 +12,8 @@ per particle.  Seed 001 compacts its bed isotropically before carving.
 ``--study compaction``: the default sweep's point (xi = 2: gamma_s = 0.072
 N/m, sigma_p = 100 Pa; v = 0.3 m/s, 0.4 s) on the default bed prepared with
 the scene's 20,000 steps and with 80,000 (compacted), beds of two packing
-seeds each.  ``--study height``: compacted beds (steps x 4 h^2) of 1, 2 and
-4 times the default height, the same cell and agglomerates of 60 at 0.3 and
+seeds each.  ``--study height``: compacted beds (steps x 4 h^2) of 1 and 2
+times the default height, the same cell and agglomerates of 60 at 0.3 and
 0.7 of the height, at the same nominal shear rate v/h (v scaled with h),
 two seeds each.  Each row: the bed's packing fraction, the mean number of
 bridges per wet particle at the start (pairs of wet particles within
@@ -43,7 +43,7 @@ from erosion_sensitivity import BASE, BED, DT, POINT
 SEEDS = (1, 2)
 STUDIES: dict[str, list[tuple[int, int]]] = {  # (height factor, preparation steps factor)
     "compaction": [(1, 1), (1, 4)],
-    "height": [(1, 4), (2, 16), (4, 64)],
+    "height": [(1, 4), (2, 16)],  # 4x the height (64x the steps) runs ~20 min a bed here
 }
 
 

@@ -70,7 +70,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "erosion_convergence": (
         ["--jobs", "1"],
         "figures/erosion_convergence.png",
-        "seed 001 scene: run time against error (time step)",
+        "seed 001 scene: run time against error (time step, neighbour skin)",
     ),
     "erosion_sensitivity": (
         ["--jobs", "2"],
@@ -85,7 +85,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "shear_fragmentation_convergence": (
         ["--jobs", "1"],
         "figures/shear_fragmentation_convergence.png",
-        "seed 000 scene: run time against error (time step, run length)",
+        "seed 000 scene: run time against error (time step, run length, neighbour skin)",
     ),
     "raft_convergence": (
         ["--jobs", "1"],
@@ -95,7 +95,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "compression_convergence": (
         ["--jobs", "1"],
         "figures/compression_convergence.png",
-        "seed 004 scene: run time against error (time step, plate speed)",
+        "seed 004 scene: run time against error (time step, plate speed, neighbour skin)",
     ),
 }
 

@@ -339,3 +339,17 @@ def test_screen_output_arrives_as_it_is_written(tmp_path: Path, agglo_launcher: 
     run_deck(deck, tmp_path / "run", progress=seen, timeout=60)  # type: ignore[arg-type]
     assert set(seen.t) == {"first line", "second line"}
     assert seen.t["second line"] - seen.t["first line"] > 1.5
+
+
+def test_a_failed_run_crosses_a_process_pool_as_itself(tmp_path: Path) -> None:
+    """A LiggghtsError raised in a worker process (benchmarks and sweeps run points in process
+    pools) reaches the caller with its message and log; before, unpickling it failed and broke
+    the pool, hiding the run's error."""
+    import pickle
+
+    from agglo.liggghts import LiggghtsError
+
+    err = LiggghtsError("LIGGGHTS run of deck.in failed (exit 1)", "ERROR: Lost atoms: original 10 current 9")
+    back = pickle.loads(pickle.dumps(err))
+    assert isinstance(back, LiggghtsError)
+    assert back.log == err.log and str(back) == str(err)

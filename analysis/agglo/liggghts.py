@@ -21,7 +21,13 @@ class LiggghtsError(RuntimeError):
 
     def __init__(self, message: str, log: str) -> None:
         super().__init__(f"{message}\n--- last output ---\n{log}")
+        self.message = message
         self.log = log
+
+    def __reduce__(self) -> tuple[type, tuple[str, str]]:
+        # picklable with both arguments: a failed run in a process pool (benchmarks, sweeps)
+        # reaches the caller as itself instead of breaking the pool
+        return (type(self), (self.message, self.log))
 
 
 @dataclass
