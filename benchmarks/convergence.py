@@ -136,6 +136,16 @@ def variant_row(
     }
 
 
+def summary_floats(summary: pd.Series, *names: str, **renamed: str) -> dict[str, float]:
+    """Columns of a scene's one-row summary as floats: ``names`` as they are, ``renamed`` as
+    ``new=old``."""
+    return {**{n: float(summary[n]) for n in names}, **{k: float(summary[v]) for k, v in renamed.items()}}
+
+
+# the columns an erosion study reports of each run
+EROSION_COLUMNS = ("K_e_over_gdot", "K_e_A", "K_e_B", "gdot", "gdot_nominal", "wall_seconds")
+
+
 def run_outputs(folder: str | Path, tables: Sequence[str]) -> dict[str, str]:
     """The ``outputs`` mapping a scene's ``run_point`` writes: ``<table>.csv`` each, ``params.json``."""
     folder = Path(folder)

@@ -66,9 +66,9 @@ def bridges_per_wet_particle(data: Path, info: Mapping, drupt: float) -> float:
     return float(np.mean(np.concatenate(counts)))
 
 
-def run_one(args: tuple[int, int, int, str]) -> dict[str, float]:
+def run_one(args: tuple[int, int, int, str, float]) -> dict[str, float]:
     """One bed (height factor, preparation factor, seed) and its run."""
-    factor, prep, seed, out_root = args
+    factor, prep, seed, out_root, shear_time = args
     folder = Path(out_root) / f"h{factor}_p{prep}_s{seed}"
     bed_cfg = {
         **BED,
@@ -81,7 +81,7 @@ def run_one(args: tuple[int, int, int, str]) -> dict[str, float]:
     outputs = cv.run_outputs(folder, ("summary", "series", "erosion"))
     s = sc.run_point(
         point,
-        {**BASE, **variant_settings(DT)},
+        {**BASE, **variant_settings(DT), "shear_time": shear_time},
         {"timeout_s": 7200},
         folder / "bed" / "bed.data",
         folder / "bed" / "bed.json",
@@ -95,12 +95,7 @@ def run_one(args: tuple[int, int, int, str]) -> dict[str, float]:
         "seed": seed,
         "packing_fraction": float(report["packing_fraction"]),
         "bridges": bridges_per_wet_particle(folder / "bed" / "bed.data", info, drupt),
-        "K_e_over_gdot": float(s["K_e_over_gdot"]),
-        "K_e_A": float(s["K_e_A"]),
-        "K_e_B": float(s["K_e_B"]),
-        "gdot": float(s["gdot"]),
-        "gdot_nominal": float(s["gdot_nominal"]),
-        "wall_seconds": float(s["wall_seconds"]),
+        **cv.summary_floats(s, *cv.EROSION_COLUMNS, C_e_A="C_e_final_A", C_e_B="C_e_final_B"),
     }
 
 
@@ -108,10 +103,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--study", choices=sorted(STUDIES), default="compaction")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--shear-time", type=float, default=BASE["shear_time"], help="seconds of shear")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmpname:
         # the largest beds first: they take longest
-        tasks = [(f, p, s, tmpname) for f, p in reversed(STUDIES[args.study]) for s in SEEDS]
+        tasks = [(f, p, s, tmpname, args.shear_time) for f, p in reversed(STUDIES[args.study]) for s in SEEDS]
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
             table = pd.DataFrame(list(pool.map(run_one, tasks)))
     table = table.sort_values(["height", "prepare_steps", "seed"]).reset_index(drop=True)
@@ -120,17 +116,21 @@ def main() -> None:
         (table["height"] == first["height"]) & (table["prepare_steps"] == first["prepare_steps"])
     ]
     base = float(base_rows["K_e_over_gdot"].mean())
-    print(f"### Erosion rate against the bed's {args.study} (xi = 2, v/h as the default sweep's, 0.4 s)\n")
+    print(
+        f"### Erosion rate against the bed's {args.study} (xi = 2, v/h as the default sweep's, "
+        f"{args.shear_time:g} s)\n"
+    )
     print(
         "| bed height / d_min (loose) | preparation steps | seed | packing fraction | bridges per wet particle "
-        "| K_e/gdot | / first bed (mean) | K_e A, B [1/s] | gdot, v/h [1/s] | run time [s] |"
+        "| K_e/gdot | / first bed (mean) | K_e A, B [1/s] | C_e A, B at the end | gdot, v/h [1/s] | run time [s] |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for _, r in table.iterrows():
         print(
             f"| {r['height']:.0f} | {r['prepare_steps']:.0f} | {r['seed']:.0f} | {r['packing_fraction']:.3f} "
             f"| {r['bridges']:.2f} | {r['K_e_over_gdot']:.4g} | {r['K_e_over_gdot'] / base:.2f} "
-            f"| {r['K_e_A']:.3g}, {r['K_e_B']:.3g} | {r['gdot']:.3g}, {r['gdot_nominal']:.3g} "
+            f"| {r['K_e_A']:.3g}, {r['K_e_B']:.3g} | {r['C_e_A']:.3f}, {r['C_e_B']:.3f} "
+            f"| {r['gdot']:.3g}, {r['gdot_nominal']:.3g} "
             f"| {r['wall_seconds']:.0f} |"
         )
     print()

@@ -129,18 +129,7 @@ def run_one(args: tuple[int, str, str, str]) -> dict[str, float | str]:
     s = sc.run_point(
         point, {**BASE, **settings}, {"timeout_s": 7200}, bed / "bed.data", bed / "bed.json", outputs
     ).iloc[0]
-    return {
-        "case": label,
-        "K_e_over_gdot": float(s["K_e_over_gdot"]),
-        "K_e_A": float(s["K_e_A"]),
-        "K_e_B": float(s["K_e_B"]),
-        "I": float(s["I"]),
-        "St": float(s["St"]),
-        "xi": float(s["xi"]),
-        "gdot": float(s["gdot"]),
-        "gdot_nominal": float(s["gdot_nominal"]),
-        "wall_seconds": float(s["wall_seconds"]),
-    }
+    return {"case": label, **cv.summary_floats(s, *cv.EROSION_COLUMNS, "I", "St", "xi")}
 
 
 def main() -> None:

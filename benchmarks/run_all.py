@@ -82,6 +82,11 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
         None,
         "seed 001 scene: the erosion rate against the bed's compaction (two beds each)",
     ),
+    "erosion_bed_height": (
+        ["--study", "height", "--shear-time", "1.2", "--jobs", "2"],
+        None,
+        "seed 001 scene: the erosion rate against the bed's height (compacted beds, two each)",
+    ),
     "shear_fragmentation_convergence": (
         ["--jobs", "1"],
         "figures/shear_fragmentation_convergence.png",
@@ -101,7 +106,11 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
 
 
 # benchmarks that are a second study of another one's script
-SCRIPT_OF = {"impact_settings": "impact_convergence", "erosion_bed_compaction": "erosion_bed"}
+SCRIPT_OF = {
+    "impact_settings": "impact_convergence",
+    "erosion_bed_compaction": "erosion_bed",
+    "erosion_bed_height": "erosion_bed",
+}
 
 
 def script_of(name: str) -> Path:

@@ -218,8 +218,10 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     return report
 
 
-# a bed whose gap shrinks by less than this over the last half of its preparation is compacted
-COMPACTED_DRIFT = 0.002
+# a bed whose gap shrinks by less than this over the last half of its preparation counts as
+# compacted (the default bed: 0.4-0.6 % after 80,000 steps at a packing fraction of 0.669,
+# which 160,000 steps raise by 0.001 only)
+COMPACTED_DRIFT = 0.01
 
 
 def compaction_drift(output: str) -> float:
