@@ -1,4 +1,4 @@
-"""Run time against error of the raft scene (seed 002): time step and sampled strain.
+"""Run time against error of the raft scene (seed 002): time step, sampled strain, skin.
 
 Two points of the default sweep (gdot = 1 and 2 / T0, realization 1, the
 same initial state for every variant), each variant run with the scene's
@@ -9,7 +9,9 @@ skip; 10 samples).  Observables: N_c (mean cluster count), the fractal
 dimension delta, the mean cluster size and bridges per particle.
 Reference: dt = 2.5e-4 with 80 strain sampled.  The observables are time
 averages of a chaotic flow: differences below their standard errors
-(printed with the reference) are sampling noise, not numerical error.
+(printed with the reference) are sampling noise, not numerical error.  In
+LIGGGHTS also the neighbour skin (``skin``, the scene's 0.1 D), which changes
+the cost and the trajectories only through round-off.
 
     .venv/bin/python benchmarks/raft_convergence.py --jobs 2
 """
@@ -30,6 +32,7 @@ OBSERVABLES = ["N_c", "delta", "mean_cluster_size", "bridges_per_particle"]
 DEFAULTS = {"dt": 1e-3, "strain_sample": 20.0}
 AXES = {"dt": [2e-3, 1e-3, 5e-4], "strain_sample": [10.0, 20.0, 40.0]}
 REFERENCE = {"dt": 2.5e-4, "strain_sample": 80.0}
+SKINS = [0.05, 0.1, 0.2]  # skin / D, LIGGGHTS only
 
 
 def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, float | str]:
@@ -46,7 +49,10 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--figure", default=str(ROOT / "docs" / "figures" / "raft_convergence.png"))
     args = parser.parse_args()
-    variants = cv.axis_variants(DEFAULTS, AXES, REFERENCE)
+    if args.engine == "liggghts":
+        variants = cv.axis_variants({**DEFAULTS, "skin": 0.1}, {**AXES, "skin": SKINS}, REFERENCE)
+    else:
+        variants = cv.axis_variants(DEFAULTS, AXES, REFERENCE)
     with tempfile.TemporaryDirectory() as tmpname:
         rows = cv.run_variants(run_one, variants, list(POINTS), args.jobs, tmpname, args.engine)
     cv.axis_study(
@@ -54,7 +60,7 @@ def main() -> None:
         variants,
         POINTS,
         OBSERVABLES,
-        f"Time step and sampled strain ({args.engine})",
+        f"Time step, sampled strain{' and skin' if args.engine == 'liggghts' else ''} ({args.engine})",
         args.figure,
         f"raft ({args.engine}): largest error of N_c, delta, size, bridges vs run time",
     )

@@ -95,7 +95,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "raft_convergence": (
         ["--jobs", "1"],
         "figures/raft_convergence.png",
-        "seed 002 scene: run time against error (time step, sampled strain)",
+        "seed 002 scene: run time against error (time step, sampled strain, neighbour skin)",
     ),
     "compression_convergence": (
         ["--jobs", "1"],

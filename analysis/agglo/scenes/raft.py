@@ -48,6 +48,7 @@ FIXED_DEFAULTS: dict[str, float] = {
     "time_scale": 100.0,
     "disk_eps": math.sqrt(3.0),
     "n_min_delta": 5,
+    "skin": 0.1,  # LIGGGHTS' neighbour skin, in units of the mean diameter D
 }
 
 
@@ -60,7 +61,7 @@ def resolved_parameters(point: Mapping[str, float], fixed: Mapping[str, float]) 
         raise ValueError(f"raft run: gdot = {p['gdot']!r} is not allowed (the shear rate must be > 0)")
     if not p["sstar"] > 0:
         raise ValueError(f"raft run: sstar = {p['sstar']!r} is not allowed (the rupture gap s* must be > 0)")
-    for key in ("A", "mu", "rho", "dt", "strain_sample"):
+    for key in ("A", "mu", "rho", "dt", "strain_sample", "skin"):
         if not p[key] > 0:
             raise ValueError(f"raft run: {key} = {p[key]!r} is not allowed (must be > 0)")
     return p
@@ -104,6 +105,7 @@ def _liggghts(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: M
         "rho1": 4.0 / 3.0 * r1 * p["rho"],
         "rho2": 4.0 / 3.0 * r2 * p["rho"],
         "dt": p["dt"],
+        "skin": p["skin"],
         "nskip": nskip,
         "nsample": nsample,
         "every": every,
