@@ -11,7 +11,9 @@ Reference: dt = 2.5e-4 with 80 strain sampled.  The observables are time
 averages of a chaotic flow: differences below their standard errors
 (printed with the reference) are sampling noise, not numerical error.  In
 LIGGGHTS also the neighbour skin (``skin``, the scene's 0.1 D), which changes
-the cost and the trajectories only through round-off.
+the cost and the trajectories only through round-off.  ``--study size``
+instead runs the default settings at N = 652, 1304 (the default) and 2608
+particles (the same area fraction), the largest as the reference.
 
     .venv/bin/python benchmarks/raft_convergence.py --jobs 2
 """
@@ -46,10 +48,21 @@ def run_one(args: tuple[str, str, dict[str, float], str, str]) -> dict[str, floa
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--engine", choices=sc.ENGINES, default="liggghts")
+    parser.add_argument("--study", choices=("settings", "size"), default="settings")
     parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--figure", default=str(ROOT / "docs" / "figures" / "raft_convergence.png"))
+    parser.add_argument(
+        "--figure", default=None, help="default docs/figures/raft_convergence.png (raft_size.png)"
+    )
     args = parser.parse_args()
-    if args.engine == "liggghts":
+    if args.figure is None:
+        name = "raft_size.png" if args.study == "size" else "raft_convergence.png"
+        args.figure = str(ROOT / "docs" / "figures" / name)
+    title = f"Time step, sampled strain{' and skin' if args.engine == 'liggghts' else ''} ({args.engine})"
+    if args.study == "size":
+        n0 = int(FIXED["n"])
+        variants = cv.axis_variants({**DEFAULTS, "n": n0}, {"n": [n0 // 2, n0]}, {"n": 2 * n0})
+        title = f"Particle number ({args.engine})"
+    elif args.engine == "liggghts":
         variants = cv.axis_variants({**DEFAULTS, "skin": 0.1}, {**AXES, "skin": SKINS}, REFERENCE)
     else:
         variants = cv.axis_variants(DEFAULTS, AXES, REFERENCE)
@@ -60,7 +73,7 @@ def main() -> None:
         variants,
         POINTS,
         OBSERVABLES,
-        f"Time step, sampled strain{' and skin' if args.engine == 'liggghts' else ''} ({args.engine})",
+        title,
         args.figure,
         f"raft ({args.engine}): largest error of N_c, delta, size, bridges vs run time",
     )

@@ -97,6 +97,11 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
         "figures/raft_convergence.png",
         "seed 002 scene: run time against error (time step, sampled strain, neighbour skin)",
     ),
+    "raft_size": (
+        ["--study", "size", "--jobs", "1"],
+        "figures/raft_size.png",
+        "seed 002 scene: the observables against the particle number",
+    ),
     "compression_convergence": (
         ["--jobs", "1"],
         "figures/compression_convergence.png",
@@ -110,6 +115,7 @@ SCRIPT_OF = {
     "impact_settings": "impact_convergence",
     "erosion_bed_compaction": "erosion_bed",
     "erosion_bed_height": "erosion_bed",
+    "raft_size": "raft_convergence",
 }
 
 
