@@ -460,3 +460,19 @@ def test_log_to_removes_the_outputs_of_a_job_that_fails(tmp_path: Path) -> None:
     with log_to(tmp_path / "job2.log", outputs={"a": str(a)}):
         a.write_text("x")
     assert a.exists()
+
+
+@pytest.mark.parametrize("scene", ["impact", "erosion", "shear_fragmentation", "raft", "compression"])
+def test_every_scene_parameter_can_be_set_in_a_config(scene: str) -> None:
+    """Each parameter a scene's run reads with a default (FIXED_DEFAULTS) is a ``fixed`` key of
+    the config schema with the same default: a parameter missing there is refused in every
+    config (``additionalProperties: false``), as the skins of three scenes were."""
+    import importlib
+
+    schema = yaml.safe_load((ROOT / "workflows" / "config" / "schema.yaml").read_text())
+    props = schema["definitions"][scene]["properties"]["fixed"]["properties"]
+    defaults = importlib.import_module(f"agglo.scenes.{scene}").FIXED_DEFAULTS
+    assert sorted(set(defaults) - set(props)) == []
+    for key, value in defaults.items():
+        if "default" in props[key]:
+            assert props[key]["default"] == pytest.approx(value), key

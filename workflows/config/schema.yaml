@@ -180,6 +180,7 @@ definitions:
           shear_time: {type: number, exclusiveMinimum: 0, description: "duration of the shear [s]"}
           every: {type: integer, minimum: 1, default: 200, description: "steps between time-series samples"}
           snap_every: {type: integer, minimum: 1, default: 5000, description: "steps between particle snapshots"}
+          skin_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.3, description: "neighbour skin / d_min"}
       sweep:
         type: object
         minProperties: 1
@@ -276,6 +277,7 @@ definitions:
           time_scale: {type: number, exclusiveMinimum: 0, default: 100.0, description: "YADE time-unit rescale"}
           disk_eps: {type: number, exclusiveMinimum: 0, default: 1.7320508075688772, description: "disk diameter [D] of the experiment's clusters"}
           n_min_delta: {type: integer, minimum: 2, default: 5, description: "smallest cluster of the fractal-dimension fit"}
+          skin: {type: number, exclusiveMinimum: 0, default: 0.1, description: "LIGGGHTS neighbour skin [D]"}
       sweep:
         type: object
         minProperties: 1
@@ -337,6 +339,7 @@ definitions:
           strain: {type: number, exclusiveMinimum: 0, description: "plate travel / height"}
           dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1, description: "dt / the bond and Rayleigh limit"}
           samples: {type: integer, minimum: 10, description: "force-displacement samples"}
+          skin_over_rmax: {type: number, exclusiveMinimum: 0, default: 0.2, description: "LIGGGHTS neighbour skin / r_max"}
       sweep:
         type: object
         minProperties: 1
