@@ -64,7 +64,9 @@ def main() -> None:
     args = parser.parse_args()
     if args.engine == "liggghts":
         variants = cv.axis_variants(
-            {**DEFAULTS, "skin_over_rmax": 0.2}, {**AXES, "skin_over_rmax": SKINS}, REFERENCE
+            {**DEFAULTS, "skin_over_rmax": sc.FIXED_DEFAULTS["skin_over_rmax"]},
+            {**AXES, "skin_over_rmax": SKINS},
+            REFERENCE,
         )
     else:
         variants = cv.axis_variants(DEFAULTS, AXES, REFERENCE)

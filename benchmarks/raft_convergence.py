@@ -63,7 +63,9 @@ def main() -> None:
         variants = cv.axis_variants({**DEFAULTS, "n": n0}, {"n": [n0 // 2, n0]}, {"n": 2 * n0})
         title = f"Particle number ({args.engine})"
     elif args.engine == "liggghts":
-        variants = cv.axis_variants({**DEFAULTS, "skin": 0.1}, {**AXES, "skin": SKINS}, REFERENCE)
+        variants = cv.axis_variants(
+            {**DEFAULTS, "skin": sc.FIXED_DEFAULTS["skin"]}, {**AXES, "skin": SKINS}, REFERENCE
+        )
     else:
         variants = cv.axis_variants(DEFAULTS, AXES, REFERENCE)
     with tempfile.TemporaryDirectory() as tmpname:

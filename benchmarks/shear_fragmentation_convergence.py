@@ -40,7 +40,7 @@ POINTS = {
     "hi": {"radius": 1e-6, "hamaker": 1e-20, "gdot": 18.0},
 }
 OBSERVABLES = list(sc.OBSERVABLES)
-DEFAULTS = {"dt_safety": 0.2, "min_strain": 10.0, "skin_over_a": 0.5}
+DEFAULTS = {"dt_safety": 0.2, "min_strain": 10.0, "skin_over_a": sc.FIXED_DEFAULTS["skin_over_a"]}
 AXES = {"dt_safety": [0.4, 0.2, 0.1], "min_strain": [5.0, 10.0, 20.0], "skin_over_a": [0.25, 0.5, 1.0]}
 REFERENCE = {"dt_safety": 0.05, "min_strain": 20.0}
 

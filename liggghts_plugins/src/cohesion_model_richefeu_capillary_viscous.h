@@ -157,7 +157,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (!active_ || !fix_counts_) return;
     double **counts = fix_counts_->array_atom;
     const int nlocal = atom->nlocal;
-    counts_ = counts;  // for countActive: fixed within a pass
+    counts_ = counts;  // for countActive and inverseLubricationMass: fixed within a pass
     nlocal_ = nlocal;
     if (do_lub_ && lubrication_ == LUB_STABLE) {
       // column 2: the weight max(n, 1)/m of the bridges n a particle had at
@@ -336,10 +336,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
    * For an isolated pair mu is the reduced mass m*; with n bridges per
    * particle the impulses of all its bridges together cannot reverse its
    * motion (row sums of the damping matrix stay below 2/dt). */
-  inline double inverseLubricationMass(int i, int j) const {
-    double **c = fix_counts_->array_atom;
-    return c[i][2] + c[j][2];
-  }
+  inline double inverseLubricationMass(int i, int j) const { return counts_[i][2] + counts_[j][2]; }
 
   /* Keep the next step from carrying the pair past the gap at which the law
    * stops it: with the speed v - J/m the pair moves (v - J/m) dt; if that
