@@ -19,11 +19,10 @@ scale-down does not:
   shear velocity x 10^1/2 over the same strain;
 - the contact damping at the paper's damping ratio (0.68 for two d_min
   spheres from its Table 1, against the scene's 1.34);
-- the bed's size around the same agglomerates (seed 001: 20,000 particles
-  around 2 x 300; the scene: 708 around 2 x 60, whose diameter is half the
-  periodic cell's width): a cell twice as wide, a bed twice as tall at the
-  same nominal shear rate v/h (v x 2), and (with ``--long``: 4x the
-  particles, ~70 minutes on one core here) both at once.
+- the cell's width around the same agglomerates (the scene's agglomerate of
+  60 is half as wide as its periodic cell): a cell twice as wide.  The bed's
+  height, which needs a bed compacted at each height, is
+  ``erosion_bed.py --study height``.
 
 Prints K_e/gdot, I and I_m of each run and the ratio of K_e/gdot to the
 default run's; K_e of one run scatters by about +-35 % (the two
@@ -92,34 +91,15 @@ CASES: dict[str, tuple[dict[str, float], dict[str, float], dict[str, float]]] = 
         {**variant_settings(DT), "gn": BASE["gn"] * PAPER_ZETA},
         POINT,
     ),
-    # the bed around the same agglomerates of 60: the cell's width and the bed's height doubled
-    # (the taller bed at the same nominal shear rate v/h; its compaction needs 4x the steps to
-    # reach the default bed's packing fraction: benchmarks/erosion_bed_height.py)
+    # the same agglomerates of 60 in a cell twice as wide
     "cell 22 d_min (x 2 wide)": ({"cell_over_dmin": 2 * BED["cell_over_dmin"]}, variant_settings(DT), POINT),
-    "bed 52 d_min tall, v x 2": (
-        {"height_over_dmin": 2 * BED["height_over_dmin"], "prepare_steps": 4 * BED["prepare_steps"]},
-        variant_settings(DT),
-        {**POINT, "shear_velocity": 2 * POINT["shear_velocity"]},
-    ),
-}
-# run only with --long (about 70 minutes on one core of the reference machine)
-LONG_CASES: dict[str, tuple[dict[str, float], dict[str, float], dict[str, float]]] = {
-    "cell x 2 and bed x 2 tall, v x 2": (
-        {
-            "cell_over_dmin": 2 * BED["cell_over_dmin"],
-            "height_over_dmin": 2 * BED["height_over_dmin"],
-            "prepare_steps": 4 * BED["prepare_steps"],
-        },
-        variant_settings(DT),
-        {**POINT, "shear_velocity": 2 * POINT["shear_velocity"]},
-    ),
 }
 
 
 def run_one(args: tuple[int, str, str, str]) -> dict[str, float | str]:
     """One case (on the shared bed, or on its own when it changes the bed)."""
     index, label, bed_dir, out_root = args
-    bed_changes, settings, point = {**CASES, **LONG_CASES}[label]
+    bed_changes, settings, point = CASES[label]
     folder = Path(out_root) / f"case{index}"
     bed = Path(bed_dir)
     if bed_changes:
@@ -141,12 +121,10 @@ def main() -> None:
         help="comma-separated substrings: run only the cases whose label contains one (the scene's "
         "own case always runs: the ratios are to it)",
     )
-    parser.add_argument("--long", action="store_true", help="add the cases of LONG_CASES (the 4x bed)")
     args = parser.parse_args()
-    cases = {**CASES, **LONG_CASES} if args.long else CASES
     wanted = [w.strip() for w in args.cases.split(",") if w.strip()]
     labels = [
-        label for k, label in enumerate(cases) if k == 0 or not wanted or any(w in label for w in wanted)
+        label for k, label in enumerate(CASES) if k == 0 or not wanted or any(w in label for w in wanted)
     ]
     with tempfile.TemporaryDirectory() as tmpname:
         tmp = Path(tmpname)
@@ -158,7 +136,7 @@ def main() -> None:
     table["I_m"] = modified_inertial_number(table["I"], table["St"], table["xi"], beta)
     base = table.iloc[0]
     print(
-        "### Erosion: contact stiffness, liquid volume, confining stress, damping, bed size (xi = 2, v 0.3 m/s, 0.4 s)\n"
+        "### Erosion: contact stiffness, liquid volume, confining stress, damping, cell width (xi = 2, v 0.3 m/s, 0.4 s)\n"
     )
     print("| case | K_e/gdot | / scene | K_e A, B [1/s] | gdot, v/h [1/s] | I | I_m | run time [s] |")
     print("|---|---|---|---|---|---|---|---|")

@@ -75,7 +75,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "erosion_sensitivity": (
         ["--jobs", "2"],
         None,
-        "seed 001 scene: the erosion rate against stiffness, damping, liquid volume, sigma_p, bed size",
+        "seed 001 scene: the erosion rate against stiffness, damping, liquid volume, sigma_p, cell width",
     ),
     "erosion_bed_compaction": (
         ["--study", "compaction", "--jobs", "2"],
