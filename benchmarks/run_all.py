@@ -45,9 +45,14 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     ),
     "machine_scaling": ([], None, "the machine: what two processes at once get (2-rank ceiling)"),
     "wet_cost_21k_np2": (
-        ["--n", "21000", "--steps", "3000", "--repeat", "2", "--np", "1,2"],
+        ["--n", "21000", "--steps", "3000", "--repeat", "5", "--np", "1,2"],
         None,
         "wet models, 21 000 spheres, serial and 2 ranks (speed-up)",
+    ),
+    "wet_cost_21k_work": (
+        ["--n", "21000", "--repeat", "0", "--np", "1,2", "--work", "100"],
+        None,
+        "wet models, 21 000 spheres: work per rank on 1 and 2 ranks (callgrind, load-independent)",
     ),
     "lubrication_dt": ([], None, "lubrication schemes: error against dt, isolated pair"),
     "lubrication_packing": ([], None, "lubrication schemes: error against dt in a packing"),

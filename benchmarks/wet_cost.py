@@ -16,8 +16,17 @@ steps, so that start-up and set-up cancel), as a ratio to plain Hertz.  It
 counts work, not memory stalls: the two columns together say what a
 ratio is made of.
 
+With ``--np 1,2`` every case runs at each rank count back to back within a
+repeat, and the speed-up is given as the ratio of the best times and as the
+median (and range) of the ratios of the runs made back to back.  ``--work
+S`` measures what the code gives a second rank independently of the
+machine's load: per rank, the instructions per step outside MPI calls (a
+rank that waits polls inside them) and the misses of a simulated last-level
+cache of 2 MiB per process (callgrind, the same difference of two runs),
+for every rank count of ``--np``.
+
     .venv/bin/python benchmarks/wet_cost.py [--n 5730] [--steps 3000] [--repeat 3] [--np 1 | --np 1,2]
-        [--instructions 200]
+        [--instructions 200] [--work 100]
 """
 
 from __future__ import annotations
@@ -33,7 +42,7 @@ import numpy as np
 import pandas as pd
 from agglo import bpm
 from agglo.generator import write_data
-from agglo.liggghts import run_deck
+from agglo.liggghts import mpirun_prefix, run_deck
 from agglo.paths import launcher
 
 DECK = Path(__file__).resolve().parent / "decks" / "wet_ball.in"
@@ -90,6 +99,192 @@ def instructions(data: Path, case: dict[str, object], steps: int, start: int = 1
     return (count(start + steps) - count(start)) / steps
 
 
+# the private L2 of this machine's cores (lscpu: 2 MiB per core) as the
+# simulated last-level cache of each process
+LL_CACHE = "--LL=2097152,16,64"
+PROFILE_EVENTS = "Ir,ILmr,DLmr,DLmw"
+
+
+def mpi_excluded(annotated: str) -> tuple[int, int]:
+    """Instructions and last-level misses of one process outside MPI.
+
+    Parameters
+    ----------
+    annotated : str
+        ``callgrind_annotate --inclusive=yes --show=Ir,ILmr,DLmr,DLmw`` of one
+        process.
+
+    Returns
+    -------
+    tuple of int
+        Instructions and last-level cache misses (instruction, data read,
+        data write) of the whole run less the inclusive cost of the MPI
+        calls (``PMPI_*``): the waiting of a rank that polls inside an MPI
+        call is not work.
+    """
+
+    def events(line: str) -> list[int]:
+        # "706,656,049 (100.0%)   584 ( 1.88%)   .   0   name": per event a
+        # count, its share in parentheses unless it is 0, or "." for none
+        tokens, values, k = line.split(), [], 0
+        while len(values) < 4 and k < len(tokens):
+            tok = tokens[k]
+            k += 1
+            if tok == ".":
+                values.append(0)
+            elif re.fullmatch(r"[0-9,]+", tok):
+                values.append(int(tok.replace(",", "")))
+                if k < len(tokens) and tokens[k].startswith("("):
+                    while not tokens[k].endswith("%)"):
+                        k += 1
+                    k += 1
+            else:
+                break
+        if len(values) != 4:
+            raise ValueError(f"not a callgrind_annotate row of 4 events: {line!r}")
+        return values
+
+    total: list[int] | None = None
+    mpi = [0, 0, 0, 0]
+    for line in annotated.splitlines():
+        if "PROGRAM TOTALS" in line:
+            total = events(line)
+        elif re.search(r":PMPI_\w+ ", line):
+            mpi = [a + b for a, b in zip(mpi, events(line))]
+    if total is None:
+        raise ValueError("callgrind_annotate output without PROGRAM TOTALS")
+    work = [a - b for a, b in zip(total, mpi)]
+    return work[0], sum(work[1:])
+
+
+def rank_work(
+    data: Path, case: dict[str, object], nprocs: int, steps: int, start: int = 20
+) -> list[tuple[float, float]]:
+    """Work per step of each rank of ``case`` on ``nprocs`` ranks (callgrind, MPI excluded).
+
+    Parameters
+    ----------
+    data : pathlib.Path
+        The ball's data file.
+    case : dict
+        Deck variables of the case.
+    nprocs : int
+        MPI ranks.
+    steps, start : int
+        Runs of ``start + steps`` and ``start`` steps; their difference over
+        ``steps`` cancels start-up and set-up.
+
+    Returns
+    -------
+    list of tuple of float
+        Per rank, heaviest first: instructions and simulated last-level
+        cache misses (a 2 MiB cache per process) per step.
+    """
+    valgrind, annotate = shutil.which("valgrind"), shutil.which("callgrind_annotate")
+    if valgrind is None or annotate is None:
+        raise SystemExit("--work needs valgrind and callgrind_annotate (Debian package valgrind)")
+
+    def count(n: int) -> list[tuple[int, int]]:
+        with tempfile.TemporaryDirectory(dir=data.parent) as out:
+            args = mpirun_prefix(nprocs) + [valgrind, "--tool=callgrind", "--cache-sim=yes", LL_CACHE]
+            args += [f"--callgrind-out-file={out}/cg.%p", str(launcher()), "-in", str(DECK)]
+            args += ["-log", "none", "-screen", "none"]
+            for key, value in {"data": data, "nsteps": n, **case}.items():
+                args += ["-var", key, str(value)]
+            subprocess.run(args, capture_output=True, text=True, check=True, cwd=data.parent)
+            found = []
+            for f in sorted(Path(out).glob("cg.*")):
+                shown = subprocess.run(
+                    [annotate, "--inclusive=yes", "--threshold=100", f"--show={PROFILE_EVENTS}", str(f)],
+                    capture_output=True,
+                    text=True,
+                    check=True,
+                ).stdout
+                found.append(mpi_excluded(shown))
+        if len(found) != nprocs:
+            raise RuntimeError(f"{len(found)} callgrind outputs for {nprocs} ranks")
+        return sorted(found, reverse=True)
+
+    long, short = count(start + steps), count(start)
+    return [((a[0] - b[0]) / steps, (a[1] - b[1]) / steps) for a, b in zip(long, short)]
+
+
+def work_table(
+    work: dict[tuple[int, str], list[tuple[float, float]]], ranks: list[int], cases: list[str]
+) -> str:
+    """Markdown table of the per-rank work and what it allows as a speed-up.
+
+    Parameters
+    ----------
+    work : dict
+        Per (ranks, case): per rank, heaviest first, instructions and
+        last-level misses per step (:func:`rank_work`).
+    ranks, cases : list
+        Rank counts (the first is the reference) and case names.
+
+    Returns
+    -------
+    str
+        Per case and rank count: instructions per step of the heaviest rank,
+        the work speed-up (reference instructions over the heaviest rank's),
+        the balance (heaviest over mean), and the misses of all ranks and of
+        the heaviest one as ratios to the reference's.
+    """
+    first = ranks[0]
+    lines = [
+        "| case | ranks | instructions per step, heaviest rank | work speed-up | heaviest / mean "
+        "| misses per step, all ranks | misses: all ranks / reference | misses: heaviest rank / reference |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for name in cases:
+        ref_ir = sum(ir for ir, _ in work[first, name])
+        ref_miss = sum(m for _, m in work[first, name])
+        for k in ranks:
+            per = work[k, name]
+            ir_max = max(ir for ir, _ in per)
+            ir_mean = sum(ir for ir, _ in per) / len(per)
+            misses = sum(m for _, m in per)
+            lines.append(
+                f"| {name} | {k} | {ir_max:.4g} | {ref_ir / ir_max:.2f} | {ir_max / ir_mean:.3f} "
+                f"| {misses:.4g} | {misses / ref_miss:.2f} | {max(m for _, m in per) / ref_miss:.2f} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def speedup_table(loop_t: dict[tuple[int, str], list[float]], ranks: list[int], cases: list[str]) -> str:
+    """Markdown table of the speed-ups against ``ranks[0]``.
+
+    Parameters
+    ----------
+    loop_t : dict
+        Loop times [s] per (ranks, case), in the order of the repeats; the
+        runs of one repeat were made back to back.
+    ranks, cases : list
+        Rank counts (the first is the reference) and case names.
+
+    Returns
+    -------
+    str
+        Per case and rank count: the ratio of the best loop times, and the
+        median and range of the ratios of the runs made back to back.
+    """
+    first = ranks[0]
+    lines = [
+        f"Speed-up against {first} rank(s): loop time of {first} / loop time of k ranks; "
+        "best: of the best times; back to back: median (min-max) of the repeats' ratios\n"
+    ]
+    lines.append("| case | " + " | ".join(f"{k} ranks: best | back to back" for k in ranks[1:]) + " |")
+    lines.append("|---|" + "---|---|" * (len(ranks) - 1))
+    for name in cases:
+        cells = []
+        for k in ranks[1:]:
+            ratios = np.array(loop_t[first, name]) / np.array(loop_t[k, name])
+            best = min(loop_t[first, name]) / min(loop_t[k, name])
+            cells.append(f"{best:.2f} | {np.median(ratios):.2f} ({ratios.min():.2f}-{ratios.max():.2f})")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=5730)
@@ -105,17 +300,27 @@ def main() -> None:
         metavar="S",
         help="also count the instructions per step over S steps (valgrind; serial)",
     )
+    parser.add_argument(
+        "--work",
+        type=int,
+        default=0,
+        metavar="S",
+        help="per-rank work over S steps at every --np (callgrind, MPI calls excluded); --repeat 0 skips the timing",
+    )
     args = parser.parse_args()
     ranks = [int(x) for x in str(args.nprocs).split(",")]
     with tempfile.TemporaryDirectory() as tmp:
         data = Path(tmp) / "ball.data"
         n = make_ball(args.n, data)
-        loops: dict[int, dict[str, float]] = {}
-        for nprocs in ranks:
-            best = {k: (np.inf, np.inf) for k in CASES}
-            pairs: dict[str, tuple[float, float]] = {}
-            for rep in range(args.repeat):
-                for name, case in CASES.items():
+        # every case runs at every rank count back to back, round-robin over
+        # the repeats: a speed-up is then a ratio of runs minutes apart at
+        # most, not of two blocks that met the machine at different speeds
+        loop_t: dict[tuple[int, str], list[float]] = {(k, name): [] for k in ranks for name in CASES}
+        pair_t: dict[tuple[int, str], list[float]] = {(k, name): [] for k in ranks for name in CASES}
+        pairs: dict[str, tuple[float, float]] = {}
+        for rep in range(args.repeat):
+            for name, case in CASES.items():
+                for nprocs in ranks:
                     out = run_deck(
                         DECK,
                         Path(tmp) / f"{nprocs}_{rep}",
@@ -125,13 +330,16 @@ def main() -> None:
                     )
                     loop, pair = times(out.output)
                     pairs[name] = counts(out.output)
-                    best[name] = (min(best[name][0], loop), min(best[name][1], pair))
-            loops[nprocs] = {name: loop for name, (loop, _) in best.items()}
-            base_loop, base_pair = best[next(iter(CASES))]
+                    loop_t[nprocs, name].append(loop)
+                    pair_t[nprocs, name].append(pair)
+        base = next(iter(CASES))
+        for nprocs in ranks if args.repeat > 0 else []:
+            base_loop, base_pair = min(loop_t[nprocs, base]), min(pair_t[nprocs, base])
             print(f"{n} spheres, {args.steps} steps, {nprocs} rank(s), best of {args.repeat}")
             print("| case | loop time [s] | ratio | pair time [s] | pair ratio | contacts | bridges |")
             print("|---|---|---|---|---|---|---|")
-            for name, (loop, pair) in best.items():
+            for name in CASES:
+                loop, pair = min(loop_t[nprocs, name]), min(pair_t[nprocs, name])
                 nc, nb = pairs[name]
                 print(
                     f"| {name} | {loop:.3f} | {loop / base_loop:.2f} | {pair:.3f} | {pair / base_pair:.2f} "
@@ -140,22 +348,24 @@ def main() -> None:
             print()
         if args.instructions > 0:
             per_step = {name: instructions(data, case, args.instructions) for name, case in CASES.items()}
-            base = per_step[next(iter(CASES))]
+            base_instr = per_step[next(iter(CASES))]
             print(f"{n} spheres, instructions per step over {args.instructions} steps (cachegrind, serial)\n")
             print("| case | instructions per step | ratio |")
             print("|---|---|---|")
             for name, value in per_step.items():
-                print(f"| {name} | {value:.4g} | {value / base:.3f} |")
+                print(f"| {name} | {value:.4g} | {value / base_instr:.3f} |")
             print()
-        if len(ranks) > 1:
-            first = ranks[0]
-            print(f"Speed-up against {first} rank(s) (loop time of {first} / loop time of k ranks):\n")
-            print("| case | " + " | ".join(f"{k} ranks" for k in ranks[1:]) + " |")
-            print("|---|" + "---|" * (len(ranks) - 1))
-            for name in CASES:
-                cells = [f"{loops[first][name] / loops[k][name]:.2f}" for k in ranks[1:]]
-                print(f"| {name} | " + " | ".join(cells) + " |")
-            print()
+        if len(ranks) > 1 and args.repeat > 0:
+            print(speedup_table(loop_t, ranks, list(CASES)))
+        if args.work > 0:
+            work = {
+                (k, name): rank_work(data, case, k, args.work) for name, case in CASES.items() for k in ranks
+            }
+            print(
+                f"{n} spheres, work per step over {args.work} steps (callgrind, MPI calls excluded; "
+                "misses of a simulated 2 MiB last-level cache per process)\n"
+            )
+            print(work_table(work, ranks, list(CASES)))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,61 @@
+"""The benchmark runner's table of benchmarks and the measuring helpers it relies on."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
+sys.path.insert(0, str(BENCH))
+
+import run_all  # noqa: E402
+import wet_cost  # noqa: E402
+
+
+def test_every_benchmark_of_run_all_has_its_script() -> None:
+    missing = {
+        name: run_all.script_of(name).name
+        for name in run_all.BENCHMARKS
+        if not run_all.script_of(name).exists()
+    }
+    assert not missing, f"run_all entries without a script in benchmarks/: {missing}"
+
+
+# callgrind_annotate --inclusive=yes --show=Ir,ILmr,DLmr,DLmw, in its layout:
+# a count and its share, "." for none, a bare 0
+ANNOTATED = """\
+--------------------------------------------------------------------------------
+Ir                     ILmr            DLmr                DLmw
+--------------------------------------------------------------------------------
+706,656,049 (100.0%) 31,118 (100.0%) 1,698,986 (100.0%) 331,041 (100.0%)  PROGRAM TOTALS
+
+--------------------------------------------------------------------------------
+Ir                   ILmr           DLmr               DLmw                file:function
+--------------------------------------------------------------------------------
+650,000,000 (91.98%)    500 ( 1.61%)   1,000,000 (58.86%)  3,000 ( 0.91%)  ???:main [/x/liggghts]
+124,879,304 (17.67%)    584 ( 1.88%)     3,169 ( 0.19%)     827 ( 0.25%)  ???:PMPI_Allreduce [/x/libmpi.so.40]
+  1,314,435 ( 0.19%)     15 ( 0.05%)       113 ( 0.01%)      .           ???:PMPI_Sendrecv [/x/libmpi.so.40]
+        364 ( 0.00%)      9 ( 0.03%)         0                2 ( 0.00%)  ???:PMPI_Comm_rank [/x/libmpi.so.40]
+ 60,000,000 ( 8.49%)    100 ( 0.32%)    50,000 ( 2.94%)    700 ( 0.21%)  ???:ompi_coll_base_allreduce [/x/libmpi.so.40]
+"""
+
+
+def test_work_outside_mpi_subtracts_the_mpi_calls_only() -> None:
+    ir, misses = wet_cost.mpi_excluded(ANNOTATED)
+    # the public MPI entry points include their internals (ompi_*): only they are subtracted
+    assert ir == 706_656_049 - 124_879_304 - 1_314_435 - 364
+    assert misses == (31_118 + 1_698_986 + 331_041) - (584 + 3_169 + 827) - (15 + 113) - (9 + 2)
+
+
+def test_a_row_with_missing_events_is_refused() -> None:
+    with pytest.raises(ValueError, match="4 events"):
+        wet_cost.mpi_excluded("1,000 (100.0%) 5 (1.0%)  PROGRAM TOTALS\n")
+
+
+def test_speedup_of_back_to_back_runs() -> None:
+    loops = {(1, "a"): [10.0, 12.0, 11.0], (2, "a"): [5.0, 8.0, 5.5]}
+    table = wet_cost.speedup_table(loops, [1, 2], ["a"])
+    # best 10/5 = 2.00; ratios 2.0, 1.5, 2.0: median 2.00, range 1.50-2.00
+    assert "| a | 2.00 | 2.00 (1.50-2.00) |" in table
