@@ -263,7 +263,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   inline double phi(double gap) const { return gap > 0. ? std::log(gap + delta0_) : log_delta0_ + gap / delta0_; }
 
   /* normal force of a bridge (capillary + lubrication), > 0 repulsive */
-  AGGLO_ALWAYS_INLINE double pairForce(double gap, double vclose, double ri, double rj, int i, int j, double *hist, bool store) {
+  AGGLO_ALWAYS_INLINE double pairForce(double gap, double vclose, double ri, double rj, int i, int j, double *hist,
+                                       bool store) {
     double F = 0.;
     const double R2 = ri * rj;
     if (do_cap_) {
