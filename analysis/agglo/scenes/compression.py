@@ -25,6 +25,7 @@ from ..io import read_dump
 from ..analysis import breakage
 from ..liggghts import run_with_engine
 from ..paths import repo_root
+from . import require_positive
 from ..workflow import atomic_write_csv, atomic_write_json, point_label
 
 DECK = "workflows/decks/compression.in"
@@ -237,9 +238,7 @@ def run_point(
     if which not in ("liggghts", "yade"):
         raise ValueError(f"compression run: engine {which!r} is not allowed (liggghts or yade)")
     p = {**FIXED_DEFAULTS, **dict(fixed), **{k: float(v) for k, v in point.items()}}
-    for key in ("speed", "strain", "Ep1", "Ep2", "Eb1", "Eb2", "skin_over_rmax"):
-        if not p[key] > 0:
-            raise ValueError(f"compression run: {key} = {p[key]!r} is not allowed (must be > 0)")
+    require_positive("compression", p, ("speed", "strain", "Ep1", "Ep2", "Eb1", "Eb2", "skin_over_rmax"))
     prefix = Path(prefix)
     agg = json.loads(Path(str(prefix) + ".json").read_text())
     agg["density"] = agg.get("density", 2500.0)

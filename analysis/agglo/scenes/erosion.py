@@ -20,6 +20,7 @@ from ..analysis import fitting
 from ..io import read_dump
 from ..liggghts import run_deck, run_with_engine
 from ..paths import repo_root
+from . import require_positive
 from ..workflow import atomic_write_csv, atomic_write_json, point_label
 
 WALL_RATIO = 2.23  # wall sphere diameter / d_min (seed 001)
@@ -309,10 +310,7 @@ def run_point(
     ]
     if missing:
         raise ValueError(f"erosion run: parameters {missing} are neither fixed nor swept")
-    if not float(params["skin_over_dmin"]) > 0:
-        raise ValueError(
-            f"erosion run: skin_over_dmin = {params['skin_over_dmin']!r} is not allowed (must be > 0)"
-        )
+    require_positive("erosion", params, ("skin_over_dmin",))
     bed = json.loads(Path(info).read_text())
     out_dir = Path(outputs["summary"]).parent
     work = out_dir / ".liggghts"

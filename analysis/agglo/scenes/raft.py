@@ -24,6 +24,7 @@ from .. import raft
 from ..analysis import clusters2d as c2
 from ..liggghts import run_with_engine
 from ..paths import repo_root
+from . import require_positive
 from ..workflow import atomic_write_csv, atomic_write_json
 
 DECK = "workflows/decks/raft2d.in"
@@ -61,9 +62,7 @@ def resolved_parameters(point: Mapping[str, float], fixed: Mapping[str, float]) 
         raise ValueError(f"raft run: gdot = {p['gdot']!r} is not allowed (the shear rate must be > 0)")
     if not p["sstar"] > 0:
         raise ValueError(f"raft run: sstar = {p['sstar']!r} is not allowed (the rupture gap s* must be > 0)")
-    for key in ("A", "mu", "rho", "dt", "strain_sample", "skin"):
-        if not p[key] > 0:
-            raise ValueError(f"raft run: {key} = {p[key]!r} is not allowed (must be > 0)")
+    require_positive("raft", p, ("A", "mu", "rho", "dt", "strain_sample", "skin"))
     return p
 
 

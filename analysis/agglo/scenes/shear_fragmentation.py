@@ -25,6 +25,7 @@ from ..analysis import fragments as frag
 from ..io import read_dump
 from ..liggghts import run_with_engine
 from ..paths import repo_root
+from . import require_positive
 from ..workflow import atomic_write_csv, atomic_write_json, point_label
 
 DECK = "workflows/decks/shear_fragmentation.in"
@@ -100,9 +101,7 @@ def resolved_parameters(point: Mapping[str, float], fixed: Mapping[str, float]) 
             frag.max_vdw_force(params["hamaker"], params["radius"], params["h0"])
         )
         params["gdot"] = params["Fa"] * fmax / (6.0 * math.pi * params["eta"] * a * a)
-    for key in ("radius", "density", "hamaker", "h0", "eta", "gdot"):
-        if not params[key] > 0:
-            raise ValueError(f"shear fragmentation run: {key} = {params[key]!r} is not allowed (must be > 0)")
+    require_positive("shear fragmentation", params, ("radius", "density", "hamaker", "h0", "eta", "gdot"))
     if not params["hc_over_h0"] > 1:
         raise ValueError(f"shear fragmentation run: hc_over_h0 = {params['hc_over_h0']!r} must be > 1")
     return params
