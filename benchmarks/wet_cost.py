@@ -81,6 +81,14 @@ def times(output: str) -> tuple[float, float]:
     return loop, pair
 
 
+def deck_command(data: Path, case: dict[str, object], nsteps: int) -> list[str]:
+    """The launcher on the ball deck for ``case`` and ``nsteps``, quiet (for the valgrind runs)."""
+    args = [str(launcher()), "-in", str(DECK), "-log", "none", "-screen", "none"]
+    for key, value in {"data": data, "nsteps": nsteps, **case}.items():
+        args += ["-var", key, str(value)]
+    return args
+
+
 def instructions(data: Path, case: dict[str, object], steps: int, start: int = 100) -> float:
     """Instructions per step of ``case`` (cachegrind): runs of ``start + steps`` and ``start``
     steps, difference over ``steps``."""
@@ -90,10 +98,9 @@ def instructions(data: Path, case: dict[str, object], steps: int, start: int = 1
 
     def count(n: int) -> int:
         args = [valgrind, "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
-        args += [str(launcher()), "-in", str(DECK), "-log", "none", "-screen", "none"]
-        for key, value in {"data": data, "nsteps": n, **case}.items():
-            args += ["-var", key, str(value)]
-        done = subprocess.run(args, capture_output=True, text=True, check=True, cwd=data.parent)
+        done = subprocess.run(
+            args + deck_command(data, case, n), capture_output=True, text=True, check=True, cwd=data.parent
+        )
         return int(re.findall(r"I\s+refs:\s+([0-9,]+)", done.stderr)[-1].replace(",", ""))
 
     return (count(start + steps) - count(start)) / steps
@@ -187,10 +194,7 @@ def rank_work(
     def count(n: int) -> list[tuple[int, int]]:
         with tempfile.TemporaryDirectory(dir=data.parent) as out:
             args = mpirun_prefix(nprocs) + [valgrind, "--tool=callgrind", "--cache-sim=yes", LL_CACHE]
-            args += [f"--callgrind-out-file={out}/cg.%p", str(launcher()), "-in", str(DECK)]
-            args += ["-log", "none", "-screen", "none"]
-            for key, value in {"data": data, "nsteps": n, **case}.items():
-                args += ["-var", key, str(value)]
+            args += [f"--callgrind-out-file={out}/cg.%p", *deck_command(data, case, n)]
             subprocess.run(args, capture_output=True, text=True, check=True, cwd=data.parent)
             found = []
             for f in sorted(Path(out).glob("cg.*")):
