@@ -56,7 +56,7 @@ def bridges_per_wet_particle(data: Path, info: Mapping, drupt: float) -> float:
     a = np.array([[float(x) for x in r[:7]] for r in rows])  # id type diameter density x y z
     cell = float(info["cell"])
     counts = []
-    for wet_type in (2, 3):
+    for wet_type in (sc.TYPE_A, sc.TYPE_B):
         p = a[a[:, 1] == wet_type]
         d = p[:, 4:7][:, None, :] - p[:, 4:7][None, :, :]
         d[..., :2] -= cell * np.round(d[..., :2] / cell)
