@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 from agglo import bpm
 from scipy.integrate import quad
@@ -275,3 +276,152 @@ def test_time_step_bound_covers_the_bond_network_eigenfrequency(sphere_packing: 
     exact = k * (1 / m1 + 1 / m2)
     assert e * bond_frequency_bound(pk, dimer, rho) >= exact
     assert e * bond_frequency_bound(pk, dimer, rho) == pytest.approx(2 * k / m2, rel=1e-12)
+
+
+# ---------------------------------------------------------------- particles in contact, distance-threshold bonds
+
+
+@pytest.fixture(scope="module")
+def contact_cylinder() -> bpm.Packing:
+    """The seed's cylinder (§3: radius 10 mm, height 20 mm, r 0.5 mm, 0.63), 8 radii across instead
+    of 40 (about 500 spheres), ending at a residual overlap of 0.5 % of r."""
+    return bpm.cut_packing(bpm.Container(2e-3, 4e-3), 0.63, 0.25e-3, 0.25e-3, 1.0, seed=1, overlap=5e-3)
+
+
+def test_contact_packing_ends_at_the_residual_overlap(contact_cylinder: bpm.Packing) -> None:
+    """MUSEN's stop rule (seed 004 §1.1): the largest overlap just below the target, density 0.63."""
+    p = contact_cylinder
+    info = p.info
+    assert 0.99 * 5e-3 <= info["cell_max_overlap"] < 5e-3
+    assert p.max_overlap <= info["cell_max_overlap"] * (1 + 1e-12)
+    assert p.packing_density == pytest.approx(0.63, rel=0.01)
+    # independent of the generator's own tally: the overlaps recomputed from the kept spheres
+    tree = cKDTree(p.x)
+    pairs = tree.query_pairs(2 * 0.25e-3, output_type="ndarray")
+    ov = (5e-4 - np.linalg.norm(p.x[pairs[:, 1]] - p.x[pairs[:, 0]], axis=1)) / 0.25e-3
+    assert info["mean_overlap"] == pytest.approx(ov[ov > 0].mean(), rel=1e-9)
+    # in contact: more touching neighbours than the D + 1 = 4 a frictional sphere packing needs to be
+    # rigid (in the periodic cell; the cut piece's surface spheres lost their outer neighbours)
+    assert info["cell_contacts_per_particle"] > 4.0
+    # the default schedule (outer spheres shrunk slowly) leaves most spheres apart
+    apart = bpm.cut_packing(bpm.Container(2e-3, 4e-3), 0.63, 0.25e-3, 0.25e-3, 1.0, seed=1)
+    assert apart.info["cell_contacts_per_particle"] < 2.0
+
+
+def test_contact_packing_with_walls() -> None:
+    """Walls (the seed's generation domain), equal spheres, 10 radii across (about 870 spheres)."""
+    c = bpm.Container(2.5e-3, 5e-3)
+    r = bpm.bidisperse_radii(c.volume, 0.58, R2, R2, 1.0, np.random.default_rng(2))
+    p = bpm.force_biased_packing(r, c, seed=2, overlap=1e-2)
+    assert 0.99e-2 <= p.max_overlap < 1e-2
+    assert np.all(np.linalg.norm(p.x[:, :2], axis=1) + p.r <= c.radius * (1 + 1e-12))
+    assert p.info["contacts_per_particle"] > 4.0
+
+
+@pytest.mark.parametrize("target, material_fraction", [(4.02, 0.0), (3.0, 0.5)])
+def test_threshold_bonds_per_particle_and_connected(
+    contact_cylinder: bpm.Packing, target: float, material_fraction: float
+) -> None:
+    p = contact_cylinder
+    net = bpm.threshold_bond_network(
+        p, kb=0.5, bonds_per_particle=target, material_fraction=material_fraction, seed=3
+    )
+    n = len(p.r)
+    assert len(net.pairs) / n == pytest.approx(target, rel=0.02)
+    graph = coo_matrix((np.ones(len(net.pairs)), (net.pairs[:, 0], net.pairs[:, 1])), shape=(n, n))
+    assert connected_components(graph, directed=False)[0] == 1
+    # every pair whose surfaces are within the threshold is bonded, at its centre distance
+    close = cKDTree(p.x).query_pairs(5e-4 + net.threshold, output_type="ndarray")
+    gap = np.linalg.norm(p.x[close[:, 1]] - p.x[close[:, 0]], axis=1) - 5e-4
+    must = {tuple(pq) for pq in close[gap <= net.threshold]}
+    have = {tuple(sorted(pq)) for pq in net.pairs}
+    assert must <= have
+    # the rest are the spanning-tree edges that connect what the threshold leaves apart
+    assert len(have - must) < 0.01 * len(have)
+    assert np.allclose(net.length, np.linalg.norm(p.x[net.pairs[:, 1]] - p.x[net.pairs[:, 0]], axis=1))
+    assert np.allclose(net.radius, 0.5 * 0.25e-3)
+    assert abs(np.mean(net.material == 2) - material_fraction) < 4 * math.sqrt(0.25 / len(net.material))
+    # the same threshold given directly gives the same bonds
+    again = bpm.threshold_bond_network(
+        p, kb=0.5, threshold=net.threshold, material_fraction=material_fraction, seed=3
+    )
+    assert {tuple(sorted(pq)) for pq in again.pairs} == have
+
+
+@pytest.mark.parametrize(
+    "kwargs, word",
+    [
+        ({"bonds_per_particle": 4.0, "threshold": 1e-5}, "exactly one of"),
+        ({}, "exactly one of"),
+        ({"threshold": -1e-6}, "threshold = -1e-06 is not allowed"),
+        ({"bonds_per_particle": 0.0}, "bonds_per_particle = 0.0 is not allowed"),
+        ({"bonds_per_particle": 40.0}, "bonds_per_particle = 40.0 is not allowed for this packing"),
+        ({"bonds_per_particle": 0.5}, "bonds_per_particle = 0.5 is not allowed for this packing"),
+    ],
+)
+def test_threshold_bonds_bad_input(contact_cylinder: bpm.Packing, kwargs: dict, word: str) -> None:
+    with pytest.raises(ValueError, match=word):
+        bpm.threshold_bond_network(contact_cylinder, kb=0.5, **kwargs)
+
+
+@pytest.mark.parametrize("overlap", [0.0, -1e-3, 1.0, 2.0])
+def test_residual_overlap_bad_input(overlap: float) -> None:
+    with pytest.raises(ValueError, match=f"overlap = {overlap!r} is not allowed"):
+        bpm.cut_packing(bpm.Container(3e-3, 6e-3), 0.63, R2, R2, 1.0, overlap=overlap)
+    with pytest.raises(ValueError, match=f"overlap = {overlap!r} is not allowed"):
+        bpm.force_biased_packing(np.full(50, R2), bpm.Container(3e-3), overlap=overlap)
+
+
+def test_breakage_summary_says_whether_it_broke() -> None:
+    from agglo.analysis import breakage
+
+    assert bool(breakage.summarize(_curve(2.0e5, 215.0), height=20e-3, mass=1e-3).iloc[0]["broke"])
+    s = np.linspace(0, 1e-3, 200)
+    rising = breakage.summarize(pd.DataFrame({"displacement": s, "force": 1e5 * s}), height=20e-3, mass=1e-3)
+    assert not bool(rising.iloc[0]["broke"])
+    assert rising.iloc[0]["breakage_force"] == pytest.approx(100.0)
+
+
+def test_reproduction_table_recovers_a_constructed_power_law() -> None:
+    """Runs built on K = c E^0.6 and strain = d E^-0.5 with 5 % scatter: the table's exponents
+    within their errors of the construction, the point ratios against the seed's numbers."""
+    from agglo.scenes import compression
+
+    rng = np.random.default_rng(5)
+    rows = []
+    for e in np.geomspace(2e5, 8e7, 6):
+        for seed in (1, 2, 3):
+            k = 40.0 * e**0.6 * (1 + 0.05 * rng.standard_normal())
+            eps = 3.0 * e**-0.5 * (1 + 0.05 * rng.standard_normal())
+            rows.append(
+                {
+                    "Eb1": e,
+                    "seed": seed,
+                    "stiffness": k,
+                    "breakage_strain": eps,
+                    "breakage_displacement": eps * 20e-3,
+                    "breakage_force": 100.0,
+                    "particles": 7200,
+                    "bonds": 28944,
+                    "broke": True,
+                }
+            )
+    rows.append({**rows[-1], "Eb1": 2e7, "stiffness": 40.0 * 2e7**0.6, "breakage_strain": 3.0 * 2e7**-0.5})
+    rows[-1]["breakage_displacement"] = rows[-1]["breakage_strain"] * 20e-3
+    table = compression.reproduction_table(pd.DataFrame(rows)).set_index("quantity")
+    k_exp = table.loc["exponent of K over E_D"]
+    assert abs(k_exp["measured"] - 0.6) < 3 * k_exp["sd"] and k_exp["sd"] < 0.02
+    e_exp = table.loc["exponent of the strain over E_D"]
+    assert abs(e_exp["measured"] + 0.5) < 3 * e_exp["sd"]
+    assert e_exp["ratio"] == pytest.approx(e_exp["measured"] / -0.789)
+    fb = table.loc["breakage force F_b [N]"]
+    assert fb["measured"] == pytest.approx(100.0) and fb["ratio"] == pytest.approx(100.0 / 215.0)
+    assert fb["n"] == 1
+    k = table.loc["stiffness K [N/m]"]
+    assert k["seed"] == pytest.approx(15.721 * 2e7**0.729) and k["ratio"] == pytest.approx(
+        40.0 * 2e7**0.6 / k["seed"]
+    )
+    bpp = table.loc["bonds per particle"]
+    assert bpp["measured"] == pytest.approx(28944 / 7200) and bpp["ratio"] == pytest.approx(
+        28944 / 7200 / 4.02
+    )

@@ -156,12 +156,16 @@ def _relax(
     relax: float,
     confine: Any = None,
     box: np.ndarray | None = None,
+    stop_before_push: bool = False,
 ) -> tuple[np.ndarray, int, float]:
     """The force-biased iteration: push overlapping outer spheres apart while s falls to 1.
 
     ``confine(x, s)`` keeps the centres in a walled container; ``box`` (side
     lengths) makes the space periodic instead.  Returns centres, iterations
-    and the last largest relative overlap.
+    and the last largest relative overlap.  With ``stop_before_push`` the
+    stop test is made on the configuration that is returned (the largest
+    overlap of the result is below ``tol``); otherwise on the one before the
+    last push.
     """
     s0 = s = eta ** (-1.0 / 3.0)
     rmax = float(r.max())
@@ -182,6 +186,8 @@ def _relax(
             i, j, d, dist, reach = i[hit], j[hit], d[hit], dist[hit], reach[hit]
             true_ov = (r[i] + r[j] - dist) / np.minimum(r[i], r[j])
             max_ov = float(true_ov.max()) if len(true_ov) else 0.0
+            if stop_before_push and s <= 1.0 + 1e-12 and max_ov < tol:
+                break
             n = d / np.maximum(dist, 1e-300)[:, None]
             push = 0.5 * relax * (reach - dist)
             disp = np.zeros_like(x)
@@ -211,6 +217,7 @@ def cut_packing(
     max_iter: int = 20000,
     contraction_steps: int = 500,
     relax: float = 0.8,
+    overlap: float | None = None,
 ) -> Packing:
     """A container-shaped piece cut from a periodic force-biased packing (no wall layer).
 
@@ -234,21 +241,26 @@ def cut_packing(
         Radii [m] and the volume fraction a of r1 (seed Eq. 7).
     seed : int
         Random seed of the radii and the initial placement.
-    tol, max_iter, contraction_steps, relax
+    tol, max_iter, contraction_steps, relax, overlap
         As in :func:`force_biased_packing`.
 
     Returns
     -------
     Packing
-        ``info`` holds the cell and the number of spheres in it.
+        ``info`` holds the cell, the number of spheres in it and the
+        :func:`overlap_statistics` of the cell (``cell_*``) and of the piece.
 
     Raises
     ------
     ValueError
-        For eta outside (0, 0.66], or a cell smaller than four of the largest spheres.
+        For eta outside (0, 0.66], a cell smaller than four of the largest
+        spheres, or an overlap outside (0, 1).
     """
     if not 0 < eta <= 0.66:
         raise ValueError(f"eta = {eta!r} is not allowed: the packing density must be in (0, 0.66]")
+    _check_overlap(overlap)
+    if overlap is not None:
+        tol, contraction_steps = overlap, CONTACT_CONTRACTION_STEPS
     half_h = 0.5 * container.height if container.height is not None else container.radius
     box = np.array([2 * container.radius, 2 * container.radius, 2 * half_h])
     if box.min() < 8.0 * max(r1, r2):
@@ -259,32 +271,92 @@ def cut_packing(
     r = bidisperse_radii(float(np.prod(box)), eta, r1, r2, mixing, rng)
     eta_box = float(np.sum(4.0 / 3.0 * math.pi * r**3) / np.prod(box))
     x = rng.uniform(0.0, 1.0, (len(r), 3)) * box
-    x, it, _ = _relax(x, r, eta_box, tol, max_iter, contraction_steps, relax, box=box)
+    x, it, _ = _relax(
+        x, r, eta_box, tol, max_iter, contraction_steps, relax, box=box, stop_before_push=overlap is not None
+    )
     c = x - 0.5 * box
     if container.height is None:
         keep = np.linalg.norm(c, axis=1) <= container.radius
     else:
         keep = (np.linalg.norm(c[:, :2], axis=1) <= container.radius) & (np.abs(c[:, 2]) <= half_h)
     xk, rk = c[keep], r[keep]
+    cell = overlap_statistics(x, r, box)
+    piece = overlap_statistics(xk, rk)
     return Packing(
         xk,
         rk,
         container,
         it,
-        _max_overlap(xk, rk),
+        piece["max_overlap"],
         eta,
-        info={"boundary": "cut", "cell": box.tolist(), "cell_spheres": len(r), "cell_density": eta_box},
+        info={
+            "boundary": "cut",
+            "cell": box.tolist(),
+            "cell_spheres": len(r),
+            "cell_density": eta_box,
+            "overlap_target": overlap,
+            **{"cell_" + k: v for k, v in cell.items()},
+            **piece,
+        },
     )
 
 
 def _max_overlap(x: np.ndarray, r: np.ndarray) -> float:
     """Largest overlap of two spheres relative to the smaller radius (0 when none touch)."""
-    pairs = cKDTree(x).query_pairs(2.0 * float(r.max()), output_type="ndarray")
+    return overlap_statistics(x, r)["max_overlap"]
+
+
+def overlap_statistics(x: np.ndarray, r: np.ndarray, box: np.ndarray | None = None) -> dict[str, float]:
+    """Overlaps of the touching pairs, relative to the smaller radius of each pair.
+
+    Parameters
+    ----------
+    x, r : numpy.ndarray
+        Centres (n, 3) and radii (n,) [m].
+    box : numpy.ndarray, optional
+        Side lengths of a periodic cell.
+
+    Returns
+    -------
+    dict
+        ``max_overlap``, ``mean_overlap`` (over the overlapping pairs; 0 when
+        none) and ``contacts_per_particle`` (2 x overlapping pairs / n: the
+        mean number of particles each one touches).
+    """
+    tree = cKDTree(x, boxsize=box) if box is not None else cKDTree(x)
+    pairs = tree.query_pairs(2.0 * float(r.max()), output_type="ndarray")
     if not len(pairs):
-        return 0.0
-    dist = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1)
+        return {"max_overlap": 0.0, "mean_overlap": 0.0, "contacts_per_particle": 0.0}
+    d = x[pairs[:, 1]] - x[pairs[:, 0]]
+    if box is not None:
+        d -= box * np.round(d / box)
+    dist = np.linalg.norm(d, axis=1)
     ov = (r[pairs[:, 0]] + r[pairs[:, 1]] - dist) / np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
-    return max(0.0, float(ov.max()))
+    touch = ov[ov > 0]
+    return {
+        "max_overlap": max(0.0, float(ov.max())),
+        "mean_overlap": float(touch.mean()) if len(touch) else 0.0,
+        "contacts_per_particle": 2.0 * len(touch) / len(r),
+    }
+
+
+CONTACT_CONTRACTION_STEPS = 100
+"""Contraction of the outer scale for a packing that ends at a residual overlap (``overlap``).
+
+Measured on the seed's cylinder scaled to 944 spheres at 0.63: with the outer
+spheres shrunk over 500 iterations the pushes leave the true spheres apart
+(1.1 touching neighbours per sphere at a 0.5 % stop); over 100 iterations
+(or at once) the packing jams first and the overlaps are then reduced, as in
+MUSEN's generator, and ends with 4.7 touching neighbours per sphere.
+"""
+
+
+def _check_overlap(overlap: float | None) -> None:
+    if overlap is not None and not 0.0 < overlap < 1.0:
+        raise ValueError(
+            f"overlap = {overlap!r} is not allowed: the residual overlap (relative to the smaller "
+            "radius of a pair) must be in (0, 1)"
+        )
 
 
 def force_biased_packing(
@@ -295,6 +367,7 @@ def force_biased_packing(
     max_iter: int = 20000,
     contraction_steps: int = 1000,
     relax: float = 0.8,
+    overlap: float | None = None,
 ) -> Packing:
     """Force-biased packing of the given spheres in the container (see the module doc).
 
@@ -316,18 +389,29 @@ def force_biased_packing(
     relax : float
         Fraction of the half overlap by which a pair is pushed apart per
         iteration (< 1 damps the oscillation of jammed neighbours).
+    overlap : float, optional
+        Residual overlap (relative to the smaller radius) at which the
+        packing ends, as MUSEN's generator (seed 004 §1.1): the outer scale
+        contracts over :data:`CONTACT_CONTRACTION_STEPS` iterations, so that
+        the spheres jam, and the iteration stops as soon as the largest
+        overlap is below ``overlap`` (``tol`` and ``contraction_steps`` are
+        then not used).  The spheres end in contact.
 
     Returns
     -------
     Packing
-        Centres, radii, iterations and the largest relative overlap.
+        Centres, radii, iterations and the largest relative overlap;
+        ``info`` has the :func:`overlap_statistics`.
 
     Raises
     ------
     ValueError
-        When the packing density is above 0.66 (beyond random close packing)
-        or the spheres do not fit in the container.
+        When the packing density is above 0.66 (beyond random close packing),
+        the spheres do not fit in the container, or the overlap is outside (0, 1).
     """
+    _check_overlap(overlap)
+    if overlap is not None:
+        tol, contraction_steps = overlap, CONTACT_CONTRACTION_STEPS
     r = np.asarray(radii, dtype=float)
     eta = float(np.sum(4.0 / 3.0 * math.pi * r**3) / container.volume)
     if eta > 0.66:
@@ -345,10 +429,19 @@ def force_biased_packing(
         contraction_steps,
         relax,
         confine=lambda y, s: container.push_inside(y, s * r if s > 1.0 else r),
+        stop_before_push=overlap is not None,
     )
     x = container.push_inside(x, r)
-    max_ov = _max_overlap(x, r)
-    return Packing(x, r, container, it, max_ov, eta)
+    stats = overlap_statistics(x, r)
+    return Packing(
+        x,
+        r,
+        container,
+        it,
+        stats["max_overlap"],
+        eta,
+        info={"boundary": "walls", "overlap_target": overlap, **stats},
+    )
 
 
 # ---------------------------------------------------------------- bonds
@@ -448,21 +541,11 @@ def bond_network(
     """
     if not binder_fraction > 0:
         raise ValueError(f"binder_fraction = {binder_fraction!r} is not allowed: b must be > 0")
-    if not 0 < kb <= 1:
-        raise ValueError(f"kb = {kb!r} is not allowed: the bond radius factor must be in (0, 1]")
-    if not 0 <= material_fraction <= 1:
-        raise ValueError(f"material_fraction = {material_fraction!r} is not allowed: it must be in [0, 1]")
+    _check_bond_options(kb, material_fraction)
     x, r = packing.x, packing.r
     n = len(r)
     l_max = l_max_over_r * float(r.mean())
-    reach = 2.0 * float(r.max()) + l_max
-    pairs, gap = _edges(x, r, reach)
-    while (
-        connected_components(coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)))[0]
-        > 1
-    ):
-        reach *= 1.5
-        pairs, gap = _edges(x, r, reach)
+    pairs, gap = _candidate_pairs(x, r, l_max)
     rb_all = kb * np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
     dist_all = gap + r[pairs[:, 0]] + r[pairs[:, 1]]
     vol_all = bond_volume(dist_all, r[pairs[:, 0]], r[pairs[:, 1]], rb_all)
@@ -477,28 +560,144 @@ def bond_network(
             f"binder_fraction = {binder_fraction!r} is not allowed for this packing: thresholds 0 .. {l_max:.3g} m "
             f"give b = {lo_v / (target / binder_fraction):.4g} .. {hi_v / (target / binder_fraction):.4g}"
         )
-    # the total grows with l in steps at the gaps: bisect on the sorted gaps, then pick the closer side
-    cand = np.unique(np.clip(gap[(gap >= 0) & (gap <= l_max)], 0, None))
-    cand = np.concatenate([[0.0], cand])
+    best = _closest_threshold(gap, l_max, total, target)
+    return _network(n, pairs, gap, best, rb_all, dist_all, vol_all, material_fraction, seed, binder_fraction)
+
+
+def threshold_bond_network(
+    packing: Packing,
+    kb: float,
+    bonds_per_particle: float | None = None,
+    threshold: float | None = None,
+    material_fraction: float = 0.0,
+    seed: int = 1,
+    l_max_over_r: float = 1.0,
+) -> BondNetwork:
+    """Bonds by a distance threshold, the rule of the seed's cylinders (seed 004 §1.1, §3).
+
+    A bond joins every pair whose surfaces are at most ``l`` apart ("a bond
+    between two primary particles is generated if the distance between those
+    is smaller than a specific threshold"), plus the minimum-spanning-tree
+    edges under Eq. 1 that the graph rule of §1.1 adds for connectivity.
+    ``l`` is given (``threshold``) or chosen so that the number of bonds over
+    the number of particles is closest to ``bonds_per_particle`` (§3.3:
+    4.02; 7200 spheres with "almost 29 000" bonds, §3.1, is the same ratio;
+    the mean number of bonds *at* a particle is twice it).
+
+    Parameters
+    ----------
+    packing : Packing
+        The particles.
+    kb : float
+        Bond radius factor, ``r_b = kb min(r, r')``, in (0, 1].
+    bonds_per_particle : float, optional
+        Target bonds / particles, > 0 (exactly one of it and ``threshold``).
+    threshold : float, optional
+        The surface distance l [m], >= 0.
+    material_fraction, seed, l_max_over_r
+        As in :func:`bond_network`.
+
+    Returns
+    -------
+    BondNetwork
+        ``threshold`` is the l used; ``binder_target`` is NaN (no binder target).
+
+    Raises
+    ------
+    ValueError
+        For both or neither of ``bonds_per_particle`` and ``threshold``, a
+        negative threshold, a target <= 0 or one that no threshold in
+        [0, l_max] reaches (the message gives the reachable range), kb outside
+        (0, 1] or a material fraction outside [0, 1].
+    """
+    if (bonds_per_particle is None) == (threshold is None):
+        raise ValueError(
+            "give exactly one of bonds_per_particle and threshold for the distance-threshold bonds"
+        )
+    if threshold is not None and not threshold >= 0:
+        raise ValueError(
+            f"threshold = {threshold!r} is not allowed: the bond distance threshold must be >= 0 m"
+        )
+    if bonds_per_particle is not None and not bonds_per_particle > 0:
+        raise ValueError(f"bonds_per_particle = {bonds_per_particle!r} is not allowed: it must be > 0")
+    _check_bond_options(kb, material_fraction)
+    x, r = packing.x, packing.r
+    n = len(r)
+    l_max = max(l_max_over_r * float(r.mean()), float(threshold or 0.0))
+    pairs, gap = _candidate_pairs(x, r, l_max)
+    rb_all = kb * np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
+    dist_all = gap + r[pairs[:, 0]] + r[pairs[:, 1]]
+    vol_all = bond_volume(dist_all, r[pairs[:, 0]], r[pairs[:, 1]], rb_all)
+    if threshold is None:
+
+        def count(l: float) -> float:
+            return float(len(_graph(n, pairs, gap, l)))
+
+        target = float(bonds_per_particle) * n
+        lo_c, hi_c = count(0.0), count(l_max)
+        if not lo_c <= target <= hi_c:
+            raise ValueError(
+                f"bonds_per_particle = {bonds_per_particle!r} is not allowed for this packing: thresholds "
+                f"0 .. {l_max:.3g} m give {lo_c / n:.4g} .. {hi_c / n:.4g} bonds per particle"
+            )
+        threshold = _closest_threshold(gap, l_max, count, target)
+    return _network(
+        n, pairs, gap, float(threshold), rb_all, dist_all, vol_all, material_fraction, seed, math.nan
+    )
+
+
+def _check_bond_options(kb: float, material_fraction: float) -> None:
+    if not 0 < kb <= 1:
+        raise ValueError(f"kb = {kb!r} is not allowed: the bond radius factor must be in (0, 1]")
+    if not 0 <= material_fraction <= 1:
+        raise ValueError(f"material_fraction = {material_fraction!r} is not allowed: it must be in [0, 1]")
+
+
+def _candidate_pairs(x: np.ndarray, r: np.ndarray, l_max: float) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs within ``2 r_max + l_max`` (more, until they connect every sphere) and their surface gaps."""
+    n = len(r)
+    reach = 2.0 * float(r.max()) + l_max
+    pairs, gap = _edges(x, r, reach)
+    while (
+        connected_components(coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)))[0]
+        > 1
+    ):
+        reach *= 1.5
+        pairs, gap = _edges(x, r, reach)
+    return pairs, gap
+
+
+def _closest_threshold(gap: np.ndarray, l_max: float, measure: Any, target: float) -> float:
+    """The gap l in [0, l_max] whose ``measure(l)`` (non-decreasing, in steps at the gaps) is
+    closest to ``target``: bisection over the sorted gaps, then the closer side."""
+    cand = np.concatenate([[0.0], np.unique(np.clip(gap[(gap >= 0) & (gap <= l_max)], 0, None))])
     lo, hi = 0, len(cand) - 1
     while hi - lo > 1:
         mid = (lo + hi) // 2
-        if total(cand[mid]) < target:
+        if measure(cand[mid]) < target:
             lo = mid
         else:
             hi = mid
-    best = min((cand[lo], cand[hi]), key=lambda l: abs(total(l) - target))
-    chosen = _graph(n, pairs, gap, best)
+    return float(min((cand[lo], cand[hi]), key=lambda l: abs(measure(l) - target)))
+
+
+def _network(
+    n: int,
+    pairs: np.ndarray,
+    gap: np.ndarray,
+    l: float,
+    rb_all: np.ndarray,
+    dist_all: np.ndarray,
+    vol_all: np.ndarray,
+    material_fraction: float,
+    seed: int,
+    binder_target: float,
+) -> BondNetwork:
+    chosen = _graph(n, pairs, gap, l)
     rng = np.random.default_rng(seed)
     material = np.where(rng.random(len(chosen)) < material_fraction, 2, 1)
     return BondNetwork(
-        pairs[chosen],
-        rb_all[chosen],
-        material,
-        dist_all[chosen],
-        vol_all[chosen],
-        float(best),
-        binder_fraction,
+        pairs[chosen], rb_all[chosen], material, dist_all[chosen], vol_all[chosen], float(l), binder_target
     )
 
 
@@ -564,11 +763,15 @@ def write_bpm(
         lines.append(f"{int(a) + 1} {int(b) + 1} {float(rb)!r} {int(mat)} {float(length)!r}")
     atomic_write_text(prefix.with_name(prefix.name + "_bonds.txt"), "\n".join(lines) + "\n")
     zmean, zsd = bonds.coordination(n)
+    stats = overlap_statistics(packing.x, packing.r)
     return {
         "particles": float(n),
         "bonds": float(len(bonds.pairs)),
+        "bonds_per_particle": len(bonds.pairs) / n,
         "packing_density": packing.packing_density,
-        "max_overlap": packing.max_overlap,
+        "max_overlap": stats["max_overlap"],
+        "mean_overlap": stats["mean_overlap"],
+        "contacts_per_particle": stats["contacts_per_particle"],
         "iterations": float(packing.iterations),
         "coordination_mean": zmean,
         "coordination_sd": zsd,

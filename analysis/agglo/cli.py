@@ -199,9 +199,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     job.add_argument("--out", default="results/main-job", help="output folder (default: %(default)s)")
     val = sub.add_parser(
         "validate",
-        help="run a scene's validation sweep (workflows/config/validate_SCENE.yaml) into docs/validation/",
+        help="run a validation sweep (workflows/config/validate_SWEEP.yaml) into docs/validation/",
     )
-    val.add_argument("scene", choices=("impact", "erosion"))
+    from .validation import OUTPUTS
+
+    val.add_argument("scene", metavar="SWEEP", choices=sorted(OUTPUTS), help="one of %(choices)s")
     val.add_argument("--cores", type=int, default=None, help="cores for Snakemake (default: all)")
     sub.add_parser("make", help="make an agglomerate or bed (`agglo make --help`)", add_help=False)
     sub.add_parser("run", help="run one scene point (`agglo run --help`)", add_help=False)

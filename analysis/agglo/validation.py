@@ -14,10 +14,14 @@ import yaml
 from .mainjob import snakemake_command
 from .paths import repo_root
 
-# scene -> (fit table, master-curve figure), relative to the sweep's results folder
-OUTPUTS: dict[str, tuple[str, str]] = {
-    "impact": ("impact/fit.csv", "figures/impact_master_curves.png"),
-    "erosion": ("erosion/fit.csv", "figures/erosion_master_curve.png"),
+# sweep -> (scene, fit table or None, figure), relative to the sweep's results folder;
+# its config is workflows/config/validate_<sweep>.yaml
+OUTPUTS: dict[str, tuple[str, str | None, str]] = {
+    "impact": ("impact", "impact/fit.csv", "figures/impact_master_curves.png"),
+    "erosion": ("erosion", "erosion/fit.csv", "figures/erosion_master_curve.png"),
+    # seed 004 §3.3 (Fig. 11) and §3.2 (Fig. 10): tables written by collect() from the runs
+    "compression_stiffness": ("compression", None, "figures/compression_breakage.png"),
+    "compression_bonds": ("compression", None, "figures/compression_breakage.png"),
 }
 
 
@@ -122,12 +126,10 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
     if scene not in OUTPUTS:
         raise ValueError(f"scene = {scene!r} has no validation sweep: one of {sorted(OUTPUTS)}")
     results, dest = Path(results), Path(dest)
-    fit_rel, fig_rel = OUTPUTS[scene]
-    sources = {
-        "summary.csv": results / scene / "summary.csv",
-        "fit.csv": results / fit_rel,
-        Path(fig_rel).name: results / fig_rel,
-    }
+    name, (scene, fit_rel, fig_rel) = scene, OUTPUTS[scene]
+    sources = {"summary.csv": results / scene / "summary.csv", Path(fig_rel).name: results / fig_rel}
+    if fit_rel is not None:
+        sources["fit.csv"] = results / fit_rel
     missing = [str(p) for p in sources.values() if not p.exists()]
     if missing:
         raise FileNotFoundError(f"the validation sweep of {scene} has not written {missing}")
@@ -136,8 +138,11 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
     for name, src in sources.items():
         shutil.copyfile(src, dest / name)
         written.append(dest / name)
-    (dest / "fit.md").write_text(fit_markdown(pd.read_csv(sources["fit.csv"])) + "\n")
-    written.append(dest / "fit.md")
+    if fit_rel is not None:
+        (dest / "fit.md").write_text(fit_markdown(pd.read_csv(sources["fit.csv"])) + "\n")
+        written.append(dest / "fit.md")
+    if scene == "compression":
+        written += compression_tables(name, pd.read_csv(sources["summary.csv"]), dest)
     if scene == "impact":
         from .workflow import atomic_write_csv
 
@@ -150,6 +155,33 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
         atomic_write_csv(dest / "readings.csv", readings)
         atomic_write_csv(dest / "readings_fit.csv", readings_fits(readings))
         written += [dest / "readings.csv", dest / "readings_fit.csv"]
+    return written
+
+
+def compression_tables(name: str, summary: pd.DataFrame, dest: Path) -> list[Path]:
+    """The compression sweeps' tables: ``reproduction.csv``/``.md`` (seed 004 §3.3 against the runs,
+    :func:`agglo.scenes.compression.reproduction_table`) for the stiffness sweep; ``means.csv`` (mean
+    and SD over realizations per point) for both."""
+    from .scenes import compression
+    from .workflow import atomic_write_csv, atomic_write_text
+
+    written = []
+    axis = "Eb1" if name == "compression_stiffness" else "material_fraction"
+    atomic_write_csv(dest / "means.csv", compression.sweep_means(summary, axis))
+    written.append(dest / "means.csv")
+    if name == "compression_stiffness":
+        table = compression.reproduction_table(summary)
+        atomic_write_csv(dest / "reproduction.csv", table)
+        head = (
+            "| quantity | condition | measured (± SD, n) | seed | source | ratio |\n|---|---|---|---|---|---|"
+        )
+        rows = [
+            f"| {r.quantity} | {r.condition} | {r.measured:.4g} ± {r.sd:.2g} ({r.n}) | {r.seed:.4g} | "
+            f"{r.source} | {r.ratio:.3g} |"
+            for r in table.itertuples()
+        ]
+        atomic_write_text(dest / "reproduction.md", "\n".join([head, *rows]) + "\n")
+        written += [dest / "reproduction.csv", dest / "reproduction.md"]
     return written
 
 
@@ -179,6 +211,7 @@ def validate(scene: str, cores: int | None = None, dest: str | Path | None = Non
     status = subprocess.call(cmd, cwd=root)
     if status != 0:
         return status
-    for path in collect(scene, results, dest or root / "docs" / "validation" / scene):
+    default = root / "docs" / "validation" / scene.replace("compression_", "compression/")
+    for path in collect(scene, results, dest or default):
         print(f"validation: {path}")
     return 0

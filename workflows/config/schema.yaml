@@ -316,6 +316,9 @@ definitions:
           material_fraction: {type: number, minimum: 0, maximum: 1, description: "fraction of bonds of material 2"}
           density: {type: number, exclusiveMinimum: 0, description: "particle density [kg/m^3]"}
           seed: {type: integer, minimum: 1, description: "random seed of the packing and the bond materials"}
+          overlap: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "residual overlap (relative to the smaller radius) at which the packing ends, spheres in contact (seed 004 §1.1); absent: spheres apart"}
+          bonds: {enum: [binder, threshold], default: binder, description: "binder: the binder-volume rule (Eq. 2, spheres); threshold: the distance rule of the seed's cylinders"}
+          bonds_per_particle: {type: number, exclusiveMinimum: 0, default: 4.02, description: "bonds / particles the distance threshold is chosen for (bonds: threshold; seed §3.3: 4.02)"}
       fixed:
         type: object
         additionalProperties: false
@@ -333,10 +336,12 @@ definitions:
           smax2: {type: number, minimum: 0, description: "tensile strength of bond material 2 [Pa]"}
           tmax1: {type: number, minimum: 0, description: "shear strength of bond material 1 [Pa]"}
           tmax2: {type: number, minimum: 0, description: "shear strength of bond material 2 [Pa]"}
-          beta: {type: number, minimum: 0, description: "bond damping ratio"}
+          beta: {type: number, minimum: 0, description: "bond damping ratio (default 0: ideally elastic bonds, seed 004 §1.2)"}
           Eb_ratio: {type: number, exclusiveMinimum: 0, description: "E_D/E_C: sets Eb2 = Eb_ratio Eb1"}
           speed: {type: number, exclusiveMinimum: 0, description: "plate speed [m/s]"}
           strain: {type: number, exclusiveMinimum: 0, description: "plate travel / height"}
+          stop_drop: {type: number, minimum: 0, exclusiveMaximum: 1, description: "end the run once the force fell below (1 - stop_drop) of its peak after breakage; 0: run the whole strain"}
+          stop_broken: {type: number, minimum: 0, exclusiveMaximum: 1, description: "fraction of the bonds that must have broken before a drop ends the run"}
           dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1, description: "dt / the bond and Rayleigh limit"}
           samples: {type: integer, minimum: 10, description: "force-displacement samples"}
           skin_over_rmax: {type: number, exclusiveMinimum: 0, default: 0.2, description: "LIGGGHTS neighbour skin / r_max"}

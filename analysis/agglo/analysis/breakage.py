@@ -85,7 +85,9 @@ def summarize(
     pandas.DataFrame
         One row: ``breakage_force breakage_displacement breakage_energy
         breakage_energy_per_mass stiffness breakage_strain
-        broken_fraction_at_breakage``.
+        broken_fraction_at_breakage broke`` (``broke``: the force dropped
+        after the breakage point; False when it is the maximum of a curve
+        that never dropped).
     """
     if not height > 0 or not mass > 0:
         raise ValueError(f"height = {height!r} and mass = {mass!r} must be > 0")
@@ -103,6 +105,8 @@ def summarize(
     broken = np.nan
     if bonds_total and "broken" in c:
         broken = float(c["broken"].iloc[k]) / bonds_total
+    # whether the force dropped after the point (False: the curve's maximum, no breakage seen)
+    broke = bool(k + 1 < len(f) and f[k + 1 :].min() <= (1.0 - drop) * fb)
     return pd.DataFrame(
         [
             {
@@ -113,6 +117,7 @@ def summarize(
                 "stiffness": stiffness,
                 "breakage_strain": sb / height,
                 "broken_fraction_at_breakage": broken,
+                "broke": broke,
             }
         ]
     )

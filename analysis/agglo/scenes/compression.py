@@ -44,6 +44,9 @@ AGGLOMERATE_DEFAULTS: dict[str, Any] = {
     "density": 2500.0,
     "seed": 1,
     "packing": "walls",
+    "overlap": None,  # residual overlap at which the packing ends (relative to r); None: apart, as before
+    "bonds": "binder",  # or "threshold": the distance rule of the seed's cylinders
+    "bonds_per_particle": 4.02,  # bonds: threshold (seed 004 §3.3)
 }
 
 FIXED_DEFAULTS: dict[str, float] = {
@@ -60,12 +63,14 @@ FIXED_DEFAULTS: dict[str, float] = {
     "smax2": 1.0e6,
     "tmax1": 1.0e6,
     "tmax2": 1.0e6,
-    "beta": 0.1,
+    "beta": 0.0,  # ideally elastic bonds (seed 004 §1.2); damping is an option
     "speed": 0.02,
     "strain": 0.15,
     "dt_safety": 0.2,
     "samples": 300,
     "skin_over_rmax": 0.2,
+    "stop_drop": 0.0,  # > 0: end the run once the force fell by this fraction of its peak (bonds broken)
+    "stop_broken": 0.001,  # ... and more than this fraction of the bonds broke
 }
 
 
@@ -76,20 +81,32 @@ def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str
     rng = np.random.default_rng(int(c["seed"]))
     cont = bpm.Container(float(c["radius"]), float(c["height"]) if c["shape"] == "cylinder" else None)
     sizes = (float(c["eta"]), float(c["r1"]), float(c["r2"]), float(c["mixing"]))
+    overlap = None if c["overlap"] is None else float(c["overlap"])
     if c["packing"] == "cut":
-        packing = bpm.cut_packing(cont, *sizes, seed=int(c["seed"]))
+        packing = bpm.cut_packing(cont, *sizes, seed=int(c["seed"]), overlap=overlap)
     elif c["packing"] == "walls":
         radii = bpm.bidisperse_radii(cont.volume, *sizes, rng)
-        packing = bpm.force_biased_packing(radii, cont, seed=int(c["seed"]))
+        packing = bpm.force_biased_packing(radii, cont, seed=int(c["seed"]), overlap=overlap)
     else:
         raise ValueError(f"packing = {c['packing']!r} is not allowed: use 'walls' or 'cut'")
-    net = bpm.bond_network(
-        packing,
-        float(c["binder_fraction"]),
-        float(c["kb"]),
-        float(c["material_fraction"]),
-        seed=int(c["seed"]),
-    )
+    if c["bonds"] == "binder":
+        net = bpm.bond_network(
+            packing,
+            float(c["binder_fraction"]),
+            float(c["kb"]),
+            float(c["material_fraction"]),
+            seed=int(c["seed"]),
+        )
+    elif c["bonds"] == "threshold":
+        net = bpm.threshold_bond_network(
+            packing,
+            float(c["kb"]),
+            bonds_per_particle=float(c["bonds_per_particle"]),
+            material_fraction=float(c["material_fraction"]),
+            seed=int(c["seed"]),
+        )
+    else:
+        raise ValueError(f"bonds = {c['bonds']!r} is not allowed: use 'binder' or 'threshold'")
     report = bpm.write_bpm(packing, net, prefix, float(c["density"]))
     report.update(
         {
@@ -112,9 +129,11 @@ def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str
     _plate(Path(str(prefix) + "_bottom.stl"), report["z_min"], half)
     _plate(Path(str(prefix) + "_top.stl"), report["z_max"], half)
     print(
-        f"bonded agglomerate: {int(report['particles'])} particles, {int(report['bonds'])} bonds, "
+        f"bonded agglomerate: {int(report['particles'])} particles, {int(report['bonds'])} bonds "
+        f"({report['bonds_per_particle']:.3f} per particle), "
         f"Z = {report['coordination_mean']:.2f} +- {report['coordination_sd']:.2f}, b = {report['binder_fraction']:.4f}, "
-        f"in {report['generator_seconds']:.1f} s"
+        f"overlap max {report['max_overlap']:.2e} mean {report['mean_overlap']:.2e} "
+        f"({report['contacts_per_particle']:.2f} contacts per particle), in {report['generator_seconds']:.1f} s"
     )
     return report
 
@@ -283,6 +302,9 @@ def run_point(
         "every": max(1, nsteps // int(p["samples"])),
         "cutoff": 1.2 * float(agg["longest_bond"]) + 2 * float(agg["r_max"]),
         "skin": float(p["skin_over_rmax"]) * float(agg["r_max"]),
+        "stop_drop": float(p["stop_drop"]),
+        "stop_broken": int(float(p["stop_broken"]) * float(agg["bonds"])),
+        "chunk": max(1, min(2000, nsteps // 50)),
     }
     atomic_write_json(
         outputs["params"], {"parameters": p, "deck_variables": variables, "agglomerate": agg, "engine": which}
@@ -394,7 +416,16 @@ def pictures(
     )
 
 
-GENERATOR_KEYS = ("mixing", "material_fraction", "binder_fraction", "kb", "eta", "seed")
+GENERATOR_KEYS = (
+    "mixing",
+    "material_fraction",
+    "binder_fraction",
+    "kb",
+    "eta",
+    "seed",
+    "overlap",
+    "bonds_per_particle",
+)
 
 
 def sweep_point(
@@ -467,6 +498,126 @@ def seed_reference(axis: str, quantity: str) -> tuple[Any, str] | None:
     if axis in ("Eb_ratio", "material_fraction", "Eb1") and quantity == "breakage_force":
         return 215.0, "seed §3: ~215 N (one bond material)"
     return None
+
+
+SEED_CYLINDER = {
+    "particles": 7200.0,  # §3.1
+    "bonds": 29000.0,  # §3.1 "almost 29000"
+    "bonds_per_particle": 4.02,  # §3.3
+    "breakage_force": 215.0,  # §3.1, §3.2 [N]
+    "breakage_displacement_fig12": 450e-6,  # §3.3, Fig. 12, E_D = 20 MPa [m]
+    "height": 20e-3,  # §3.1 [m]
+}
+"""Numbers of seed 004's cylinder that :func:`reproduction_table` compares with."""
+
+
+def _log_power_fit(x: np.ndarray, y: np.ndarray, groups: np.ndarray) -> tuple[float, float, float]:
+    """``y = c x^m`` through the per-group means of log y, weighted by their standard errors over
+    realizations (equal weights where a group has one run).  Returns c, m and the standard error of m."""
+    frame = pd.DataFrame({"g": groups, "lx": np.log(x), "ly": np.log(y)})
+    per = frame.groupby("g").agg(lx=("lx", "mean"), ly=("ly", "mean"), sd=("ly", "std"), n=("ly", "size"))
+    if len(per) < 2:
+        return math.nan, math.nan, math.nan
+    se = (per["sd"] / np.sqrt(per["n"])).to_numpy()
+    se = np.where(np.isfinite(se) & (se > 0), se, np.nan)
+    fill = np.nanmedian(se) if np.isfinite(se).any() else 1.0
+    w = 1.0 / np.where(np.isfinite(se), se, fill)
+    coef, cov = np.polyfit(per["lx"], per["ly"], 1, w=w, cov="unscaled" if len(per) == 2 else True)
+    return float(math.exp(coef[1])), float(coef[0]), float(math.sqrt(cov[0, 0]))
+
+
+def reproduction_table(table: pd.DataFrame, at: float = 2.0e7) -> pd.DataFrame:
+    """Seed 004 §3.3 reproduced: the measured quantities next to the seed's, with their ratio.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        One row per run (the sweep's ``summary.csv``) with ``Eb1`` (E_D [Pa]),
+        ``breakage_force``, ``stiffness``, ``breakage_strain``,
+        ``breakage_displacement``, ``particles``, ``bonds`` and optionally
+        ``broke`` (whether the force dropped; runs that did not are left out
+        of the breakage quantities).
+    at : float
+        The E_D of the point quantities (the seed's 20 MPa).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``quantity condition measured sd n seed source ratio``: F_b, K, the
+        secant stiffness F_b/s_b and the strain at breakage at ``at``; the
+        exponents of K and of the strain over E_D (weighted fits of log means
+        over realizations, ``sd`` their standard error); particles, bonds and
+        bonds per particle.
+    """
+    t = table.copy()
+    broke = t["broke"].astype(bool) if "broke" in t else pd.Series(True, index=t.index)
+    point = t[np.isclose(t["Eb1"], at, rtol=1e-6)]
+    pb = point[broke.loc[point.index]]
+    rows: list[dict[str, Any]] = []
+
+    def add(quantity: str, condition: str, values: pd.Series, seed: float, source: str) -> None:
+        v = values.to_numpy(dtype=float)
+        v = v[np.isfinite(v)]
+        mean = float(v.mean()) if len(v) else math.nan
+        rows.append(
+            {
+                "quantity": quantity,
+                "condition": condition,
+                "measured": mean,
+                "sd": float(v.std(ddof=1)) if len(v) > 1 else math.nan,
+                "n": len(v),
+                "seed": seed,
+                "source": source,
+                "ratio": mean / seed if seed else math.nan,
+            }
+        )
+
+    c = f"E_D = {at / 1e6:g} MPa"
+    add(
+        "breakage force F_b [N]", c, pb["breakage_force"], SEED_CYLINDER["breakage_force"], "§3.1-3.2: ~215 N"
+    )
+    add("stiffness K [N/m]", c, point["stiffness"], 15.721 * at**0.729, "Eq. 13: 15.721 E_D^0.729")
+    secant = SEED_CYLINDER["breakage_force"] / SEED_CYLINDER["breakage_displacement_fig12"]
+    add(
+        "secant stiffness F_b/s_b [N/m]",
+        c,
+        pb["breakage_force"] / pb["breakage_displacement"],
+        secant,
+        "215 N over Fig. 12's 450 µm",
+    )
+    add("strain at breakage", c, pb["breakage_strain"], 2078.5 * at**-0.789, "Eq. 14: 2078.5 E_D^-0.789")
+    add(
+        "strain at breakage",
+        c,
+        pb["breakage_strain"],
+        SEED_CYLINDER["breakage_displacement_fig12"] / SEED_CYLINDER["height"],
+        "Fig. 12: 450 µm of 20 mm",
+    )
+    for q, m_seed, src in (("stiffness", 0.729, "Eq. 13"), ("breakage_strain", -0.789, "Eq. 14")):
+        sel = t if q == "stiffness" else t[broke]
+        sel = sel[(sel[q] > 0) & (sel["Eb1"] > 0)]
+        _, m, m_se = (
+            _log_power_fit(sel["Eb1"].to_numpy(float), sel[q].to_numpy(float), sel["Eb1"].to_numpy())
+            if sel["Eb1"].nunique() >= 2
+            else (math.nan, math.nan, math.nan)
+        )
+        span = f"E_D {sel['Eb1'].min() / 1e6:g}-{sel['Eb1'].max() / 1e6:g} MPa" if len(sel) else "none"
+        rows.append(
+            {
+                "quantity": f"exponent of {'K' if q == 'stiffness' else 'the strain'} over E_D",
+                "condition": span,
+                "measured": m,
+                "sd": m_se,
+                "n": int(sel["Eb1"].nunique()),
+                "seed": m_seed,
+                "source": src,
+                "ratio": m / m_seed,
+            }
+        )
+    for q in ("particles", "bonds", "bonds_per_particle"):
+        values = t["bonds"] / t["particles"] if q == "bonds_per_particle" else t[q]
+        add(q.replace("_", " "), "all runs", values, SEED_CYLINDER[q], "§3.1, §3.3")
+    return pd.DataFrame(rows)
 
 
 def sweep_means(table: pd.DataFrame, axis: str) -> pd.DataFrame:
