@@ -8,7 +8,8 @@
 # as the interior's density, measured there), bonds of r_b = 0.25 mm by the
 # distance threshold that gives the seed's 4.02 bonds per particle (28 944
 # bonds; "almost 29 000"), one bond material M_D, ideally elastic (no damping),
-# strengths 0.5 MPa (Table 1).  E_D from 0.2 to 80 MPa (6 values), 3
+# strengths 0.5 MPa (Table 1).  E_D from 0.2 to 80 MPa (6 values: 20 MPa
+# is the seed's point of Figs. 10 and 12, 40 MPa that of Fig. 8), 3
 # realizations each (packing and bonds).  Plate 0.05 m/s (quasi-static:
 # docs/validation/compression.md), until the force fell by 15 % after
 # breakage (the breakage rule needs 10 %) or strain 0.025.
@@ -54,5 +55,5 @@ scenes:
       stop_broken: 0.001
       samples: 400
     sweep:
-      Eb1: {log: [2.0e+5, 8.0e+7, 6]}
+      Eb1: [2.0e+5, 1.0e+6, 5.0e+6, 2.0e+7, 4.0e+7, 8.0e+7]
       seed: [1, 2, 3]
