@@ -244,40 +244,6 @@ def test_fragments_over_intact_bonds() -> None:
     assert list(table["weight"]) == [10.0, 3.0, 1.0]
 
 
-def test_time_step_bound_covers_the_bond_network_eigenfrequency(sphere_packing: bpm.Packing) -> None:
-    """The compression scene's bond-frequency bound is >= the largest eigenvalue of M^-1 K of the
-    axial bond network (assembled in 3D); for a dimer of unequal spheres it is 2 k / m_min >= k / mu."""
-    from agglo.scenes.compression import bond_frequency_bound
-
-    rho, e = 2500.0, 4e7
-    net = bpm.bond_network(sphere_packing, 0.1, kb=0.4, seed=1)
-    x, r = sphere_packing.x, sphere_packing.r
-    n = len(r)
-    k_mat = np.zeros((3 * n, 3 * n))
-    for (i, j), rb, length in zip(net.pairs, net.radius, net.length):
-        nv = (x[j] - x[i]) / np.linalg.norm(x[j] - x[i])
-        blk = e * math.pi * rb**2 / length * np.outer(nv, nv)
-        for a, b, sign in ((i, i, 1), (j, j, 1), (i, j, -1), (j, i, -1)):
-            k_mat[3 * a : 3 * a + 3, 3 * b : 3 * b + 3] += sign * blk
-    m = np.repeat(rho * 4 / 3 * math.pi * r**3, 3)
-    omega2 = float(np.linalg.eigvalsh(k_mat / np.sqrt(np.outer(m, m))).max())
-    bound = e * bond_frequency_bound(sphere_packing, net, rho)
-    assert omega2 <= bound * (1 + 1e-12)
-    assert omega2 > bound / 4  # not uselessly loose
-    # dimer of unequal spheres: exact omega^2 = k / mu, the bound 2 k / m_min
-    pk = bpm.Packing(
-        np.array([[0, 0, 0], [0, 0, 7e-4]]), np.array([R1, 0.2e-3]), bpm.Container(1e-2), 0, 0.0, 0.1
-    )
-    dimer = bpm.BondNetwork(
-        np.array([[0, 1]]), np.array([1e-4]), np.array([1]), np.array([7e-4]), np.zeros(1), 0, 0
-    )
-    m1, m2 = (rho * 4 / 3 * math.pi * rr**3 for rr in (R1, 0.2e-3))
-    k = e * math.pi * 1e-8 / 7e-4
-    exact = k * (1 / m1 + 1 / m2)
-    assert e * bond_frequency_bound(pk, dimer, rho) >= exact
-    assert e * bond_frequency_bound(pk, dimer, rho) == pytest.approx(2 * k / m2, rel=1e-12)
-
-
 # ---------------------------------------------------------------- particles in contact, distance-threshold bonds
 
 

@@ -157,11 +157,13 @@ def test_drag_limit_of_explicit_stokes_flow(tmp_path: Path, agglo_launcher: Path
     assert not table["mechanism"].str.startswith("drag").any()
 
 
-def test_bond_limit_is_the_gershgorin_bound_of_the_bond_table(
+def test_bond_limit_is_the_bound_of_the_bond_table(
     tmp_path: Path, agglo_launcher: Path, bonded_cluster: Path
 ) -> None:
-    """fix bond/bpm: 2/omega with omega^2 = max_i (2/m_i) sum_bonds E pi r_b^2/L0 (the bond
-    table of agglo.bpm, computed here with numpy)."""
+    """fix bond/bpm: 2/omega with omega^2 = max_i sum_{bonds at i} lambda_b (agglo.bpm's bound of
+    the bond table, itself tested against the eigenvalues of bonded spheres in test_bond_timestep)."""
+    from agglo import bpm
+
     text = (DECKS / "bpm_cluster.in").read_text()
     deck = tmp_path / "bpm_dt.in"
     deck.write_text(text[: text.index("thermo_style")] + "fix dt all check/timestep/agglo\nrun 0\n")
@@ -181,15 +183,16 @@ def test_bond_limit_is_the_gershgorin_bound_of_the_bond_table(
     )
     table = parse_table(out.output)
     row = table[table["mechanism"].str.startswith("bonds")].iloc[0]
-    parts = pd.read_csv(bonded_cluster / "agg_particles.csv")
+    parts = pd.read_csv(bonded_cluster / "agg_particles.csv").sort_values("id")
     bonds = pd.read_csv(bonded_cluster / "agg_bonds.csv")
-    mass = dict(zip(parts["id"], 2500.0 * 4 / 3 * math.pi * parts["radius"] ** 3))
-    s = dict.fromkeys(parts["id"], 0.0)
-    for b in bonds.itertuples():
-        kax = math.pi * b.radius**2 / b.length
-        s[b.id1] += kax
-        s[b.id2] += kax
-    w2 = 4e7 * max(2 * s[i] / mass[i] for i in s)
+    r = parts["radius"].to_numpy()
+    m = 2500.0 * 4 / 3 * math.pi * r**3
+    i, j = bonds["id1"].to_numpy() - 1, bonds["id2"].to_numpy() - 1
+    nb = len(bonds)
+    lam = bpm.bond_eigenvalues(
+        m[i], r[i], m[j], r[j], bonds["radius"], bonds["length"], np.full(nb, 4e7), np.full(nb, 0.3)
+    )
+    w2 = bpm.bond_omega_squared_bound(len(r), np.column_stack([i, j]), lam)
     assert row["limit_s"] == pytest.approx(2 / math.sqrt(w2), rel=1e-3)
 
 

@@ -701,6 +701,81 @@ def _network(
     )
 
 
+def bond_eigenvalues(
+    m_i: np.ndarray,
+    r_i: np.ndarray,
+    m_j: np.ndarray,
+    r_j: np.ndarray,
+    rb: np.ndarray,
+    length: np.ndarray,
+    youngs: np.ndarray,
+    poisson: np.ndarray,
+) -> np.ndarray:
+    """Largest squared angular frequency of each bond alone (two free spheres, ``fix bond/bpm``'s law).
+
+    In mass-weighted coordinates (inertia ``0.4 m r^2``) the bond's
+    stiffness splits into the axial spring ``k_n = E A/L0`` on the
+    translations along the axis, the torsion ``G J/L0`` on the spins about
+    it, and per transverse direction the shear ``G A/L0`` of the centre's
+    displacement ``dy - (L0/2)(th_i + th_j)`` (the forces act at the bond
+    centre, arm L0/2) together with the bending ``E I/L0`` of ``th_j - th_i``;
+    the result is the largest of ``k_n (1/m_i + 1/m_j)``, ``k_r (1/I_i +
+    1/I_j)`` and the larger eigenvalue of the shear-bending pair.
+
+    Parameters
+    ----------
+    m_i, r_i, m_j, r_j : numpy.ndarray
+        Masses [kg] and radii [m] of the two spheres.
+    rb, length : numpy.ndarray
+        Bond radius and initial length L0 [m].
+    youngs, poisson : numpy.ndarray
+        The bond material's E [Pa] and nu.
+
+    Returns
+    -------
+    numpy.ndarray
+        lambda_b [1/s^2], one per bond.
+    """
+    m_i, r_i, m_j, r_j, rb, length, youngs, poisson = (
+        np.asarray(a, dtype=float) for a in (m_i, r_i, m_j, r_j, rb, length, youngs, poisson)
+    )
+    shear = youngs / (2.0 * (1.0 + poisson))
+    area, second = math.pi * rb**2, 0.25 * math.pi * rb**4
+    kn, kt, kb, kr = youngs * area / length, shear * area / length, youngs * second / length, 2 * shear * second / length
+    inv_m = 1.0 / m_i + 1.0 / m_j
+    inv_ii, inv_ij = 1.0 / (0.4 * m_i * r_i**2), 1.0 / (0.4 * m_j * r_j**2)
+    a = kt * (inv_m + 0.25 * length**2 * (inv_ii + inv_ij))
+    b = kb * (inv_ii + inv_ij)
+    c = np.sqrt(kt * kb) * 0.5 * length * np.abs(inv_ii - inv_ij)
+    block = 0.5 * (a + b) + np.sqrt(0.25 * (a - b) ** 2 + c**2)
+    return np.maximum.reduce([kn * inv_m, kr * (inv_ii + inv_ij), block])
+
+
+def bond_omega_squared_bound(n: int, pairs: np.ndarray, eigenvalues: np.ndarray) -> float:
+    """Upper bound of the bond network's largest squared angular frequency: ``max_i sum_{b at i} lambda_b``.
+
+    With ``K = sum_b K_b`` (each K_b positive semi-definite, acting on its
+    two spheres only) ``u^T K u <= sum_b lambda_b |u_b|^2 = sum_i |u_i|^2
+    sum_{b at i} lambda_b``; tight for chains (their fastest mode loads every
+    bond as an isolated bond's fastest mode).  Velocity Verlet is stable for
+    undamped bonds below ``dt = 2/omega``.
+
+    Parameters
+    ----------
+    n : int
+        Number of spheres.
+    pairs : numpy.ndarray
+        (m, 2) sphere indices of the bonds.
+    eigenvalues : numpy.ndarray
+        :func:`bond_eigenvalues` of the bonds.
+    """
+    pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
+    total = np.bincount(pairs[:, 0], weights=eigenvalues, minlength=n) + np.bincount(
+        pairs[:, 1], weights=eigenvalues, minlength=n
+    )
+    return float(total.max()) if len(total) else 0.0
+
+
 def write_bpm(
     packing: Packing,
     bonds: BondNetwork,

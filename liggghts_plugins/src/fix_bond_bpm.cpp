@@ -618,44 +618,58 @@ double FixBondBPM::memory_usage() {
   return double(atom->nmax) * (sizeof(int) * (1 + MAXB) + sizeof(double) * MAXB * NS) + 12. * nmax_fb_ * sizeof(double);
 }
 
+double FixBondBPM::bondStiffnessEigenvalue(double E, double nu, double rb, double L0, double mi, double ri,
+                                           double mj, double rj) {
+  // the linearised bond of two spheres (masses m, inertia 0.4 m r^2) in
+  // mass-weighted coordinates: axial k_n (1/m_i + 1/m_j), torsion
+  // k_r (1/I_i + 1/I_j), and per transverse direction the shear at the bond
+  // centre, u = dy - (L0/2)(th_i + th_j), with the bending k_b (th_j - th_i):
+  // the larger eigenvalue of the 2x2 Gram matrix of the two rank-one terms
+  const double G = E / (2. * (1. + nu)), A = M_PI * rb * rb, I = 0.25 * M_PI * rb * rb * rb * rb;
+  const double kn = E * A / L0, kt = G * A / L0, kb = E * I / L0, kr = G * 2. * I / L0;
+  const double Ii = 0.4 * mi * ri * ri, Ij = 0.4 * mj * rj * rj;
+  const double ax = kn * (1. / mi + 1. / mj), tor = kr * (1. / Ii + 1. / Ij);
+  const double a = kt * (1. / mi + 1. / mj + 0.25 * L0 * L0 * (1. / Ii + 1. / Ij)), b = kb * (1. / Ii + 1. / Ij);
+  const double c = std::sqrt(kt * kb) * 0.5 * L0 * std::fabs(1. / Ii - 1. / Ij);
+  const double blk = 0.5 * (a + b) + std::sqrt(0.25 * (a - b) * (a - b) + c * c);
+  return std::max(ax, std::max(tor, blk));
+}
+
 double FixBondBPM::omegaSquaredBound() {
-  // per-atom sums of the intact bonds' axial stiffness E A / L0, gathered by
-  // atom tag (a bond is stored on one of its atoms, its partner may be on
-  // another rank); done once per check, O(natoms) memory
+  // sum_{b at i} lambda_b >= the largest eigenvalue: u^T K u = sum_b u^T K_b u
+  // <= sum_b lambda_b |u restricted to b's two spheres|^2 = sum_i |u_i|^2 sum_{b at i} lambda_b.
+  // Per-atom sums gathered by atom tag (a bond is stored on one of its atoms,
+  // its partner may be on another rank); done once per check, O(natoms) memory
   const bigint natoms = atom->natoms;
   std::vector<double> sum(static_cast<size_t>(natoms + 1), 0.), all(static_cast<size_t>(natoms + 1), 0.);
-  double shear = 1.;
   const int nlocal = atom->nlocal;
   const int *tag = atom->tag;
+  const double *radius = atom->radius;
+  const auto mass = [this](int k) { return atom->rmass ? atom->rmass[k] : atom->mass[atom->type[k]]; };
   for (int i = 0; i < nlocal; ++i)
     for (int k = 0; k < nb_[i]; ++k) {
       const double *st = &state_[i][k * NS];
       if (st[S_BROKEN] >= 0.) continue;  // broken (the step it broke)
       const int mat = static_cast<int>(st[S_MAT]) - 1;
       const int p = partner_[i][k];
+      const int j = atom->map(p);  // local or a ghost of this rank (checked at setup)
       double L0 = st[S_L0];
-      if (L0 <= 0.) {  // not yet set by a force pass: the present length
-        const int j = atom->map(p);
-        if (j >= 0) {
-          const double dx = atom->x[i][0] - atom->x[j][0], dy = atom->x[i][1] - atom->x[j][1],
-                       dz = atom->x[i][2] - atom->x[j][2];
-          L0 = std::sqrt(dx * dx + dy * dy + dz * dz);
-        }
-        if (!(L0 > 0.)) L0 = 2. * st[S_RB];
+      if (L0 <= 0. && j >= 0) {  // not yet set by a force pass: the present length
+        const double dx = atom->x[i][0] - atom->x[j][0], dy = atom->x[i][1] - atom->x[j][1],
+                     dz = atom->x[i][2] - atom->x[j][2];
+        L0 = std::sqrt(dx * dx + dy * dy + dz * dz);
       }
-      const double kax = E_[mat] * M_PI * st[S_RB] * st[S_RB] / L0;
-      sum[tag[i]] += kax;
-      if (p > 0 && p <= natoms) sum[p] += kax;
-      shear = std::max(shear, 1.25 / (1. + nu_[mat]));
+      if (!(L0 > 0.)) L0 = 2. * st[S_RB];
+      const double mi = mass(i), mj = j >= 0 ? mass(j) : mi, rj = j >= 0 ? radius[j] : radius[i];
+      if (!(mi > 0.) || !(mj > 0.)) continue;
+      const double lam = bondStiffnessEigenvalue(E_[mat], nu_[mat], st[S_RB], L0, mi, radius[i], mj, rj);
+      sum[tag[i]] += lam;
+      if (p > 0 && p <= natoms) sum[p] += lam;
     }
   MPI_Allreduce(&sum[0], &all[0], static_cast<int>(natoms + 1), MPI_DOUBLE, MPI_SUM, world);
   double wmax = 0.;
-  for (int i = 0; i < nlocal; ++i) {
-    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    if (m > 0.) wmax = std::max(wmax, 2. * all[tag[i]] / m);
-  }
-  double shear_all = shear, wall = wmax;
-  MPI_Allreduce(&shear, &shear_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int i = 0; i < nlocal; ++i) wmax = std::max(wmax, all[tag[i]]);
+  double wall = wmax;
   MPI_Allreduce(&wmax, &wall, 1, MPI_DOUBLE, MPI_MAX, world);
-  return wall * shear_all;
+  return wall;
 }

@@ -72,10 +72,14 @@ class FixBondBPM : public Fix {
   int pack_reverse_comm(int n, int first, double *buf);
   void unpack_reverse_comm(int n, int *list, double *buf);
   double memory_usage();
-  // for check/timestep/agglo: Gershgorin bound of the bond network's squared
-  // angular frequency, max_i (2/m_i) sum_bonds E A/L0 (times the rotation
-  // factor max(1, 1.25/(1+nu)) of a bond's shear acting on a sphere's spin)
+  // for check/timestep/agglo: an upper bound of the bond network's squared
+  // angular frequency, max_i sum_{bonds at i} lambda_b, with lambda_b the
+  // largest eigenvalue of the isolated bond (axial, torsion, and shear at the
+  // bond centre with the arm L0/2 together with bending), see
+  // docs/timestep.md; bondStiffnessEigenvalue is lambda_b
   double omegaSquaredBound();
+  static double bondStiffnessEigenvalue(double E, double nu, double rb, double L0, double mi, double ri,
+                                        double mj, double rj);
 
   enum { MAXB = 24, NS = 19 };
   // state slots of one bond

@@ -270,7 +270,7 @@ void FixCheckTimestepAgglo::collect() {
       if (s->explicitDrag() && s->relaxTimeMin() > 0.) add("drag explicit 2 m/(k pi eta R)", std::string("fix ") + fix->id, 2. * s->relaxTimeMin());
     } else if (std::strcmp(fix->style, "bond/bpm") == 0) {
       const double w2 = static_cast<FixBondBPM *>(fix)->omegaSquaredBound();
-      if (w2 > 0.) add("bonds (Gershgorin bound)", std::string("fix ") + fix->id, 2. / std::sqrt(w2));
+      if (w2 > 0.) add("bonds (sum of bond eigenvalues)", std::string("fix ") + fix->id, 2. / std::sqrt(w2));
     }
   }
 }

@@ -13,7 +13,7 @@
  *   capillary (richefeu)      2 sqrt(m_r/k), k = kappa R/lambda (gradient at contact)
  *   van der Waals (hamaker)   2 sqrt(m_r/k), k = A Ri Rj/(3 (Ri+Rj) h0^3)
  *   drag (stokes/flow)        2 m/(k pi eta R), explicit integration only
- *   bonds (bond/bpm)          2/w_max, Gershgorin bound of the bond network
+ *   bonds (bond/bpm)          2/w_max, w_max^2 <= max_i sum of the bond eigenvalues at i
  * with m_r the reduced mass of the lightest spheres of each pair of types
  * present.  dt above `fraction` of the limit: a warning; above the limit
  * itself: an error (`error no`: a warning).  vmax: the impact speed for

@@ -110,8 +110,10 @@ scenes:
   compression:
     # Scaled down from seed 004 (see docs/scenes/compression.md): a sphere of
     # 1.6 mm with 144 equal particles (r = 0.25 mm) instead of the
-    # 7200-particle cylinder; half of the bonds of material 2 whose Young's
-    # modulus is swept against material 1 (seed Table 1: E_D/E_C).
+    # 7200-particle cylinder, generated as the seed's (spheres in contact,
+    # the distance-threshold bonds at its 4.02 bonds per particle, elastic
+    # bonds); half of the bonds of material 2 whose Young's modulus is swept
+    # against material 1 (seed Table 1: E_D/E_C).
     engines: [liggghts, yade]
     agglomerate:
       shape: sphere
@@ -120,7 +122,9 @@ scenes:
       r1: 2.5e-4
       r2: 2.5e-4
       mixing: 1.0
-      binder_fraction: 0.05
+      overlap: 5.0e-3
+      bonds: threshold
+      bonds_per_particle: 4.02
       kb: 0.4
       material_fraction: 0.5
       seed: 1

@@ -118,7 +118,6 @@ def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str
             "r_max": float(packing.r.max()),
             "r_min": float(packing.r.min()),
             "density": float(c["density"]),
-            "bond_frequency_bound": bond_frequency_bound(packing, net, float(c["density"])),
             "longest_bond": float(net.length.max()),
             "extent": float(cont.radius),
         }
@@ -149,40 +148,35 @@ def _plate(path: Path, z: float, half: float) -> None:
     path.write_text("\n".join(lines + ["endsolid plate"]) + "\n")
 
 
-def bond_frequency_bound(packing: bpm.Packing, bonds: bpm.BondNetwork, density: float) -> float:
-    """``max_i 2 sum_j (A_b/L0)_ij / m_i`` [1/(kg m)]: times the largest bond modulus, an upper
-    bound of the bond network's squared angular frequency (Gershgorin's circle theorem for
-    M^-1 K with axial bond stiffnesses E A_b / L0)."""
-    m = density * 4.0 / 3.0 * math.pi * packing.r**3
-    a_over_l = math.pi * bonds.radius**2 / np.maximum(bonds.length, 1e-300)
-    s = np.zeros(len(m))
-    np.add.at(s, bonds.pairs[:, 0], a_over_l)
-    np.add.at(s, bonds.pairs[:, 1], a_over_l)
-    return float(np.max(2.0 * s / m))
+def bond_omega_squared(prefix: str | Path, p: Mapping[str, float], density: float) -> float:
+    """Upper bound of the squared angular frequency of the agglomerate's bonds at the run's bond
+    materials (:func:`agglo.bpm.bond_omega_squared_bound` over the generator's tables)."""
+    parts = pd.read_csv(Path(str(prefix) + "_particles.csv")).sort_values("id")
+    bonds = pd.read_csv(Path(str(prefix) + "_bonds.csv"))
+    radius = parts["radius"].to_numpy(float)
+    mass = density * 4.0 / 3.0 * math.pi * radius**3
+    i, j = bonds["id1"].to_numpy(int) - 1, bonds["id2"].to_numpy(int) - 1
+    mat = bonds["material"].to_numpy(int)
+    youngs = np.where(mat == 2, p["Eb2"], p["Eb1"])
+    poisson = np.where(mat == 2, p["nub2"], p["nub1"])
+    lam = bpm.bond_eigenvalues(
+        mass[i], radius[i], mass[j], radius[j], bonds["radius"], bonds["length"], youngs, poisson
+    )
+    return bpm.bond_omega_squared_bound(len(radius), np.column_stack([i, j]), lam)
 
 
-def time_step(p: Mapping[str, float], agg: Mapping[str, float]) -> float:
+def time_step(p: Mapping[str, float], agg: Mapping[str, float], omega2: float) -> float:
     """``dt_safety`` times the smaller of the bond network's shortest period and the Rayleigh time.
 
-    The period is ``2 pi / omega_max`` with ``omega_max^2 = max(Eb) w`` from
-    the agglomerate's :func:`bond_frequency_bound` ``w`` (times
-    ``max(1, 1.25/(1+nu_b))``: a bond's shear stiffness G A/L0 acting on a
-    sphere's rotation, lever r and inertia 0.4 m r^2, can be the faster
-    mode); the Rayleigh time ``pi r_min (rho/G)^1/2 / (0.1631 nu + 0.8766)``
-    of the smallest sphere.  Agglomerates written before ``r_min`` and ``w``
-    were recorded fall back to a conservative guess from the mean radius.
+    The period is ``2 pi / omega_max`` with ``omega2`` an upper bound of
+    ``omega_max^2`` (:func:`bond_omega_squared`: axial, shear at the bond
+    centre with its arm L0/2 on the spins, bending and torsion, conservative
+    for every bond length and radius ratio); the Rayleigh time ``pi r_min
+    (rho/G)^1/2 / (0.1631 nu + 0.8766)`` of the smallest sphere.
     """
     rho = float(agg.get("density", 2500.0))
-    eb = max(p["Eb1"], p["Eb2"])
-    if "bond_frequency_bound" in agg and "r_min" in agg:
-        rmin = float(agg["r_min"])
-        shear = max(1.0, 1.25 / (1.0 + min(p["nub1"], p["nub2"])))
-        t_bond = 2 * math.pi / math.sqrt(eb * shear * float(agg["bond_frequency_bound"]))
-    else:
-        rmin = float(agg["mean_radius"]) * 0.5 if "mean_radius" in agg else 1e-4
-        m = rho * 4 / 3 * math.pi * rmin**3
-        rb = 0.4 * rmin
-        t_bond = 2 * math.pi * math.sqrt(m / (eb * math.pi * rb * rb / (2 * rmin)))
+    rmin = float(agg["r_min"])
+    t_bond = 2 * math.pi / math.sqrt(omega2) if omega2 > 0 else math.inf
     g = max(p["Ep1"], p["Ep2"]) / (2 * (1 + p["nup"]))
     t_rayleigh = math.pi * rmin * math.sqrt(rho / g) / (0.1631 * p["nup"] + 0.8766)
     return p["dt_safety"] * min(t_bond, t_rayleigh)
@@ -269,7 +263,7 @@ def run_point(
     half = 1.3 * float(agg["extent"])
     _plate(work / "bottom.stl", float(agg["z_min"]), half)
     _plate(work / "top.stl", float(agg["z_max"]), half)
-    dt = time_step(p, agg)
+    dt = time_step(p, agg, bond_omega_squared(prefix, p, float(agg["density"])))
     travel = p["strain"] * h0
     nsteps = int(math.ceil(travel / (p["speed"] * dt)))
     variables = {
