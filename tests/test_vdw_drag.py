@@ -227,6 +227,45 @@ def test_exact_integrator_terminal_velocity_under_constant_force(tmp_path: Path)
         assert np.allclose(vz, f / c * (1 - np.exp(-np.arange(1, 5) * dt / tau_k)), rtol=1e-12, atol=0)
 
 
+def _shear_ode(t_end: np.ndarray, gdot: float, tau: float, s0: list[float], a: tuple[float, float]):
+    """x, y, v_x, v_y of m dv/dt = c (u - v) + m a with u = gdot y e_x, integrated numerically."""
+    from scipy.integrate import solve_ivp
+
+    def rhs(_t: float, s: np.ndarray) -> list[float]:
+        x, y, vx, vy = s
+        return [vx, vy, (gdot * y - vx) / tau + a[0], -vy / tau + a[1]]
+
+    sol = solve_ivp(rhs, (0.0, float(t_end.max())), s0, t_eval=t_end, rtol=1e-13, atol=1e-20, method="DOP853")
+    return sol.y
+
+
+@pytest.mark.parametrize("fx, fy", [(0.0, 0.0), (3e-10, -2e-10)], ids=["free", "constant_force"])
+def test_exact_integrator_trajectory_at_dt_10_tau(tmp_path: Path, fx: float, fy: float) -> None:
+    """A sphere launched with a slip across the streamlines at dt = 10 tau: positions and
+    velocities on the coupled solution (its motion in y changes the flow it sees) to 1e-6 of
+    the slip length |v - u| tau, free and under a constant force (numerical ODE solution)."""
+    dt, gdot, vx0, vy0 = 10 * TAU, 20.0, 0.02, -0.01
+    # sphere 1 at (2, 3) mm; sphere 2 low in the box, so that the flow keeps both inside
+    place = {"gdot": gdot, "vxa": vx0, "vya": vy0, "torque": "no", "xa": 0.002, "xb": 0.001, "yb": 0.001}
+    deck = (DECKS / "stokes_particles.in").read_text()
+    if fx or fy:  # the same force on both spheres
+        deck = deck.replace(
+            'if "${fz} != 0" then "fix push all addforce 0 0 ${fz}"', f"fix push all addforce {fx} {fy} 0"
+        )
+    (tmp_path / "slip.in").write_text(deck)
+    run_deck(tmp_path / "slip.in", tmp_path / "slip", {**stokes_vars("exact", dt, 6), **place}, timeout=120)
+    a = atom(read_dump(tmp_path / "slip" / "s.txt"), 1)
+    time_ = a["step"].to_numpy() * dt
+    x, y, vx, vy = _shear_ode(time_, gdot, TAU, [0.002, 0.003, vx0, vy0], (fx / MASS, fy / MASS))
+    slip = math.hypot(vx0 - gdot * 0.003, vy0)
+    assert np.max(np.abs(a["x"].to_numpy() - x)) < 1e-6 * slip * TAU
+    assert np.max(np.abs(a["y"].to_numpy() - y)) < 1e-6 * slip * TAU
+    assert np.max(np.abs(a["vx"].to_numpy() - vx)) < 1e-6 * slip
+    assert np.max(np.abs(a["vy"].to_numpy() - vy)) < 1e-6 * slip
+    # the sphere crossed streamlines: the flow it ends in is not the one it started in
+    assert abs(a["y"].to_numpy()[-1] - 0.003) > 0.5 * abs(vy0) * TAU
+
+
 def test_half_immersed_prefactor_doubles_tau(tmp_path: Path) -> None:
     dt = 5 * TAU
     t = stokes_run(tmp_path, "k3", "exact", dt, 4, gdot=0.0, vxa=0.01, k=3, torque="no", wza=5.0)

@@ -292,63 +292,163 @@ void FixStokesFlow::post_force(int) {
   }
 }
 
-/* One half kick of the exponential integrator:
- *   v <- v + (1 - e^-h)(u - v) + (dt/2m) g(h) f,   h = (dt/2)/tau, g = (1-e^-h)/h
- * the exact solution of m dv/dt = c (u - v) + f over dt/2 for frozen u, f
- * (the same for the spin with I, c_r, Omega, torque). */
-void FixStokesFlow::halfKick(double eta, double gdot) {
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+/* Factors of the exact step over h = dt/tau of m dv/dt = c (u - v) + f with
+ * u = gdot (y - origin) along the flow and f frozen (see docs/models/stokes_flow.md):
+ *   e1 = 1 - e^-h, p2 = h - e1, p3 = h^2/2 - p2, q3 = h (1 + e^-h) - 2 e1,
+ *   r2 = e1 - h e^-h; series below h = 1e-2 (they cancel to O(h^2), O(h^3)). */
+struct StepFactors {
+  double E, e1, p2, p3, q3, r2;
+};
+
+inline StepFactors step_factors(double h) {
+  StepFactors s;
+  if (h < 1e-2) {
+    const double h2 = h * h, h3 = h2 * h;
+    s.p2 = h2 * (1. / 2 - h / 6 + h2 / 24 - h3 / 120 + h2 * h2 / 720 - h2 * h3 / 5040);
+    s.p3 = h3 * (1. / 6 - h / 24 + h2 / 120 - h3 / 720 + h2 * h2 / 5040);
+    s.q3 = h3 * (1. / 6 - h / 12 + h2 / 40 - h3 / 180 + h2 * h2 / 1008);
+    s.r2 = h2 * (1. / 2 - h / 3 + h2 / 8 - h3 / 30 + h2 * h2 / 144 - h2 * h3 / 840);
+    s.e1 = h - s.p2;
+    s.E = 1. - s.e1;
+  } else {
+    s.e1 = -std::expm1(-h);
+    s.E = 1. - s.e1;
+    s.p2 = h - s.e1;
+    s.p3 = 0.5 * h * h - s.p2;
+    s.q3 = h * (1. + s.E) - 2. * s.e1;
+    s.r2 = s.e1 - h * s.E;
+  }
+  return s;
+}
+
+/* The spin's half kick, the exact solution of I dw/dt = c_r (Omega - w) + T
+ * over dt/2 for frozen Omega, T:  w <- w + (1 - e^-h)(Omega - w) + (dt/2I) g(h) T. */
+void FixStokesFlow::spinHalfKick(double eta, double gdot) {
+  if (!torque_) {
+    double **omega = atom->omega, **torque = atom->torque;
+    const double *radius = atom->radius, *rmass = atom->rmass;
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (mask[i] & groupbit) {
+        const double I = inertia_ * rmass[i] * radius[i] * radius[i];
+        for (int d = 0; d < 3; ++d) omega[i][d] += dtf_ * torque[i][d] / I;
+      }
+    return;
+  }
+  double **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const double cpref = k_ * M_PI * eta, rpref = torque_ ? kr_ * M_PI * eta : 0.;
+  const double rpref = kr_ * M_PI * eta;
   const double spin = vort_sign_ * 0.5 * gdot;
-  const int fa = flow_, ga = grad_, va = vort_;
-  // the factors depend on R and m only: reuse them while consecutive atoms
-  // have the same radius and mass (mono- and bidisperse packings)
-  double lastR = -1., lastm = -1.;
-  double a = 0., kick = 0., ar = 0., rkick = 0.;
+  const int va = vort_;
+  double lastR = -1., lastm = -1., ar = 0., rkick = 0.;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double R = radius[i], m = rmass[i];
     if (R != lastR || m != lastm) {
       double g;
-      relax_factors(dtf_ * cpref * R / m, a, g);
-      kick = dtf_ * g / m;
       const double I = inertia_ * m * R * R;
       relax_factors(dtf_ * rpref * R * R * R / I, ar, g);
       rkick = dtf_ * g / I;
       lastR = R;
       lastm = m;
     }
-    double u[3] = {0., 0., 0.};
-    u[fa] = gdot * (x[i][ga] - origin_);
-    for (int d = 0; d < 3; ++d) v[i][d] += a * (u[d] - v[i][d]) + kick * f[i][d];
     double w[3] = {0., 0., 0.};
     w[va] = spin;
     for (int d = 0; d < 3; ++d) omega[i][d] += ar * (w[d] - omega[i][d]) + rkick * torque[i][d];
   }
 }
 
+/* The translation over the whole step, exact for the frozen force f of the
+ * last pass and the linear flow (the gradient-direction motion feeds the flow
+ * the sphere sees); the velocity keeps only half of f's response, R(f)/2, and
+ * final_integrate adds half the response to the new force: positions take f
+ * at the step's start, velocities the mean of the forces at both ends, and a
+ * free sphere, or one under a constant force, moves exactly at any dt. */
+void FixStokesFlow::translate(double eta, double gdot) {
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double cpref = k_ * M_PI * eta, dt = dtv_;
+  const int fa = flow_, ga = grad_, va = vort_;
+  double lastR = -1., lastm = -1., tau = 0.;
+  StepFactors s{};
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double R = radius[i], m = rmass[i];
+    if (R != lastR || m != lastm) {
+      const double c = cpref * R;
+      tau = c > 0. ? m / c : HUGE_VAL;
+      s = step_factors(c > 0. ? dt / tau : 0.);
+      lastR = R;
+      lastm = m;
+    }
+    if (!(tau < HUGE_VAL)) {  // no drag: velocity Verlet's drift and half kick
+      for (int d = 0; d < 3; ++d) {
+        v[i][d] += dtf_ * f[i][d] / m;
+        x[i][d] += dt * v[i][d];
+      }
+      continue;
+    }
+    const double y0 = x[i][ga] - origin_, vy0 = v[i][ga], vx0 = v[i][fa];
+    const double ax = f[i][fa] / m, ay = f[i][ga] / m;
+    for (const int d : {ga, va}) {  // no flow along the gradient and the vorticity
+      const double a = f[i][d] / m, vinf = a * tau, b = v[i][d] - vinf;
+      x[i][d] += vinf * dt + b * tau * s.e1;
+      v[i][d] = vinf + b * s.E - 0.5 * a * tau * s.e1;
+    }
+    const double vinf_y = ay * tau, by = vy0 - vinf_y, t2 = tau * tau;
+    x[i][fa] += vx0 * tau * s.e1 + ax * t2 * s.p2 + gdot * (y0 * tau * s.p2 + vinf_y * t2 * s.p3 + by * t2 * s.q3);
+    const double vx = s.E * vx0 + ax * tau * s.e1 + gdot * (y0 * s.e1 + vinf_y * tau * s.p2 + by * tau * s.r2);
+    v[i][fa] = vx - 0.5 * (ax * tau * s.e1 + gdot * ay * t2 * s.q3);
+  }
+}
+
+/* The second half of the force's response over the step, for the force of this pass. */
+void FixStokesFlow::forceHalfResponse(double eta, double gdot) {
+  double **v = atom->v, **f = atom->f;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double cpref = k_ * M_PI * eta, dt = dtv_;
+  const int fa = flow_, ga = grad_, va = vort_;
+  double lastR = -1., lastm = -1., tau = 0.;
+  StepFactors s{};
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double R = radius[i], m = rmass[i];
+    if (R != lastR || m != lastm) {
+      const double c = cpref * R;
+      tau = c > 0. ? m / c : HUGE_VAL;
+      s = step_factors(c > 0. ? dt / tau : 0.);
+      lastR = R;
+      lastm = m;
+    }
+    if (!(tau < HUGE_VAL)) {
+      for (int d = 0; d < 3; ++d) v[i][d] += dtf_ * f[i][d] / m;
+      continue;
+    }
+    const double ax = f[i][fa] / m, ay = f[i][ga] / m, az = f[i][va] / m;
+    v[i][ga] += 0.5 * ay * tau * s.e1;
+    v[i][va] += 0.5 * az * tau * s.e1;
+    v[i][fa] += 0.5 * (ax * tau * s.e1 + gdot * ay * tau * tau * s.q3);
+  }
+}
+
 void FixStokesFlow::initial_integrate(int) {
   double eta, gdot;
   currentParams(eta, gdot);
-  halfKick(eta, gdot);
-  double **x = atom->x, **v = atom->v;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; ++i)
-    if (mask[i] & groupbit) {
-      x[i][0] += dtv_ * v[i][0];
-      x[i][1] += dtv_ * v[i][1];
-      x[i][2] += dtv_ * v[i][2];
-    }
+  spinHalfKick(eta, gdot);
+  translate(eta, gdot);
 }
 
 void FixStokesFlow::final_integrate() {
   double eta, gdot;
   currentParams(eta, gdot);
-  halfKick(eta, gdot);
+  spinHalfKick(eta, gdot);
+  forceHalfResponse(eta, gdot);
 }
 
 double FixStokesFlow::compute_vector(int n) {

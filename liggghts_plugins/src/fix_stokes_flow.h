@@ -88,7 +88,9 @@ class FixStokesFlow : public Fix {
   void parseParam(Param &p, const char *keyword, const char *text);
   double evaluate(Param &p, const char *keyword, bool check_sign);
   void currentParams(double &eta, double &gdot);
-  void halfKick(double eta, double gdot);
+  void spinHalfKick(double eta, double gdot);
+  void translate(double eta, double gdot);
+  void forceHalfResponse(double eta, double gdot);
   double minRelaxTime(double eta);
 };
 
