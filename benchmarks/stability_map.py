@@ -219,7 +219,9 @@ def main() -> None:
     for eta, dt, limit in drag:
         print(f"| {eta:g} | {dt:.3g} | {limit:.3g} |")
     print()
-    print("| bond E [Pa] (fix bond/bpm) | largest stable dt [s] | advisor's limit (bond eigenvalue bound) [s] |")
+    print(
+        "| bond E [Pa] (fix bond/bpm) | largest stable dt [s] | advisor's limit (bond eigenvalue bound) [s] |"
+    )
     print("|---|---|---|")
     for eb, dt, limit in bonds:
         print(f"| {eb:g} | {dt:.3g} | {limit:.3g} |")

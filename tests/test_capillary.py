@@ -270,12 +270,13 @@ R1_UNEQUAL, R2_UNEQUAL = 0.4e-3, 0.7e-3  # unequal radii and masses
 def test_lubrication_stable_is_the_exact_approach_at_any_dt(
     two_particles, formation: str, gap0_over_delta0: float, dt_over_limit: float
 ) -> None:
-    """Unequal spheres (R 0.4 and 0.7 mm) under lubrication alone, stable scheme: from the
-    bridge's first pass that updates history on, the speed of every step (from the
-    positions) is the closed-form speed at its gap (``v(d) = v_f - (c'/m*)(phi(d_f) -
-    phi(d))``, regularised law below contact), and the pair comes to rest at the closed-
-    form rest gap, at 0.3x to 30x the explicit limit 2 m*/c.  Under `contact` the bridge
-    forms at contact and the pair goes on into overlap (Hertz made negligible)."""
+    """Unequal spheres (R 0.4 and 0.7 mm) under lubrication alone, stable scheme: the speed of
+    every step (from the positions, the half-step speed) is the closed-form speed at the gap
+    the step starts from (``v(d) = v_f - (c'/m*)(phi(d_f) - phi(d))``, regularised law below
+    contact), and the pair comes to rest at the closed-form rest gap to 1e-6 delta0, at 0.3x
+    to 30x the explicit limit 2 m*/c.  An `initial` bridge from the release state (gap0,
+    v0); under `contact` from the bridge's first pass (it forms at contact and the pair goes
+    on into overlap, Hertz made negligible)."""
     d1, d2 = 2 * R1_UNEQUAL, 2 * R2_UNEQUAL
     m1, m2 = mass(d1), mass(d2)
     meff = m1 * m2 / (m1 + m2)
@@ -313,11 +314,20 @@ def test_lubrication_stable_is_the_exact_approach_at_any_dt(
     first = int(bridged[bridged > 0].index.min())
     if formation == "contact":
         assert gap.loc[first] <= 0 < gap.loc[first - 1], "the bridge forms at contact"
-    # the bridge's first pass that updates history (the setup pass of a run does not):
-    # the pair arrives at gap_f with the speed it had before any lubrication
-    start = first if first > 0 else 1
-    gap_f, v_f = float(gap.loc[start]), float(speed.loc[start - 1])
-    assert v_f == pytest.approx(vrel, rel=1e-9), "no lubrication before the bridge"
+    if formation == "contact":
+        # the bridge's first pass: the pair arrives at gap_f with the speed it had before any
+        # lubrication
+        start = first
+        gap_f, v_f = float(gap.loc[start]), float(speed.loc[start - 1])
+        assert v_f == pytest.approx(vrel, rel=1e-9), "no lubrication before the bridge"
+    else:
+        # an `initial` bridge acts from the release: the rest gap and every step's speed follow
+        # from the release state (gap0, vrel); the first step moves at the release speed, or
+        # lands on the rest gap where that speed would pass it
+        assert first == 0
+        start, gap_f, v_f = 0, float(gap.loc[0]), vrel
+        assert gap_f == pytest.approx(gap0, rel=1e-9)
+        assert float(speed.loc[0]) <= vrel * (1 + 1e-9)
     after = pd.DataFrame({"gap": gap, "v": speed}).loc[start:].dropna()
     rest = cap.lubrication_rest_gap(v_f, gap_f, R1_UNEQUAL, R2_UNEQUAL, ETA, DELTA0, meff)
     moving = after[after["v"].abs() > 1e-6 * vrel]
@@ -331,6 +341,58 @@ def test_lubrication_stable_is_the_exact_approach_at_any_dt(
     assert float(gap.iloc[-1]) == pytest.approx(rest, rel=0, abs=1e-6 * DELTA0)
     if formation == "contact":
         assert rest < 0  # into overlap, on the regularised law
+
+
+def test_lubrication_stable_timing_is_first_order(two_particles) -> None:
+    """The stable scheme's positions against the closed-form g(t) of an `initial` bridge
+    (unequal spheres, lubrication alone, from 50 delta0 to rest near 0.5 delta0): the largest
+    error of g(t_n) over the approach falls in proportion to dt from 6x to 0.3x the explicit
+    limit (first order: a step moves at the speed of the gap it starts from; measured 6.4,
+    3.1, 2.2, 0.81, 0.40 delta0), and every run rests at the closed-form gap to 1e-3 delta0."""
+    from scipy.integrate import solve_ivp
+
+    d1, d2 = 2 * R1_UNEQUAL, 2 * R2_UNEQUAL
+    m1, m2 = mass(d1), mass(d2)
+    meff = m1 * m2 / (m1 + m2)
+    limit = cap.explicit_lubrication_dt_limit(meff, R1_UNEQUAL, R2_UNEQUAL, ETA, DELTA0)
+    a = cap.lubrication_prefactor(R1_UNEQUAL, R2_UNEQUAL, ETA) / meff
+    gap0 = 50 * DELTA0
+    vrel = a * math.log((gap0 + DELTA0) / (1.5 * DELTA0))
+    rest = cap.lubrication_rest_gap(vrel, gap0, R1_UNEQUAL, R2_UNEQUAL, ETA, DELTA0, meff)
+
+    def rate(_t: float, g: np.ndarray) -> list[float]:
+        v = cap.lubrication_approach_velocity(g[0], vrel, gap0, R1_UNEQUAL, R2_UNEQUAL, ETA, DELTA0, meff)
+        return [-max(float(v), 0.0)]
+
+    errors = {}
+    for ratio in (6.0, 3.0, 1.5, 0.6, 0.3):
+        dt = ratio * limit
+        n = int(60 * limit / dt) + 2
+        table = two_particles(
+            gamma=0.0,
+            eta=ETA,
+            delta0=DELTA0,
+            vb=cap.bridge_volume_from_rupture(1.2 * gap0, 0.0),
+            d1=d1,
+            d2=d2,
+            youngs=1e-12,
+            lubrication="stable",
+            formation="initial",
+            gap=gap0,
+            v1=vrel * m2 / (m1 + m2),
+            v2=-vrel * m1 / (m1 + m2),
+            dt=dt,
+            nsteps=n,
+            every=1,
+        )
+        gap = surface_gap(table, d1, d2)
+        t = gap.index.to_numpy() * dt
+        exact = solve_ivp(rate, (0, t.max()), [gap0], t_eval=t, rtol=1e-12, atol=1e-6 * DELTA0).y[0]
+        errors[ratio] = float(np.max(np.abs(gap.to_numpy() - exact)))
+        assert float(gap.iloc[-1]) == pytest.approx(rest, abs=1e-3 * DELTA0)
+    ratios = np.array(sorted(errors))
+    slope = np.polyfit(np.log(ratios), np.log([errors[r] for r in ratios]), 1)[0]
+    assert 0.8 < slope < 1.2, errors
 
 
 # --------------------------------------------------------------------------

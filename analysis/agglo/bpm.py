@@ -741,7 +741,12 @@ def bond_eigenvalues(
     )
     shear = youngs / (2.0 * (1.0 + poisson))
     area, second = math.pi * rb**2, 0.25 * math.pi * rb**4
-    kn, kt, kb, kr = youngs * area / length, shear * area / length, youngs * second / length, 2 * shear * second / length
+    kn, kt, kb, kr = (
+        youngs * area / length,
+        shear * area / length,
+        youngs * second / length,
+        2 * shear * second / length,
+    )
     inv_m = 1.0 / m_i + 1.0 / m_j
     inv_ii, inv_ij = 1.0 / (0.4 * m_i * r_i**2), 1.0 / (0.4 * m_j * r_j**2)
     a = kt * (inv_m + 0.25 * length**2 * (inv_ii + inv_ij))

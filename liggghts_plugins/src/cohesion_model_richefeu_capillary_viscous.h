@@ -311,12 +311,28 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
           else if (std::fabs(J) * inv_m > std::fabs(vclose))
             J = vclose / inv_m;
         } else {
-          // first pass of a bridge: no displacement inside it yet; the
-          // displacement of this step is paid for by the next pass.  A pass
-          // that does not update history (the setup pass that meets an
-          // `initial` bridge) leaves the bridge to the first one that does.
-          if (!store) return F;
+          // first pass of a bridge.  A pass that does not update history (the
+          // setup pass that meets an `initial` bridge) leaves the bridge to
+          // the first one that does.  An `initial` bridge exists from the
+          // release: that pass is at the end of the first step, whose
+          // displacement vclose dt (the half-step speed the drift used) it
+          // pays for, so that m v + c' phi(gap) keeps its value at the
+          // release.  A bridge formed at contact has no displacement inside
+          // it yet; this step's is paid for by the next pass.
+          if (!store) {
+            // the setup pass at the release of an `initial` bridge: its force
+            // only drives the first half kick; where the first step at the
+            // release speed would pass the law's rest gap, it leaves the speed
+            // that lands on it (the next pass stops the pair there)
+            if (formation_ == FORM_INITIAL && !formed_ && stateOf(hist) != STATE_BRIDGE_GAP)
+              F += 2. * landingImpulse(0., cprime, gap, phig, vclose, inverseLubricationMass(i, j), dt) * inv_dt_;
+            return F;
+          }
           J = 0.;
+          if (formation_ == FORM_INITIAL) {
+            J = cprime * (phi(gap + vclose * dt) - phig);
+            if (std::fabs(J) * inv_m > std::fabs(vclose)) J = vclose / inv_m;
+          }
         }
         J = landingImpulse(J, cprime, gap, phig, vclose, inv_m, dt);
         const double Flub = J * inv_dt_;
