@@ -166,8 +166,16 @@ def _cmd_run(argv: list[str]) -> int:
     return 0
 
 
+USER_ERRORS: tuple[type[BaseException], ...] = (ValueError, FileNotFoundError, NotADirectoryError)
+"""Errors of the input (a parameter, a file): printed as ``agglo: <command>: <why>``, exit 2."""
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``agglo`` command (also ``python -m agglo``).
+
+    An error of the input (:data:`USER_ERRORS`, a failed LIGGGHTS or YADE
+    run) is printed as ``agglo: <command>: <why>`` and gives exit status 2;
+    ``--debug`` (anywhere on the line) shows the traceback instead.
 
     Parameters
     ----------
@@ -179,7 +187,28 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         Exit status.
     """
+    from .liggghts import LiggghtsError
+
     argv = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in argv
+    argv = [a for a in argv if a != "--debug"]
+    command = argv[0] if argv else "agglo"
+    try:
+        return _main(argv)
+    except (*USER_ERRORS, LiggghtsError) as exc:
+        if debug:
+            raise
+        why = exc.message if isinstance(exc, LiggghtsError) else str(exc)
+        print(f"agglo: {command}: {why}", file=sys.stderr)
+        print("agglo: (run again with --debug for the traceback)", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"agglo: {command}: interrupted", file=sys.stderr)
+        return 130
+
+
+def _main(argv: list[str]) -> int:
+    """:func:`main` without the error handling."""
     # the subcommands with schema-generated options parse their own arguments
     if argv and argv[0] == "make":
         return _cmd_make(argv[1:])
