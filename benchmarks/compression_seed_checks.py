@@ -11,6 +11,8 @@ alone:
 - ``apart``: the same count packed with the default schedule, which leaves
   the spheres apart (about one touching neighbour each): the effect of the
   particle contacts;
+- ``overlap=0.02``: the packing ended at a largest overlap of 2 % of r
+  instead of 0.5 % (the seed does not give its threshold);
 - ``cut0.63``: the seed's 0.63 read as the density of the whole cylinder (a
   piece cut from a periodic packing, rough ends, about 7550 spheres).
 
@@ -47,6 +49,7 @@ VARIANTS: dict[str, tuple[dict[str, Any], dict[str, float]]] = {
     "beta=0.1": ({}, {"beta": 0.1}),
     "Ep=2.5e9": ({}, {"Ep1": 2.5e9, "Ep2": 2.5e9}),
     "apart": ({"overlap": None}, {}),
+    "overlap=0.02": ({"overlap": 2.0e-2}, {}),
     "cut0.63": ({"packing": "cut", "eta": 0.63}, {}),
 }
 

@@ -391,3 +391,23 @@ def test_reproduction_table_recovers_a_constructed_power_law() -> None:
     assert bpp["measured"] == pytest.approx(28944 / 7200) and bpp["ratio"] == pytest.approx(
         28944 / 7200 / 4.02
     )
+
+
+def test_breakage_point_skips_a_drop_without_broken_bonds() -> None:
+    """The start-up oscillation of a plate at the seed's scale (soft bonds): a maximum of 30 % of
+    the largest force and a 40 % dip with no bond broken is not breakage; the later one is."""
+    from agglo.analysis import breakage
+
+    s = np.linspace(0, 1e-3, 500)
+    f = 1e5 * s + 12.0 * np.exp(-(((s - 5e-5) / 2e-5) ** 2))  # spike at 50 um on the rising curve
+    broken = np.zeros_like(s)
+    f[s > 8e-4] = 80.0 - 2e5 * (s[s > 8e-4] - 8e-4)  # breakage at 0.8 mm: the force falls ...
+    broken[s > 8e-4] = 1e6 * (s[s > 8e-4] - 8e-4)  # ... as bonds break
+    curve = pd.DataFrame({"displacement": s, "force": f, "broken": broken})
+    k = breakage.breakage_point(curve)
+    assert s[k] == pytest.approx(8e-4, abs=3e-6)
+    assert breakage.breakage_point(curve.drop(columns="broken")) < 100  # without the column: the spike
+    row = breakage.summarize(curve, height=20e-3, mass=1e-3).iloc[0]
+    assert bool(row["broke"]) and row["breakage_force"] == pytest.approx(80.0, rel=0.01)
+    elastic = breakage.summarize(curve.assign(broken=0.0), height=20e-3, mass=1e-3).iloc[0]
+    assert not bool(elastic["broke"])

@@ -142,7 +142,18 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
         (dest / "fit.md").write_text(fit_markdown(pd.read_csv(sources["fit.csv"])) + "\n")
         written.append(dest / "fit.md")
     if scene == "compression":
-        written += compression_tables(name, pd.read_csv(sources["summary.csv"]), dest)
+        # the breakage quantities of every run from its curve, by the present analysis
+        from .scenes.compression import resummarize
+        from .workflow import atomic_write_csv
+
+        runs = sorted(p.parent for p in (results / scene).glob("*/runs/*/curve.csv"))
+        table = (
+            pd.concat([resummarize(r) for r in runs], ignore_index=True)
+            if runs
+            else pd.read_csv(sources["summary.csv"])
+        )
+        atomic_write_csv(dest / "summary.csv", table)
+        written += compression_tables(name, table, dest)
     if scene == "impact":
         from .workflow import atomic_write_csv
 

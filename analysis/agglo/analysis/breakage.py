@@ -10,7 +10,10 @@ breakage point
     The first local maximum of the force, of at least ``floor`` (default
     20 %) of the curve's largest force, after which the force drops by at
     least ``drop`` (default 10 %) of that maximum before it rises above it
-    again; if none, the global maximum.  Breakage force ``F_b`` and
+    again, with bonds broken between the maximum and that drop (where the
+    curve has a ``broken`` column: a drop without a broken bond is an elastic
+    oscillation, such as the start-up of a plate at the seed's scale with
+    soft bonds); if none, the global maximum.  Breakage force ``F_b`` and
     displacement ``s_b`` there.  The floor skips the start-up transient of a
     plate set moving at full speed (a force spike of a few % of F_b at the
     seed's scale, followed by a dip while the plate seats).
@@ -41,14 +44,20 @@ def breakage_point(curve: pd.DataFrame, drop: float = 0.1, floor: float = 0.2) -
     f = c["force"].to_numpy(dtype=float)
     if len(f) == 0:
         raise ValueError("breakage_point: the force-displacement curve is empty")
+    broken = c["broken"].to_numpy(dtype=float) if "broken" in c else None
     least = floor * float(np.max(f))
     for k in range(1, len(f) - 1):
         if f[k] >= least and f[k] >= f[k - 1] and f[k] > f[k + 1]:
             after = f[k + 1 :]
             above = np.flatnonzero(after > f[k])
             window = after[: above[0]] if len(above) else after
-            if len(window) and window.min() <= (1.0 - drop) * f[k]:
-                return k
+            low = np.flatnonzero(window <= (1.0 - drop) * f[k])
+            if not len(low):
+                continue
+            # a drop without a broken bond is an elastic oscillation (the plate's start-up)
+            if broken is not None and not broken[k + 1 + low[0]] > broken[k]:
+                continue
+            return k
     return int(np.argmax(f))
 
 
@@ -107,6 +116,8 @@ def summarize(
         broken = float(c["broken"].iloc[k]) / bonds_total
     # whether the force dropped after the point (False: the curve's maximum, no breakage seen)
     broke = bool(k + 1 < len(f) and f[k + 1 :].min() <= (1.0 - drop) * fb)
+    if broke and "broken" in c:
+        broke = bool(c["broken"].to_numpy(float)[k + 1 :].max() > float(c["broken"].iloc[k]))
     return pd.DataFrame(
         [
             {

@@ -371,6 +371,29 @@ def run_point(
     return summary
 
 
+def resummarize(run_dir: str | Path) -> pd.DataFrame:
+    """A finished run's summary with its breakage quantities computed again from its curve by the
+    present :func:`agglo.analysis.breakage.summarize` (the run's other columns kept).
+
+    Parameters
+    ----------
+    run_dir : str or pathlib.Path
+        A run folder with ``summary.csv``, ``curve.csv`` and ``params.json``.
+    """
+    run_dir = Path(run_dir)
+    old = pd.read_csv(run_dir / "summary.csv")
+    agg = json.loads((run_dir / "params.json").read_text())["agglomerate"]
+    new = breakage.summarize(
+        pd.read_csv(run_dir / "curve.csv"),
+        height=float(agg["z_max"]) - float(agg["z_min"]),
+        mass=float(agg["mass"]),
+        bonds_total=int(agg["bonds"]),
+    )
+    for col in new.columns:
+        old[col] = new[col].iloc[0]
+    return old
+
+
 def pictures(
     out_dir: Path, parts: pd.DataFrame, final: pd.DataFrame, bonds: pd.DataFrame, point: Mapping[str, float]
 ) -> Path:
