@@ -170,8 +170,20 @@ def test_tensile_breakage_to_the_step_and_none_in_compression(tmp_path: Path) ->
         ("1 2 0.00025 1\n", {"NU1": 0.5}, ["bondPoissonsRatio = 0.5", "(-1, 0.5)"]),
         ("1 2 0.00025 1\n", {"smax": -1.0}, ["bondTensileStrength = -1", ">= 0"]),
         ("1 2 0.00025 1\n1 2 0.00025 1\n", {}, ["listed twice"]),
+        ("x 2 2.5e-4 1\n", {}, ["line 1", "id1 = 'x'", "a finite number"]),
+        ("1 2 2.5e-4 1 nan\n", {}, ["line 1", "L0 = 'nan'", "a finite number"]),
+        ("1 2 2.5e-4 1 abc\n", {}, ["L0 = 'abc'"]),
+        ("1 2 2.5e-4 1 0\n", {}, ["L0 = 0 is not allowed", "> 0"]),
+        ("1 2 2.5e-4 1 -1e-3\n", {}, ["L0 = -1e-3 is not allowed"]),
+        ("1 2 2.5e-4 1 1.1e-3 7\n", {}, ["line 1", "4 or 5 columns", "got 6"]),
+        ("1 2 2.5e-4\n", {}, ["4 or 5 columns", "got 3"]),
+        ("1 2 2.5e-4x 1\n", {}, ["r_b = '2.5e-4x'"]),
+        ("1.5 2 2.5e-4 1\n", {}, ["ids integers"]),
     ],
-    ids=["missing-id", "rb<0", "material", "E=0", "nu=0.5", "strength<0", "twice"],
+    ids=[
+        "missing-id", "rb<0", "material", "E=0", "nu=0.5", "strength<0", "twice", "word-id", "L0-nan",
+        "L0-word", "L0-zero", "L0-negative", "extra-column", "short-row", "trailing", "fractional-id",
+    ],  # fmt: skip
 )
 def test_bad_bond_input_names_the_item(tmp_path: Path, bonds: str, kw: dict, words: list[str]) -> None:
     res = bond_run(tmp_path, "run 0\n", check=False, bonds=bonds, **kw)

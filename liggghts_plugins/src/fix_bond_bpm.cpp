@@ -136,21 +136,48 @@ void FixBondBPM::readBonds() {
       const std::string::size_type hash = line.find('#');
       if (hash != std::string::npos) line.erase(hash);
       std::istringstream words(line);
-      double a, b, rb, mat, l0 = -1.;
-      if (!(words >> a)) continue;
-      if (!(words >> b >> rb >> mat)) {
+      std::vector<std::string> tok;
+      for (std::string w; words >> w;) tok.push_back(w);
+      if (tok.empty()) continue;
+      if (tok.size() < 4 || tok.size() > 5) {
         ok = 0;
         std::ostringstream os;
-        os << file_ << " line " << lineno << ": expected 'id1 id2 r_b material [L0]'";
+        os << file_ << " line " << lineno << ": expected 'id1 id2 r_b material [L0]' (4 or 5 columns), got "
+           << tok.size() << " columns";
         bad = os.str();
         break;
       }
-      words >> l0;
-      if (!(rb > 0.) || a < 1 || b < 1 || a == b || mat < 1 || mat != std::floor(mat)) {
+      // every column a finite number, the whole word (no trailing characters)
+      static const char *const names[] = {"id1", "id2", "r_b", "material", "L0"};
+      double val[5] = {0., 0., 0., 0., -1.};
+      for (size_t c = 0; c < tok.size() && ok; ++c) {
+        char *end = 0;
+        val[c] = std::strtod(tok[c].c_str(), &end);
+        if (end == tok[c].c_str() || *end != '\0' || !std::isfinite(val[c])) {
+          ok = 0;
+          std::ostringstream os;
+          os << file_ << " line " << lineno << ": " << names[c] << " = '" << tok[c]
+             << "' is not allowed (a finite number)";
+          bad = os.str();
+        }
+      }
+      if (!ok) break;
+      const double a = val[0], b = val[1], rb = val[2], mat = val[3], l0 = val[4];
+      if (tok.size() == 5 && !(l0 > 0.)) {
+        ok = 0;
+        std::ostringstream os;
+        os << file_ << " line " << lineno << ": L0 = " << tok[4]
+           << " is not allowed (the bond's initial length must be > 0; leave the column out to take the distance "
+              "at the first setup)";
+        bad = os.str();
+        break;
+      }
+      if (!(rb > 0.) || a < 1 || b < 1 || a == b || a != std::floor(a) || b != std::floor(b) || mat < 1 ||
+          mat != std::floor(mat)) {
         ok = 0;
         std::ostringstream os;
         os << file_ << " line " << lineno << ": bond " << a << "-" << b << " with r_b = " << rb << ", material "
-           << mat << " is not allowed (ids >= 1 and different, r_b > 0, material an integer >= 1)";
+           << mat << " is not allowed (ids integers >= 1 and different, r_b > 0, material an integer >= 1)";
         bad = os.str();
         break;
       }
