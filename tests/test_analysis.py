@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -138,6 +139,24 @@ def test_sweep_axes() -> None:
     assert list(table.columns) == ["gamma", "eta"] and len(table) == 6
     with pytest.raises(ValueError, match="sweep axis"):
         expand_axis({"geom": [1, 2, 3]})
+
+
+@pytest.mark.parametrize(
+    "axis, words",
+    [
+        ([1.0, float("nan")], "nan is not a finite number"),
+        ([float("inf")], "inf is not a finite number"),
+        ({"lin": [0.01, 1, 2.5]}, "n = 2.5 must be an integer >= 1"),
+        ({"lin": [0.01, 1, 0]}, "n = 0 must be an integer >= 1"),
+        ({"log": [0.0, 1, 3]}, "lo and hi must be > 0"),
+        ({"log": [1e-3, float("inf"), 3]}, "lo and hi must be finite"),
+    ],
+)
+def test_sweep_axes_refuse_what_they_cannot_run(axis: object, words: str) -> None:
+    """A NaN or infinite value, or a count that is not a whole number, is named (``int(2.5)``
+    ran 2 points before)."""
+    with pytest.raises(ValueError, match=re.escape(words)):
+        expand_axis(axis)
 
 
 def test_deposit_height_ignores_detached_fragments() -> None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import itertools
 import json
 import os
@@ -41,13 +43,29 @@ def expand_axis(axis: Any) -> list[float]:
         The values, rounded to 4 significant digits.
     """
     if isinstance(axis, (list, tuple)):
-        return [float(v) for v in axis]
-    if isinstance(axis, Mapping) and "log" in axis:
-        lo, hi, n = axis["log"]
-        return [_round(v) for v in np.logspace(np.log10(lo), np.log10(hi), int(n))]
-    if isinstance(axis, Mapping) and "lin" in axis:
-        lo, hi, n = axis["lin"]
-        return [_round(v) for v in np.linspace(lo, hi, int(n))]
+        values = [float(v) for v in axis]
+        bad = [v for v in values if not math.isfinite(v)]
+        if bad:
+            raise ValueError(f"sweep axis {list(axis)!r} is not allowed: {bad[0]!r} is not a finite number")
+        return values
+    for kind in ("log", "lin"):
+        if isinstance(axis, Mapping) and kind in axis:
+            lo, hi, n = (float(v) for v in axis[kind])
+            if not (math.isfinite(lo) and math.isfinite(hi)):
+                raise ValueError(
+                    f"sweep axis {{{kind}: {axis[kind]!r}}} is not allowed: lo and hi must be finite"
+                )
+            if not (n.is_integer() and n >= 1):
+                raise ValueError(
+                    f"sweep axis {{{kind}: {axis[kind]!r}}} is not allowed: the count n = {n:g} must be an integer >= 1"
+                )
+            if kind == "log":
+                if not (lo > 0 and hi > 0):
+                    raise ValueError(
+                        f"sweep axis {{log: {axis[kind]!r}}} is not allowed: lo and hi must be > 0"
+                    )
+                return [_round(v) for v in np.logspace(np.log10(lo), np.log10(hi), int(n))]
+            return [_round(v) for v in np.linspace(lo, hi, int(n))]
     raise ValueError(
         f"sweep axis {axis!r} is not allowed: use a list, {{log: [lo, hi, n]}} or {{lin: [lo, hi, n]}}"
     )
