@@ -203,10 +203,46 @@ def test_dt_above_the_limit_stops_the_run_naming_the_mechanism(tmp_path: Path, a
     deck.write_text(text)
     with pytest.raises(LiggghtsError) as err:
         run_deck(deck, tmp_path, _pair_vars(dt=1e-7))
-    assert "above the limit of lubrication explicit (contact) (types" in str(err.value)
+    assert "above the stability limit of lubrication explicit (contact) (types" in str(err.value)
     # below the limit but above the fraction: a warning, the run goes on
     out = run_deck(deck, tmp_path, _pair_vars(dt=3e-9))
     assert "WARNING: fix check/timestep/agglo: dt = 3e-09 s is" in out.output
+
+
+def test_error_mode_stops_above_any_stability_limit(
+    tmp_path: Path, agglo_launcher: Path, bonded_cluster: Path
+) -> None:
+    """The smallest row is a resolution row (the Rayleigh time of stiff particles, soft bonds)
+    and dt is 10x the bond limit: the run stops naming a stability mechanism (it went through
+    before, and died two steps later with lost atoms)."""
+    text = (DECKS / "bpm_cluster.in").read_text()
+    text = text.replace("youngsModulus peratomtype 1e8 1e8", "youngsModulus peratomtype 1e9 1e9").replace(
+        "neighbor ", "hard_particles yes\nneighbor ", 1
+    )
+    variables = {
+        "data": bonded_cluster / "agg.data",
+        "bonds": bonded_cluster / "agg_bonds.txt",
+        "restart": 0,
+        "n1": 1,
+        "n2": 1,
+        "out": "x",
+        "table": "t.csv",
+        "amp": 0.0,
+        "Eb": 1e5,
+    }
+    probe = tmp_path / "probe.in"
+    probe.write_text(text[: text.index("thermo_style")] + "fix dt all check/timestep/agglo error no\nrun 0\n")
+    table = parse_table(run_deck(probe, tmp_path / "p", variables).output)
+    bond = float(table[table["mechanism"].str.startswith("bonds")].iloc[0]["limit_s"])
+    smallest = table.sort_values("limit_s").iloc[0]
+    assert smallest["mechanism"].startswith("Rayleigh time (resolution)")
+    deck = tmp_path / "strict.in"
+    deck.write_text(text[: text.index("thermo_style")] + "fix dt all check/timestep/agglo\nrun 10\n")
+    with pytest.raises(LiggghtsError) as err:
+        run_deck(deck, tmp_path / "s", {**variables, "dt": 10 * bond})
+    msg = str(err.value)
+    assert "is above the stability limit of" in msg and "(resolution)" not in msg.split("limit of")[1][:60]
+    assert "Lost atoms" not in msg
 
 
 def test_wrap_deck_runs_up_to_the_checked_run() -> None:

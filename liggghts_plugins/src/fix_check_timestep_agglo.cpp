@@ -302,11 +302,22 @@ void FixCheckTimestepAgglo::setup(int) {
   }
   if (lim < 0) return;
   char msg[512];
+  // error mode: dt above any stability limit stops the run, naming the lowest
+  // such limit (resolution rows, such as the Rayleigh time, only warn)
+  int worst = -1;
+  for (size_t k = 0; k < limits_.size(); ++k)
+    if (!limits_[k].resolution && dt > limits_[k].dt && (worst < 0 || limits_[k].dt < limits_[worst].dt))
+      worst = static_cast<int>(k);
+  if (error_ && worst >= 0) {
+    const Limit &W = limits_[worst];
+    std::snprintf(msg, sizeof msg, "%s: dt = %g s is above the stability limit of %s (%s): %g s; recommended %g s",
+                  CALLER, dt, W.mechanism.c_str(), W.where.c_str(), W.dt, values_[0]);
+    error->all(FLERR, msg);
+  }
   const Limit &L = limits_[lim];
   if (dt > L.dt) {
     std::snprintf(msg, sizeof msg, "%s: dt = %g s is above the limit of %s (%s): %g s; recommended %g s", CALLER, dt,
                   L.mechanism.c_str(), L.where.c_str(), L.dt, values_[0]);
-    if (error_ && !L.resolution) error->all(FLERR, msg);
     if (comm->me == 0) error->warning(FLERR, msg);
   } else if (dt > values_[0]) {
     std::snprintf(msg, sizeof msg, "%s: dt = %g s is %.3g of the limit of %s (%s), above the fraction %g; recommended %g s",
