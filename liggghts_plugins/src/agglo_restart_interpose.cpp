@@ -36,6 +36,7 @@ extern "C" {
 
 AGGLO_API void _ZN9LAMMPS_NS13PairGranProxy8settingsEiPPc(void *self, int nargs, char **args) {
   static SettingsFn f = original<SettingsFn>("_ZN9LAMMPS_NS13PairGranProxy8settingsEiPPc");
+  agglo::restart::validate_arguments(self, nargs, args);
   f(self, nargs, args);
   agglo::restart::remember_settings(self, nargs, args);
 }

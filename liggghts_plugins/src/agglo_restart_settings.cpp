@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <string>
@@ -129,6 +130,30 @@ bool read_settings(void *pair, FILE *fp) {
       std::fprintf(lmp->logfile, "agglo: pair_style gran restored from the restart file:%s\n", line.c_str());
   }
   return true;
+}
+
+void validate_arguments(void *pair, int nargs, char **args) {
+  // every keyword of `pair_style gran` takes one value (model, tangential,
+  // cohesion, ... and each model's settings); stock LIGGGHTS 3.8 reads the
+  // value of a last keyword without one from past the argument list and
+  // aborts in std::string, and takes a repeated keyword's last value
+  LAMMPS_NS::LAMMPS *lmp = access::lmp_of(pointers(pair));
+  char msg[512];
+  for (int k = 0; k < nargs; k += 2) {
+    const std::string key = args[k] ? args[k] : "";
+    if (k + 1 >= nargs) {
+      std::snprintf(msg, sizeof msg,
+                    "pair_style gran: keyword '%s' has no value (every keyword of the line takes one value)",
+                    key.c_str());
+      lmp->error->all(FLERR, msg);
+    }
+    for (int j = 0; j < k; j += 2)
+      if (key == args[j]) {
+        std::snprintf(msg, sizeof msg, "pair_style gran: keyword '%s' is given twice ('%s' and '%s'); give it once",
+                      key.c_str(), args[j + 1], args[k + 1]);
+        lmp->error->all(FLERR, msg);
+      }
+  }
 }
 
 void check_settings(void *pair) {

@@ -21,6 +21,8 @@ bool read_settings(void *pair, FILE *fp);
 const std::vector<std::string> *settings_of(void *pair);
 /* error->all if the pair style was restored without its settings. */
 void check_settings(void *pair);
+// the pair_style line's keywords each with one value, none twice (error naming the keyword)
+void validate_arguments(void *pair, int nargs, char **args);
 }  // namespace restart
 }  // namespace agglo
 

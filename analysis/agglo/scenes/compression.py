@@ -701,7 +701,7 @@ def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
             top[1].plot(m[rows[0]], m["coordination_mean"], "o-", label="mean")
             top[1].plot(m[rows[0]], m["coordination_sd"], "s--", label="SD")
             top[1].set_xlabel(AXIS_LABELS.get(rows[0], rows[0]))
-            top[1].set_ylabel("bonds per particle")
+            top[1].set_ylabel("bonds at a particle (Z = 2 bonds / particles)")
             top[1].legend(fontsize=6)
     for ax in top[2:] if "coordination_mean" in table else top[1:]:
         ax.axis("off")

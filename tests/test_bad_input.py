@@ -1,0 +1,83 @@
+"""Bad input named before the first step (docs: each model page's input rules).
+
+The cases here are those the plugin's own checks catch before stock LIGGGHTS
+would crash or take them silently."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from agglo.liggghts import run_deck
+
+DECK = """atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block 0 0.01 0 0.01 0 0.01 units box
+create_box 1 box
+create_atoms 1 single 0.005 0.005 0.005 units box
+set atom 1 diameter 0.001 density 2500
+fix m1 all property/global youngsModulus peratomtype 1e7
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+fix m5 all property/global surfaceTension scalar 0.072
+fix m6 all property/global bridgeContactAngle scalar 0
+fix m7 all property/global bridgeVolume scalar 1e-12
+fix m8 all property/global fluidViscosity scalar 1e-3
+fix m9 all property/global lubricationRoughness scalar 1e-6
+fix m10 all property/global wetTypes peratomtype 1
+pair_style gran model hertz tangential history {extra}
+pair_coeff * *
+timestep 1e-7
+fix integr all nve/sphere
+run 1
+"""
+
+WET = "cohesion richefeu/capillary/viscous"
+
+
+@pytest.mark.parametrize(
+    "extra, words",
+    [
+        (f"{WET} bridge_formation initial lubrication", ["keyword 'lubrication' has no value"]),
+        (f"{WET} limitForce", ["keyword 'limitForce' has no value"]),
+        (f"{WET} lubrication explicit bridge_formation", ["keyword 'bridge_formation' has no value"]),
+        ("cohesion", ["keyword 'cohesion' has no value"]),
+        (
+            f"{WET} lubrication explicit lubrication stable",
+            ["'lubrication' is given twice", "'explicit' and 'stable'"],
+        ),
+        (f"{WET} cohesion off", ["'cohesion' is given twice"]),
+    ],
+    ids=[
+        "last-lubrication",
+        "last-limitForce",
+        "last-bridge_formation",
+        "cohesion",
+        "twice",
+        "cohesion-twice",
+    ],
+)
+def test_pair_style_keywords_each_with_one_value(
+    tmp_path: Path, agglo_launcher: Path, extra: str, words: list[str]
+) -> None:
+    """A keyword without its value aborted in std::string (basic_string: construction from null);
+    a repeated keyword took its last value silently."""
+    (tmp_path / "in.bad").write_text(DECK.format(extra=extra))
+    res = run_deck(tmp_path / "in.bad", tmp_path, {}, timeout=60, check=False)
+    assert res.returncode != 0
+    message = res.error_message()
+    assert message and "logic_error" not in res.output and "basic_string" not in res.output
+    for w in words:
+        assert w in message, message
+
+
+def test_the_good_line_runs(tmp_path: Path, agglo_launcher: Path) -> None:
+    """The same deck with a complete line runs (the cases above fail for their line alone)."""
+    (tmp_path / "in.good").write_text(DECK.format(extra=f"{WET} bridge_formation initial lubrication stable"))
+    res = run_deck(tmp_path / "in.good", tmp_path, {}, timeout=60, check=False)
+    assert res.returncode == 0, res.output[-2000:]
