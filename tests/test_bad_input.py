@@ -81,3 +81,43 @@ def test_the_good_line_runs(tmp_path: Path, agglo_launcher: Path) -> None:
     (tmp_path / "in.good").write_text(DECK.format(extra=f"{WET} bridge_formation initial lubrication stable"))
     res = run_deck(tmp_path / "in.good", tmp_path, {}, timeout=60, check=False)
     assert res.returncode == 0, res.output[-2000:]
+
+
+@pytest.mark.parametrize(
+    "replace, words",
+    [
+        (
+            ("", "fix m11 all property/global capillaryDecayPrefactor peratomtype 0.5\n"),
+            ["capillaryDecayPrefactor is given as a vector", "'scalar'"],
+        ),
+        (
+            (
+                "fix m7 all property/global bridgeVolume scalar 1e-12",
+                "fix m7 all property/global bridgeVolume vector 1e-12",
+            ),
+            ["bridgeVolume is given as a vector", "'scalar'"],
+        ),
+        (
+            (
+                "fix m10 all property/global wetTypes peratomtype 1",
+                "fix m10 all property/global wetTypes scalar 1",
+            ),
+            ["wetTypes is given as a scalar", "'vector or peratomtype'"],
+        ),
+    ],
+    ids=["decay-peratomtype", "volume-vector", "wettypes-scalar"],
+)
+def test_property_in_the_wrong_style_is_named(
+    tmp_path: Path, agglo_launcher: Path, replace: tuple[str, str], words: list[str]
+) -> None:
+    """A property given in another style was not found: the model took its default (the decay
+    prefactor 0.9) or every type wet, without a word."""
+    deck = DECK.format(extra=f"{WET} bridge_formation initial lubrication stable")
+    old, new = replace
+    deck = deck.replace(old, new) if old else deck.replace("pair_style", new + "pair_style", 1)
+    (tmp_path / "in.bad").write_text(deck)
+    res = run_deck(tmp_path / "in.bad", tmp_path, {}, timeout=60, check=False)
+    message = res.error_message()
+    assert res.returncode != 0 and message, res.output[-1500:]
+    for w in words:
+        assert w in message, message

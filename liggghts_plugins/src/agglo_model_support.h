@@ -47,6 +47,28 @@ inline void addNormalForce(double Fn, const double *en, LIGGGHTS::ContactModels:
   j_forces.delta_F[2] -= fz;
 }
 
+/* A 'fix property/global NAME' in a style other than the one a model reads
+ * is not found by stock LIGGGHTS' lookup, so a model would take its default
+ * or stop with "no such fix": name the style given and the one required.
+ * wanted: "scalar", "vector" (also peratomtype) or "matrix" (also peratomtypepair). */
+inline void requireStyle(LAMMPS_NS::LAMMPS *lmp, const char *caller, const char *name, const char *wanted) {
+  static const char *const kinds[3] = {"scalar", "vector", "matrix"};
+  static const char *const shown[3] = {"a scalar", "a vector (vector or peratomtype)",
+                                       "a matrix (matrix or peratomtypepair)"};
+  for (int k = 0; k < 3; ++k) {
+    if (std::strcmp(kinds[k], wanted) == 0) continue;
+    if (lmp->modify->find_fix_property(name, "property/global", kinds[k], 0, 0, caller, false)) {
+      char msg[512];
+      const char *need = std::strcmp(wanted, "scalar") == 0
+                             ? "scalar"
+                             : (std::strcmp(wanted, "vector") == 0 ? "vector or peratomtype" : "matrix or peratomtypepair");
+      snprintf(msg, sizeof msg, "%s: property %s is given as %s, but must be given as '%s' (fix ID all property/global %s %s ...)",
+               caller, name, shown[k], need, name, need);
+      lmp->error->all(FLERR, msg);
+    }
+  }
+}
+
 /* value of 'fix ID all property/global NAME scalar V', checked against
  * lo (inclusive or not) and hi (inclusive or not); NaN is never allowed */
 inline double scalarProperty(LAMMPS_NS::LAMMPS *lmp, const char *caller, const char *name, const char *meaning,
@@ -55,6 +77,7 @@ inline double scalarProperty(LAMMPS_NS::LAMMPS *lmp, const char *caller, const c
       lmp->modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller, false));
   char msg[512];
   if (!fix) {
+    requireStyle(lmp, caller, name, "scalar");
     snprintf(msg, sizeof msg,
              "%s needs 'fix ID all property/global %s scalar <value>' (%s, allowed %s); no such fix is defined", caller,
              name, meaning, allowed);
@@ -81,6 +104,7 @@ inline std::vector<char> readTypeFlags(LAMMPS_NS::LAMMPS *lmp, const char *calle
   LAMMPS_NS::FixPropertyGlobal *fix = static_cast<LAMMPS_NS::FixPropertyGlobal *>(
       lmp->modify->find_fix_property(name, "property/global", "peratomtype", 0, 0, caller, false));
   if (!fix) {
+    requireStyle(lmp, caller, name, "vector");
     if (!required) return flags;
     snprintf(msg, sizeof msg,
              "%s needs 'fix ID all property/global %s peratomtype <w1> ... <w%d>' (one 0/1 flag per atom type, 1 = "

@@ -118,6 +118,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     delta0_ = scalarProperty("lubricationRoughness", "delta0, roughness length of the lubrication law [m]", 0.,
                              HUGE_VAL, false, false, "> 0");
     cdecay_ = 0.9;
+    agglo::requireStyle(lmp, caller(), "capillaryDecayPrefactor", "scalar");
     if (modify->find_fix_property("capillaryDecayPrefactor", "property/global", "scalar", 0, 0, caller(), false))
       cdecay_ = scalarProperty("capillaryDecayPrefactor", "c, prefactor of the decay length", 0., HUGE_VAL, false,
                                false, "> 0");

@@ -1,6 +1,8 @@
 #include <mpi.h>
 #include "fix_bond_bpm.h"
 
+#include "agglo_model_support.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -257,6 +259,7 @@ void FixBondBPM::readProperties() {
     FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(
         modify->find_fix_property(names[p], "property/global", "vector", 0, 0, "fix bond/bpm", false));
     if (!fix) {
+      agglo::requireStyle(lmp, "fix bond/bpm", names[p], "vector");
       snprintf(msg, sizeof msg,
                "fix bond/bpm needs 'fix ID all property/global %s vector <value of material 1> ...' (one value per "
                "bond material); no such fix is defined",
@@ -283,6 +286,7 @@ void FixBondBPM::readProperties() {
     }
   }
   beta_ = 0.;
+  agglo::requireStyle(lmp, "fix bond/bpm", "bondDamping", "scalar");
   FixPropertyGlobal *damp = static_cast<FixPropertyGlobal *>(
       modify->find_fix_property("bondDamping", "property/global", "scalar", 0, 0, "fix bond/bpm", false));
   if (damp) {

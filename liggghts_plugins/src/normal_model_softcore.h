@@ -31,6 +31,7 @@ NORMAL_MODEL(SOFTCORE,softcore,48)
 #include "fix_property_global.h"
 #include "modify.h"
 #include "normal_model_base.h"
+#include "agglo_model_support.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -56,6 +57,7 @@ class NormalModel<SOFTCORE> : public NormalModelBase {
     FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
         "softcorePrefactor", "property/global", "peratomtypepair", ntypes_, ntypes_, "model softcore", false));
     if (!fix) {
+      agglo::requireStyle(lmp, "model softcore", "softcorePrefactor", "matrix");
       snprintf(msg, sizeof msg,
                "model softcore needs 'fix ID all property/global softcorePrefactor peratomtypepair %d <A11> <A12> "
                "...' (A [N m^-1/2] > 0, F = 3A/2 sqrt(overlap)); no such fix is defined",
