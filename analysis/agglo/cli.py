@@ -112,6 +112,10 @@ def _cmd_make(argv: list[str]) -> int:
     maker = MAKERS[kind]
     cfg = dict((load_config(args.config).get("scenes", {}).get(maker.scene) or {}).get(maker.section, {}))
     cfg.update(given(args, names))
+    from .commands import load_schema
+    from .workflow import validate_section
+
+    validate_section(load_schema(), maker.scene, maker.section, cfg, "parameter")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     maker.make(cfg, args.out)
     return 0
@@ -153,6 +157,14 @@ def _cmd_run(argv: list[str]) -> int:
             point[axis] = expand_axis(spec)[0]
             print(f"agglo run: {axis} = {point[axis]!r} (first value of the config's sweep axis)")
             fixed.pop(axis, None)
+    # what the sweep refuses, the run refuses: every value against the schema
+    from .commands import load_schema
+    from .workflow import validate_section
+
+    schema = load_schema()
+    validate_section(schema, scene, "fixed", {**fixed, **point}, "parameter")
+    if section:
+        validate_section(schema, scene, section, {**inputs, **point}, "parameter")
     engine = dict(config.get("engine", {}))
     if args.mpi_ranks is not None:
         engine["mpi_ranks"] = args.mpi_ranks

@@ -81,6 +81,65 @@ def axis_parameter_schema(scene_schema: Mapping[str, Any], axis: str) -> tuple[s
     return None
 
 
+def scene_schema_of(schema: Mapping[str, Any], scene: str) -> Mapping[str, Any] | None:
+    """The schema of one scene's config section (``$ref`` resolved), or None for an unknown scene."""
+    scenes_schema = schema["properties"]["scenes"]["properties"]
+    if scene not in scenes_schema:
+        return None
+    found = schema.get("definitions", {}).get(scene) or scenes_schema[scene]
+    if "$ref" in found:
+        found = schema["definitions"][found["$ref"].rsplit("/", 1)[-1]]
+    return found
+
+
+def check_parameter(where: str, name: str, value: Any, pschema: Mapping[str, Any]) -> None:
+    """One parameter value against its schema: finite if a number, then type, range and choices.
+
+    Raises
+    ------
+    ValueError
+        ``<where> value <v> is not allowed: <why>; <name> (<description>) allows <type, range>``.
+    """
+    import jsonschema
+
+    pschema = dict(pschema)
+    pschema.pop("default", None)
+    what = pschema.pop("description", None)
+    allowed = ", ".join(
+        f"{k} {pschema[k]!r}"
+        for k in ("type", "minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum", "enum")
+        if k in pschema
+    )
+    tail = f"{name} ({what or name}) allows {allowed or 'any value'}"
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ValueError(f"{where} value {value!r} is not allowed: it must be a finite number; {tail}")
+    v: Any = value
+    if pschema.get("type") == "integer" and isinstance(value, float) and value.is_integer():
+        v = int(value)
+    try:
+        jsonschema.validate(v, pschema)
+    except jsonschema.ValidationError as err:
+        raise ValueError(f"{where} value {value!r} is not allowed: {err.message}; {tail}") from None
+
+
+def validate_section(
+    schema: Mapping[str, Any], scene: str, section: str, values: Mapping[str, Any], where: str
+) -> None:
+    """Check the given parameters of one section (``fixed``, ``agglomerate``, ``bed`` ...) of a
+    scene against the schema: the path of ``agglo run``, ``agglo make`` and the sweep axes.
+
+    Parameters
+    ----------
+    where : str
+        How the values were given, for the message (``--``-options, ``scenes.impact.fixed``).
+    """
+    found = scene_schema_of(schema, scene)
+    props = (found or {}).get("properties", {}).get(section, {}).get("properties", {})
+    for name, value in values.items():
+        if name in props and value is not None:
+            check_parameter(f"{where} {name}", name, value, props[name])
+
+
 def validate_sweep_axes(config: Mapping[str, Any], schema: Mapping[str, Any]) -> None:
     """Check every value of every sweep axis against the schema of the parameter it sweeps.
 
@@ -95,46 +154,18 @@ def validate_sweep_axes(config: Mapping[str, Any], schema: Mapping[str, Any]) ->
         Naming the axis (``scenes.<scene>.sweep.<axis>``), the value and the
         allowed range; also for an axis without a parameter schema.
     """
-    import jsonschema
-
-    scenes_schema = schema["properties"]["scenes"]["properties"]
     for scene, cfg in (config.get("scenes") or {}).items():
-        if scene not in scenes_schema or not isinstance(cfg, Mapping):
+        scene_schema = scene_schema_of(schema, scene)
+        if scene_schema is None or not isinstance(cfg, Mapping):
             continue
-        scene_schema = schema.get("definitions", {}).get(scene) or scenes_schema[scene]
-        if "$ref" in scene_schema:
-            scene_schema = schema["definitions"][scene_schema["$ref"].rsplit("/", 1)[-1]]
         for axis, spec in (cfg.get("sweep") or {}).items():
             found = axis_parameter_schema(scene_schema, axis)
             where = f"scenes.{scene}.sweep.{axis}"
             if found is None:
                 raise ValueError(f"config: {where} sweeps no known parameter of scene {scene!r}")
             section, pschema = found
-            pschema.pop("default", None)
-            what = pschema.pop("description", None)
             for value in expand_axis(spec):
-                v: float | int = (
-                    int(value) if pschema.get("type") == "integer" and float(value).is_integer() else value
-                )
-                try:
-                    jsonschema.validate(v, pschema)
-                except jsonschema.ValidationError as err:
-                    allowed = ", ".join(
-                        f"{k} {pschema[k]!r}"
-                        for k in (
-                            "type",
-                            "minimum",
-                            "exclusiveMinimum",
-                            "maximum",
-                            "exclusiveMaximum",
-                            "enum",
-                        )
-                        if k in pschema
-                    )
-                    raise ValueError(
-                        f"config: {where} value {value!r} is not allowed: {err.message}; "
-                        f"{axis} ({what or section + '.' + axis}) allows {allowed}"
-                    ) from None
+                check_parameter(f"config: {where}", axis, value, pschema)
 
 
 def sweep_table(sweep: Mapping[str, Any]) -> pd.DataFrame:
