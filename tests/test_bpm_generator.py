@@ -411,3 +411,18 @@ def test_breakage_point_skips_a_drop_without_broken_bonds() -> None:
     assert bool(row["broke"]) and row["breakage_force"] == pytest.approx(80.0, rel=0.01)
     elastic = breakage.summarize(curve.assign(broken=0.0), height=20e-3, mass=1e-3).iloc[0]
     assert not bool(elastic["broke"])
+
+
+def test_unbroken_soft_curve_reads_its_end_not_the_start_up_spike() -> None:
+    """Seed scale, E_D = 0.2 MPa: the plate's start-up spike (8.6 N) stays above the agglomerate's
+    force (2.8 N at the end of the travel, no bond broken): the fallback is the loaded end."""
+    from agglo.analysis import breakage
+
+    s = np.linspace(0, 5e-4, 400)
+    f = 5.6e3 * s + 8.6 * np.exp(-(((s - 1e-6) / 3e-6) ** 2))
+    row = breakage.summarize(pd.DataFrame({"displacement": s, "force": f, "broken": 0.0}), 20e-3, 1e-2).iloc[
+        0
+    ]
+    assert not bool(row["broke"])
+    assert row["breakage_force"] == pytest.approx(2.8, rel=1e-3)
+    assert row["stiffness"] == pytest.approx(5.6e3, rel=0.01)

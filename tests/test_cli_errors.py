@@ -19,7 +19,10 @@ def _agglo(*args: str, cwd: Path) -> subprocess.CompletedProcess:
 @pytest.mark.parametrize(
     "args, words",
     [
-        (["make", "bonded-agglomerate", "agg", "--overlap", "2"], ["overlap value 2.0 is not allowed", "Maximum 1"]),
+        (
+            ["make", "bonded-agglomerate", "agg", "--overlap", "2"],
+            ["overlap value 2.0 is not allowed", "Maximum 1"],
+        ),
         (
             ["make", "bonded-agglomerate", "agg", "--bonds", "threshold", "--bonds_per_particle", "40"],
             ["bonds_per_particle = 40.0 is not allowed for this packing", "bonds per particle"],

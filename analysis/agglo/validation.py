@@ -126,7 +126,7 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
     if scene not in OUTPUTS:
         raise ValueError(f"scene = {scene!r} has no validation sweep: one of {sorted(OUTPUTS)}")
     results, dest = Path(results), Path(dest)
-    name, (scene, fit_rel, fig_rel) = scene, OUTPUTS[scene]
+    sweep, (scene, fit_rel, fig_rel) = scene, OUTPUTS[scene]
     sources = {"summary.csv": results / scene / "summary.csv", Path(fig_rel).name: results / fig_rel}
     if fit_rel is not None:
         sources["fit.csv"] = results / fit_rel
@@ -153,7 +153,11 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
             else pd.read_csv(sources["summary.csv"])
         )
         atomic_write_csv(dest / "summary.csv", table)
-        written += compression_tables(name, table, dest)
+        written += compression_tables(sweep, table, dest)
+        if runs:  # the figure from the same table
+            from .scenes.compression import figures
+
+            figures(dest / "summary.csv", [str(r / "curve.csv") for r in runs], dest / Path(fig_rel).name)
     if scene == "impact":
         from .workflow import atomic_write_csv
 

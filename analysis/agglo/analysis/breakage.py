@@ -13,7 +13,9 @@ breakage point
     again, with bonds broken between the maximum and that drop (where the
     curve has a ``broken`` column: a drop without a broken bond is an elastic
     oscillation, such as the start-up of a plate at the seed's scale with
-    soft bonds); if none, the global maximum.  Breakage force ``F_b`` and
+    soft bonds); if none, the largest force past the first 10 % of the
+    plate travel (a soft agglomerate's force may stay below the plate's
+    start-up spike to the end).  Breakage force ``F_b`` and
     displacement ``s_b`` there.  The floor skips the start-up transient of a
     plate set moving at full speed (a force spike of a few % of F_b at the
     seed's scale, followed by a dip while the plate seats).
@@ -22,7 +24,8 @@ breakage energy
     F ds from 0 to s_b; also per mass of the agglomerate.
 stiffness
     Slope of a least-squares line through the points with
-    ``lo F_b <= F <= hi F_b`` before the breakage point (default 10-50 %).
+    ``lo F_b <= F <= hi F_b`` (default 10-50 %) on the rise to the breakage
+    point, after the last force below ``lo F_b``.
 strain at breakage
     ``s_b / H0`` with H0 the initial height of the agglomerate.
 fragments
@@ -58,7 +61,12 @@ def breakage_point(curve: pd.DataFrame, drop: float = 0.1, floor: float = 0.2) -
             if broken is not None and not broken[k + 1 + low[0]] > broken[k]:
                 continue
             return k
-    return int(np.argmax(f))
+    # no breakage: the largest force past the first 10 % of the plate travel (a soft
+    # agglomerate's curve may stay below the plate's start-up spike)
+    s = c["displacement"].to_numpy(dtype=float)
+    past = np.flatnonzero(s - s[0] >= 0.1 * (s[-1] - s[0]))
+    start = int(past[0]) if len(past) and past[0] < len(f) - 1 else 0
+    return start + int(np.argmax(f[start:]))
 
 
 def summarize(
@@ -107,7 +115,12 @@ def summarize(
     fb, sb = float(f[k]), float(s[k])
     energy = float(np.sum(0.5 * (f[1 : k + 1] + f[:k]) * np.diff(s[: k + 1]))) if k > 0 else 0.0
     lo, hi = fit_range
-    sel = (f[: k + 1] >= lo * fb) & (f[: k + 1] <= hi * fb)
+    # the rise into the fit window that leads to the breakage point: after the last force
+    # below lo F_b (a start-up spike that passes through the window before is left out)
+    below = np.flatnonzero(f[: k + 1] < lo * fb)
+    first = int(below[-1]) + 1 if len(below) else 0
+    sel = np.zeros(k + 1, dtype=bool)
+    sel[first:] = (f[first : k + 1] >= lo * fb) & (f[first : k + 1] <= hi * fb)
     stiffness = (
         float(np.polyfit(s[: k + 1][sel], f[: k + 1][sel], 1)[0]) if np.count_nonzero(sel) >= 2 else np.nan
     )

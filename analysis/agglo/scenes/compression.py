@@ -750,6 +750,9 @@ def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
                     ax.xaxis.set_major_locator(FixedLocator(values))
                     ax.xaxis.set_minor_locator(FixedLocator([]))
                     ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            if axis == "Eb1" and q in ("stiffness", "breakage_strain") and (means[q] > 0).all():
+                ax.set_yscale("log")  # the seed's Eqs. 13-14 are power laws of E_D
+            ax.tick_params(axis="x", labelrotation=30)
             ax.set_xlabel(AXIS_LABELS.get(axis, axis))
             ax.set_ylabel(qlabel)
             ax.legend(fontsize=5)
