@@ -63,15 +63,13 @@ def run_one(task: tuple[str, str]) -> pd.DataFrame:
     fixed = {**cfg["fixed"], **fixed_change}
     folder = Path(out) / label
     summary = folder / "summary.csv"
-    if summary.exists():
-        return pd.read_csv(summary).assign(variant=label)
+    if summary.exists():  # finished before: its breakage quantities by the present analysis
+        return sc.resummarize(folder).assign(variant=label)
     folder.mkdir(parents=True, exist_ok=True)
     outputs = run_outputs(folder, ("summary", "curve", "bonds"))
     point = {"Eb1": 2.0e7, "seed": 1}
-    result = sc.sweep_point(
-        point, agglomerate, fixed, {"mpi_ranks": 1, "timeout_s": 14400}, "liggghts", outputs
-    )
-    return result.assign(variant=label)
+    sc.sweep_point(point, agglomerate, fixed, {"mpi_ranks": 1, "timeout_s": 14400}, "liggghts", outputs)
+    return sc.resummarize(folder).assign(variant=label)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -88,6 +86,7 @@ def main(argv: list[str] | None = None) -> int:
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
         rows = list(pool.map(run_one, [(v, args.out) for v in labels]))
     table = pd.concat(rows, ignore_index=True)
+    table.insert(0, "variant", table.pop("variant"))
     Path(args.out).mkdir(parents=True, exist_ok=True)
     table.to_csv(Path(args.out) / "checks.csv", index=False)
     cols = ["variant", "breakage_force", "stiffness", "breakage_strain", "broke", "particles", "wall_seconds"]
