@@ -2,10 +2,11 @@
 # docs/validation/compression.md: the cylinder of validate_compression_
 # stiffness.yaml with particles M_A of 2.5 GPa (Table 1, the modulus it lists)
 # and two bond materials at random: M_C (E_C = 20 MPa) and M_D, the fraction
-# K_DC,N of M_D and K_DC,E = E_D/E_C on a 3 x 3 grid (K_DC,N 0, 0.5, 1 and
+# K_DC,N of M_D and K_DC,E = E_D/E_C on a 3 x 3 grid (K_DC,N 0.25, 0.5, 1 and
 # K_DC,E 0.5, 2, 4: the seed's statements are about the ends, ~215 N, and
-# the middle, 183 N at K_DC,E = 4), two realizations each.  At K_DC,N = 0 the
-# three ratios are the same agglomerate (all M_C): three repeats of one run.
+# the middle, 183 N at K_DC,E = 4), two realizations each.  K_DC,N = 0 (all
+# M_C at 20 MPa) is one cylinder for every ratio: the 2.5 GPa variant of
+# benchmarks/compression_seed_checks.py.
 #   .venv/bin/python -m agglo validate compression_bonds
 results: results-validate-compression-bonds
 engine:
@@ -50,5 +51,5 @@ scenes:
       samples: 400
     sweep:
       Eb_ratio: [0.5, 2.0, 4.0]
-      material_fraction: [0.0, 0.5, 1.0]
+      material_fraction: [0.25, 0.5, 1.0]
       seed: [1, 2]
