@@ -157,6 +157,20 @@ def test_drag_limit_of_explicit_stokes_flow(tmp_path: Path, agglo_launcher: Path
     assert not table["mechanism"].str.startswith("drag").any()
 
 
+def cluster_vars(cluster: Path) -> dict[str, object]:
+    """Variables of tests/decks/bpm_cluster.in for one setup pass of the bonded cluster."""
+    return {
+        "data": cluster / "agg.data",
+        "bonds": cluster / "agg_bonds.txt",
+        "restart": 0,
+        "n1": 1,
+        "n2": 1,
+        "out": "x",
+        "table": "t.csv",
+        "amp": 0.0,
+    }
+
+
 def test_bond_limit_is_the_bound_of_the_bond_table(
     tmp_path: Path, agglo_launcher: Path, bonded_cluster: Path
 ) -> None:
@@ -167,20 +181,7 @@ def test_bond_limit_is_the_bound_of_the_bond_table(
     text = (DECKS / "bpm_cluster.in").read_text()
     deck = tmp_path / "bpm_dt.in"
     deck.write_text(text[: text.index("thermo_style")] + "fix dt all check/timestep/agglo\nrun 0\n")
-    out = run_deck(
-        deck,
-        tmp_path,
-        {
-            "data": bonded_cluster / "agg.data",
-            "bonds": bonded_cluster / "agg_bonds.txt",
-            "restart": 0,
-            "n1": 1,
-            "n2": 1,
-            "out": "x",
-            "table": "t.csv",
-            "amp": 0.0,
-        },
-    )
+    out = run_deck(deck, tmp_path, cluster_vars(bonded_cluster))
     table = parse_table(out.output)
     row = table[table["mechanism"].str.startswith("bonds")].iloc[0]
     parts = pd.read_csv(bonded_cluster / "agg_particles.csv").sort_values("id")
@@ -219,17 +220,7 @@ def test_error_mode_stops_above_any_stability_limit(
     text = text.replace("youngsModulus peratomtype 1e8 1e8", "youngsModulus peratomtype 1e9 1e9").replace(
         "neighbor ", "hard_particles yes\nneighbor ", 1
     )
-    variables = {
-        "data": bonded_cluster / "agg.data",
-        "bonds": bonded_cluster / "agg_bonds.txt",
-        "restart": 0,
-        "n1": 1,
-        "n2": 1,
-        "out": "x",
-        "table": "t.csv",
-        "amp": 0.0,
-        "Eb": 1e5,
-    }
+    variables = {**cluster_vars(bonded_cluster), "Eb": 1e5}
     probe = tmp_path / "probe.in"
     probe.write_text(text[: text.index("thermo_style")] + "fix dt all check/timestep/agglo error no\nrun 0\n")
     table = parse_table(run_deck(probe, tmp_path / "p", variables).output)

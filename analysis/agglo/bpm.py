@@ -546,21 +546,20 @@ def bond_network(
     n = len(r)
     l_max = l_max_over_r * float(r.mean())
     pairs, gap = _candidate_pairs(x, r, l_max)
-    rb_all = kb * np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
-    dist_all = gap + r[pairs[:, 0]] + r[pairs[:, 1]]
-    vol_all = bond_volume(dist_all, r[pairs[:, 0]], r[pairs[:, 1]], rb_all)
+    rb_all, dist_all, vol_all = _pair_geometry(r, pairs, gap, kb)
     target = binder_fraction * float(np.sum(4.0 / 3.0 * math.pi * r**3))
 
     def total(l: float) -> float:
         return float(vol_all[_graph(n, pairs, gap, l)].sum())
 
-    lo_v, hi_v = total(0.0), total(l_max)
-    if not lo_v <= target <= hi_v:
-        raise ValueError(
-            f"binder_fraction = {binder_fraction!r} is not allowed for this packing: thresholds 0 .. {l_max:.3g} m "
-            f"give b = {lo_v / (target / binder_fraction):.4g} .. {hi_v / (target / binder_fraction):.4g}"
-        )
-    best = _closest_threshold(gap, l_max, total, target)
+    best = _reachable_threshold(
+        gap,
+        l_max,
+        total,
+        target,
+        lambda lo, hi: f"binder_fraction = {binder_fraction!r} is not allowed for this packing: thresholds 0 .. "
+        f"{l_max:.3g} m give b = {lo / (target / binder_fraction):.4g} .. {hi / (target / binder_fraction):.4g}",
+    )
     return _network(n, pairs, gap, best, rb_all, dist_all, vol_all, material_fraction, seed, binder_fraction)
 
 
@@ -625,22 +624,20 @@ def threshold_bond_network(
     n = len(r)
     l_max = max(l_max_over_r * float(r.mean()), float(threshold or 0.0))
     pairs, gap = _candidate_pairs(x, r, l_max)
-    rb_all = kb * np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
-    dist_all = gap + r[pairs[:, 0]] + r[pairs[:, 1]]
-    vol_all = bond_volume(dist_all, r[pairs[:, 0]], r[pairs[:, 1]], rb_all)
+    rb_all, dist_all, vol_all = _pair_geometry(r, pairs, gap, kb)
     if threshold is None:
 
         def count(l: float) -> float:
             return float(len(_graph(n, pairs, gap, l)))
 
-        target = float(bonds_per_particle) * n
-        lo_c, hi_c = count(0.0), count(l_max)
-        if not lo_c <= target <= hi_c:
-            raise ValueError(
-                f"bonds_per_particle = {bonds_per_particle!r} is not allowed for this packing: thresholds "
-                f"0 .. {l_max:.3g} m give {lo_c / n:.4g} .. {hi_c / n:.4g} bonds per particle"
-            )
-        threshold = _closest_threshold(gap, l_max, count, target)
+        threshold = _reachable_threshold(
+            gap,
+            l_max,
+            count,
+            float(bonds_per_particle) * n,
+            lambda lo, hi: f"bonds_per_particle = {bonds_per_particle!r} is not allowed for this packing: "
+            f"thresholds 0 .. {l_max:.3g} m give {lo / n:.4g} .. {hi / n:.4g} bonds per particle",
+        )
     return _network(
         n, pairs, gap, float(threshold), rb_all, dist_all, vol_all, material_fraction, seed, math.nan
     )
@@ -665,6 +662,24 @@ def _candidate_pairs(x: np.ndarray, r: np.ndarray, l_max: float) -> tuple[np.nda
         reach *= 1.5
         pairs, gap = _edges(x, r, reach)
     return pairs, gap
+
+
+def _pair_geometry(
+    r: np.ndarray, pairs: np.ndarray, gap: np.ndarray, kb: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Bond radius ``kb min(r, r')``, centre distance and bond volume of each candidate pair."""
+    rb = kb * np.minimum(r[pairs[:, 0]], r[pairs[:, 1]])
+    dist = gap + r[pairs[:, 0]] + r[pairs[:, 1]]
+    return rb, dist, bond_volume(dist, r[pairs[:, 0]], r[pairs[:, 1]], rb)
+
+
+def _reachable_threshold(gap: np.ndarray, l_max: float, measure: Any, target: float, refuse: Any) -> float:
+    """:func:`_closest_threshold`, after checking that thresholds 0 .. l_max reach ``target``
+    (else ``ValueError(refuse(measure(0), measure(l_max)))``)."""
+    lo, hi = measure(0.0), measure(l_max)
+    if not lo <= target <= hi:
+        raise ValueError(refuse(lo, hi))
+    return _closest_threshold(gap, l_max, measure, target)
 
 
 def _closest_threshold(gap: np.ndarray, l_max: float, measure: Any, target: float) -> float:
