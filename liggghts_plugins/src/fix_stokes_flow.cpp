@@ -321,6 +321,21 @@ inline StepFactors step_factors(double h) {
   return s;
 }
 
+/* tau = m/(c' R) and the step factors of the last (R, m): recomputed only when
+ * they change from one atom to the next (mono- and bidisperse packings) */
+struct StepCache {
+  double R = -1., m = -1., tau = 0.;
+  StepFactors s{};
+  void at(double R_, double m_, double cpref, double dt) {
+    if (R_ == R && m_ == m) return;
+    R = R_;
+    m = m_;
+    const double c = cpref * R;
+    tau = c > 0. ? m / c : HUGE_VAL;
+    s = step_factors(c > 0. ? dt / tau : 0.);
+  }
+};
+
 /* The spin's half kick, the exact solution of I dw/dt = c_r (Omega - w) + T
  * over dt/2 for frozen Omega, T:  w <- w + (1 - e^-h)(Omega - w) + (dt/2I) g(h) T. */
 void FixStokesFlow::spinHalfKick(double eta, double gdot) {
@@ -373,18 +388,13 @@ void FixStokesFlow::translate(double eta, double gdot) {
   const int nlocal = atom->nlocal;
   const double cpref = k_ * M_PI * eta, dt = dtv_;
   const int fa = flow_, ga = grad_, va = vort_;
-  double lastR = -1., lastm = -1., tau = 0.;
-  StepFactors s{};
+  StepCache cache;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double R = radius[i], m = rmass[i];
-    if (R != lastR || m != lastm) {
-      const double c = cpref * R;
-      tau = c > 0. ? m / c : HUGE_VAL;
-      s = step_factors(c > 0. ? dt / tau : 0.);
-      lastR = R;
-      lastm = m;
-    }
+    const double m = rmass[i];
+    cache.at(radius[i], m, cpref, dt);
+    const double tau = cache.tau;
+    const StepFactors &s = cache.s;
     if (!(tau < HUGE_VAL)) {  // no drag: velocity Verlet's drift and half kick
       for (int d = 0; d < 3; ++d) {
         v[i][d] += dtf_ * f[i][d] / m;
@@ -414,18 +424,13 @@ void FixStokesFlow::forceHalfResponse(double eta, double gdot) {
   const int nlocal = atom->nlocal;
   const double cpref = k_ * M_PI * eta, dt = dtv_;
   const int fa = flow_, ga = grad_, va = vort_;
-  double lastR = -1., lastm = -1., tau = 0.;
-  StepFactors s{};
+  StepCache cache;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double R = radius[i], m = rmass[i];
-    if (R != lastR || m != lastm) {
-      const double c = cpref * R;
-      tau = c > 0. ? m / c : HUGE_VAL;
-      s = step_factors(c > 0. ? dt / tau : 0.);
-      lastR = R;
-      lastm = m;
-    }
+    const double m = rmass[i];
+    cache.at(radius[i], m, cpref, dt);
+    const double tau = cache.tau;
+    const StepFactors &s = cache.s;
     if (!(tau < HUGE_VAL)) {
       for (int d = 0; d < 3; ++d) v[i][d] += dtf_ * f[i][d] / m;
       continue;
