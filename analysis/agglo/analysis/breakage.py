@@ -43,7 +43,12 @@ from scipy.sparse.csgraph import connected_components
 
 def breakage_point(curve: pd.DataFrame, drop: float = 0.1, floor: float = 0.2) -> int:
     """Row position (0-based, in displacement order) of the breakage point; see the module doc."""
-    c = curve.sort_values("displacement")
+    return _breakage(curve.sort_values("displacement"), drop, floor)[0]
+
+
+def _breakage(c: pd.DataFrame, drop: float, floor: float) -> tuple[int, bool]:
+    """The breakage point of a curve sorted by displacement, and whether a drop marked it
+    (False: the no-breakage fallback)."""
     f = c["force"].to_numpy(dtype=float)
     if len(f) == 0:
         raise ValueError("breakage_point: the force-displacement curve is empty")
@@ -60,13 +65,13 @@ def breakage_point(curve: pd.DataFrame, drop: float = 0.1, floor: float = 0.2) -
             # a drop without a broken bond is an elastic oscillation (the plate's start-up)
             if broken is not None and not broken[k + 1 + low[0]] > broken[k]:
                 continue
-            return k
+            return k, True
     # no breakage: the largest force past the first 10 % of the plate travel (a soft
     # agglomerate's curve may stay below the plate's start-up spike)
     s = c["displacement"].to_numpy(dtype=float)
     past = np.flatnonzero(s - s[0] >= 0.1 * (s[-1] - s[0]))
     start = int(past[0]) if len(past) and past[0] < len(f) - 1 else 0
-    return start + int(np.argmax(f[start:]))
+    return start + int(np.argmax(f[start:])), False
 
 
 def summarize(
@@ -109,7 +114,7 @@ def summarize(
     if not height > 0 or not mass > 0:
         raise ValueError(f"height = {height!r} and mass = {mass!r} must be > 0")
     c = curve.sort_values("displacement").reset_index(drop=True)
-    k = breakage_point(c, drop, floor)
+    k, broke = _breakage(c, drop, floor)  # c is sorted by displacement
     s = c["displacement"].to_numpy(float)
     f = c["force"].to_numpy(float)
     fb, sb = float(f[k]), float(s[k])
@@ -127,10 +132,7 @@ def summarize(
     broken = np.nan
     if bonds_total and "broken" in c:
         broken = float(c["broken"].iloc[k]) / bonds_total
-    # whether the force dropped after the point (False: the curve's maximum, no breakage seen)
-    broke = bool(k + 1 < len(f) and f[k + 1 :].min() <= (1.0 - drop) * fb)
-    if broke and "broken" in c:
-        broke = bool(c["broken"].to_numpy(float)[k + 1 :].max() > float(c["broken"].iloc[k]))
+
     return pd.DataFrame(
         [
             {
