@@ -1,0 +1,123 @@
+"""Size ladder of the impact scene (seed 003): the same points with agglomerates of growing N.
+
+Reads ``benchmarks/impact_ladder.yaml`` (sizes, points, the agglomerate's and
+the runs' settings), makes one agglomerate per size with the scene's
+generator and runs every point on it with the scene's run function (rule
+``impact_run``), until the deposit is at rest in shape.  Resumes: a run whose
+``summary.csv`` exists in ``--work`` is not run again.  After every run the
+table ``docs/validation/impact/ladder/summary.csv`` is rewritten: one row per
+run with N, D_0, D_0/<d>, I_CS, I_CS carried to the seed's D_0 (I_CS ~ 1/D_0
+at fixed gamma_s, eta, v_i: D_0 grows as N^(1/3)), the observables, the
+readings of sigma_p (``agglo.validation.IMPACT_READINGS``), at_rest and the
+run time.
+
+    .venv/bin/python benchmarks/impact_ladder.py --work /tmp/impact-ladder --jobs 1
+"""
+
+from __future__ import annotations
+
+import argparse
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+
+from agglo import validation
+from agglo.scenes import impact as sc
+from agglo.workflow import atomic_write_csv
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "benchmarks" / "impact_ladder.yaml"
+TABLE = ROOT / "docs" / "validation" / "impact" / "ladder" / "summary.csv"
+SEED_N = 31470  # spheres of seed 003's agglomerate
+
+
+def run_folder(work: Path, n: int, point: dict[str, float]) -> Path:
+    """The folder of one run: ``<work>/n<N>/gamma~../eta~../v0~..``."""
+    return work / f"n{n}" / "/".join(f"{k}~{float(v):g}" for k, v in point.items())
+
+
+def run_one(args: tuple[int, dict[str, float], dict[str, Any], dict[str, Any], str]) -> Path:
+    """One point on the size-``n`` agglomerate; returns its folder."""
+    n, point, fixed, engine, work = args
+    folder = run_folder(Path(work), n, point)
+    agg = Path(work) / f"n{n}" / "agglomerate"
+    outputs = {k: str(folder / f"{k}.csv") for k in ("summary", "series", "stress")}
+    outputs["params"] = str(folder / "params.json")
+    sc.run_point(point, fixed, engine, agg / "agglomerate.data", agg / "generator.json", outputs)
+    return folder
+
+
+def ladder_row(n: int, folder: Path) -> dict[str, float]:
+    """One run's row of the ladder table (from its summary and stress table)."""
+    summary = pd.read_csv(folder / "summary.csv").iloc[0]
+    stress = pd.read_csv(folder / "stress.csv")
+    readings = validation.impact_readings([(summary, stress)]).iloc[0]
+    d_mean = float(summary["gamma"]) / float(summary["sigma_c"])
+    D0 = float(summary["D0"])
+    row = {
+        "n": n,
+        **{k: float(summary[k]) for k in ("gamma", "eta", "v0", "v_i")},
+        "D0": D0,
+        "D0_over_d": D0 / d_mean,
+        "I_CS": float(summary["I_CS"]),
+        "I_CS_at_seed_D0": float(summary["I_CS"]) * (n / SEED_N) ** (1.0 / 3.0),
+        **{
+            k: float(summary[k])
+            for k in ("sigma_p_over_sigma_c", "D_stop_over_D0", "D_stop_all_over_D0", "deposit_fraction", "Z_lost")
+        },
+        **{k: float(v) for k, v in readings.items() if k.endswith("_over_sigma_c") and k != "sigma_p_over_sigma_c"},
+        "N_b_peak": float(summary["N_b_peak"]),
+        "at_rest": float(summary["at_rest"]),
+        "t_end": float(summary["t_end"]),
+        "wall_seconds": float(summary["wall_seconds"]),
+    }
+    return row
+
+
+def write_table(work: Path, sizes: list[int], points: list[dict[str, float]]) -> pd.DataFrame:
+    """Rewrite the ladder table from every finished run."""
+    rows = [
+        ladder_row(n, run_folder(work, n, p))
+        for n in sizes
+        for p in points
+        if (run_folder(work, n, p) / "summary.csv").exists()
+    ]
+    table = pd.DataFrame(rows)
+    if len(table):
+        atomic_write_csv(TABLE, table)
+    return table
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--config", default=str(CONFIG))
+    parser.add_argument("--work", required=True, help="folder of the runs (kept; resumes)")
+    parser.add_argument("--jobs", type=int, default=1, help="runs at a time")
+    parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--sizes", default="", help="comma-separated subset of the config's sizes")
+    args = parser.parse_args()
+    cfg = yaml.safe_load(Path(args.config).read_text())
+    all_sizes = [int(n) for n in cfg["sizes"]]
+    sizes = [n for n in all_sizes if not args.sizes or str(n) in args.sizes.split(",")]
+    points = [{k: float(v) for k, v in p.items()} for p in cfg["points"]]
+    work = Path(args.work)
+    engine = {"timeout_s": 14400, "mpi_ranks": args.ranks}
+    for n in sizes:
+        agg = work / f"n{n}" / "agglomerate"
+        if not (agg / "generator.json").exists():
+            agg.mkdir(parents=True, exist_ok=True)
+            sc.generate_agglomerate({**cfg["agglomerate"], "n": n}, agg / "agglomerate.data", agg / "generator.json")
+        todo = [p for p in points if not (run_folder(work, n, p) / "summary.csv").exists()]
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            for folder in pool.map(run_one, [(n, p, cfg["fixed"], engine, str(work)) for p in todo]):
+                print(f"done: {folder}", flush=True)
+                write_table(work, all_sizes, points)
+    table = write_table(work, all_sizes, points)
+    print(table.to_string(index=False))
+
+
+if __name__ == "__main__":
+    main()
