@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import json
 import math
 from pathlib import Path
@@ -37,6 +39,26 @@ def test_probe_holds_exactly_n_and_everything_is_inside() -> None:
     assert reach.max() == pytest.approx(agg.probe_radius)
     # no overlap in a random sequential packing
     assert agg.max_overlap() == 0.0
+
+
+def test_loose_packing_has_no_periodic_overlap_and_its_solid_fraction() -> None:
+    """Random sequential placement in cells (m >= 3 cells a side): no two spheres overlap
+    across the periodic boundaries, checked over all pairs and the 26 images, and the cube
+    holds the requested solid fraction exactly."""
+    table = gen.size_classes(D_MIN, 1200)
+    d = table["d"].to_numpy()
+    pos, box = gen.loose_packing(d, 0.3, seed=5)
+    assert box // d.max() >= 3  # the cell path
+    assert np.sum(np.pi / 6 * d**3) / box**3 == pytest.approx(0.3, rel=1e-12)
+    assert pos.min() >= 0 and pos.max() <= box
+    closest = np.inf
+    for shift in itertools.product((-box, 0.0, box), repeat=3):
+        delta = pos[:, None, :] - (pos[None, :, :] + np.array(shift))
+        gap = np.sqrt((delta**2).sum(axis=2)) - 0.5 * (d[:, None] + d[None, :])
+        if shift == (0.0, 0.0, 0.0):
+            np.fill_diagonal(gap, np.inf)
+        closest = min(closest, float(gap.min()))
+    assert 0.0 <= closest < 0.05 * D_MIN  # touching neighbours exist, none overlaps
 
 
 @pytest.fixture(scope="module")

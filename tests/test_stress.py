@@ -229,3 +229,54 @@ def test_contact_forces_of_the_bridged_pairs_and_their_tensor(
             phases["nothing"] += 1
     # the run goes through the phases: both, the bridge broken (C still on A), neither
     assert min(phases.values()) >= 20, phases
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_contact_forces_liquid_part_and_sign_selection(
+    tmp_path: Path, agglo_launcher: Path, mpi: None, ranks: int
+) -> None:
+    """`force liquid` and `part compressive|tensile` of compute contact/forces (the readings of
+    seed 003's Eq. 11 in docs/validation/impact.md): wet A, B (d 1 and 1.4 mm) touching with a
+    bridge and no viscosity, dry C touching A.  While A and B overlap the bridge's own force is
+    the closed form f_c = -kappa sqrt(R_A R_B), kappa = 2 pi gamma_s (theta = 0), along the line
+    of centres whatever the Hertz force: W_liquid = f_c l (x) l / |l|.  The total pair forces
+    are the forces on B and on C (each touches A only); `part compressive` counts the pairs
+    with f.n > 0 and sums their f_n l, `tensile` those with f.n < 0.  np 2 puts B on the other
+    rank (a ghost pair counted half on each)."""
+    out = run_deck(DECKS / "contact_forces_liquid.in", tmp_path, {"n": 1500}, nprocs=ranks, timeout=60)
+    rows = {}
+    for line in out.output.splitlines():
+        parts = line.split()
+        if len(parts) == 15 and parts[0].isdigit():
+            rows[int(parts[0])] = np.array([float(p) for p in parts[1:]])
+    assert sorted(rows) == list(range(1501))
+    frames = {int(s): f.set_index("id") for s, f in read_dump(tmp_path / "pos.dump").groupby("step")}
+    kappa_r = 2 * math.pi * 0.072 * math.sqrt(0.5e-3 * 0.7e-3)
+    touching_steps, signs = 0, set()
+    for step, row in rows.items():
+        pos = frames[step]
+        x = {k: pos.loc[k, ["x", "y", "z"]].to_numpy() for k in (1, 2, 3)}
+        f = {k: pos.loc[k, ["fx", "fy", "fz"]].to_numpy() for k in (1, 2, 3)}
+        l_ab = x[2] - x[1]
+        r_ab = float(np.linalg.norm(l_ab))
+        if r_ab < 0.5e-3 + 0.7e-3:
+            touching_steps += 1
+            w_liquid = np.array([-kappa_r * l_ab[a] * l_ab[b] / r_ab for a, b in COMPONENTS])
+            assert row[0] == 1, step
+            assert row[1] == pytest.approx(-kappa_r * r_ab, rel=1e-9), step
+            np.testing.assert_allclose(row[2:8], w_liquid, rtol=0, atol=1e-9 * kappa_r * r_ab, err_msg=f"{step}")
+        pairs = []  # (f_n, l) of A-B and A-C from the forces on B and on C
+        for k in (2, 3):
+            branch = x[k] - x[1]
+            length = float(np.linalg.norm(branch))
+            fn = float(np.dot(f[k], branch / length))
+            if abs(fn) > 1e-9 * kappa_r:  # a pair with a force (C leaves A at the end)
+                pairs.append((fn, length))
+        comp = [fn * length for fn, length in pairs if fn > 0]
+        tens = [fn * length for fn, length in pairs if fn < 0]
+        signs.update("+" if fn > 0 else "-" for fn, _ in pairs)
+        assert row[8] == len(comp) and row[10] == len(tens), step
+        assert row[9] == pytest.approx(sum(comp), rel=1e-9, abs=1e-12 * kappa_r * r_ab), step
+        assert row[11] == pytest.approx(sum(tens), rel=1e-9, abs=1e-12 * kappa_r * r_ab), step
+    # the liquid closed form is checked on most steps, and both signs occur
+    assert touching_steps >= 1000 and signs == {"+", "-"}, (touching_steps, signs)

@@ -101,18 +101,36 @@ def loose_packing(
     rng = np.random.default_rng(seed)
     order = np.argsort(-d)
     pos = np.zeros((len(d), 3))
+    # cells at least d_max wide: a particle that overlaps a trial lies in one of the 27 cells
+    # around it, so testing those is the test against every placed particle (the same trials
+    # are accepted as by the full test, in the same order)
+    m = int(box // d.max()) if len(d) else 0
+    cells: dict[tuple[int, int, int], list[int]] | None = {} if m >= 3 else None
     placed: list[int] = []
     for idx in order:
         for _ in range(max_tries):
             trial = rng.uniform(0.0, box, 3)
-            if placed:
-                delta = pos[placed] - trial
+            if cells is None:
+                near = placed
+            else:
+                c = np.minimum((trial * (m / box)).astype(int), m - 1)
+                near = [
+                    j
+                    for a in (-1, 0, 1)
+                    for b in (-1, 0, 1)
+                    for e in (-1, 0, 1)
+                    for j in cells.get(((c[0] + a) % m, (c[1] + b) % m, (c[2] + e) % m), ())
+                ]
+            if near:
+                delta = pos[near] - trial
                 delta -= box * np.rint(delta / box)
                 dist = np.sqrt((delta**2).sum(axis=1))
-                if np.any(dist < 0.5 * (d[placed] + d[idx])):
+                if np.any(dist < 0.5 * (d[near] + d[idx])):
                     continue
             pos[idx] = trial
             placed.append(idx)
+            if cells is not None:
+                cells.setdefault((int(c[0]), int(c[1]), int(c[2])), []).append(idx)
             break
         else:
             raise RuntimeError(f"could not place particle {idx} at phi = {phi}: lower phi")

@@ -47,6 +47,8 @@ IMPACT_READINGS: dict[str, str] = {
     "sigma_p": "Eq. 11 over the capillary bonds, five largest samples (the scene's sigma_p)",
     "sigma_p_all_pairs": "Eq. 11 over every interacting pair, five largest samples",
     "sigma_p_around_peak": "over the bonds, the five samples around the largest in time",
+    "sigma_p_liquid": "over the bonds, each with its bridge's own force (capillary + lubrication), five largest",
+    "sigma_p_compressive": "over the bonds in compression only, five largest",
     "sigma_p_tau1e-4": "over the bonds, five largest of samples every t g/v0 = 1e-4",
     "sigma_p_tau1e-3": "over the bonds, five largest of samples every t g/v0 = 1e-3",
 }
@@ -77,6 +79,11 @@ def impact_readings(runs: list[tuple[pd.Series, pd.DataFrame]], g: float = 9.81)
         row["sigma_p"] = peak_strength(stress)[0]
         row["sigma_p_all_pairs"] = peak_strength(stress.assign(sigma_zz=stress["sigma_zz_all_pairs"]))[0]
         row["sigma_p_around_peak"] = peak_strength(stress, reading="around_peak")[0]
+        for name in ("liquid", "compressive"):  # NaN for runs made before the deck wrote them
+            column = f"sigma_zz_{name}"
+            row[f"sigma_p_{name}"] = (
+                peak_strength(stress.assign(sigma_zz=stress[column]))[0] if column in stress else float("nan")
+            )
         dt_sample = float(np.median(np.diff(stress["t"].to_numpy())))
         for name, tau in (("sigma_p_tau1e-4", 1e-4), ("sigma_p_tau1e-3", 1e-3)):
             stride = max(int(round(tau * point["v0"] / g / dt_sample)), 1)

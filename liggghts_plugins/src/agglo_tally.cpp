@@ -15,6 +15,7 @@ std::vector<LAMMPS_NS::ComputeContactForces *> &registry() {
 namespace agglo {
 namespace tally {
 int bridged_i = -1, bridged_j = -1;
+double bridged_fn = 0.;
 bool bridge_model = false;
 void add(LAMMPS_NS::ComputeContactForces *c) { registry().push_back(c); }
 void remove(LAMMPS_NS::ComputeContactForces *c) {
@@ -31,10 +32,11 @@ void begin_pass(const void *p, int vflag) {
 void pair(const void *p, int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz, double delx,
           double dely, double delz) {
   const bool bridged = (i == bridged_i && j == bridged_j);
+  const double liquid_fn = bridged ? bridged_fn : 0.;
   bridged_i = bridged_j = -1;
   std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();
   for (size_t k = 0; k < r.size(); ++k)
-    r[k]->add_pair(p, i, j, nlocal, newton_pair, fx, fy, fz, delx, dely, delz, bridged);
+    r[k]->add_pair(p, i, j, nlocal, newton_pair, fx, fy, fz, delx, dely, delz, bridged, liquid_fn);
 }
 }  // namespace tally
 }  // namespace agglo

@@ -19,16 +19,21 @@ void begin_pass(const void *pair, int vflag);
 void pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz, double delx,
           double dely, double delz);
 
-/* A bridge model marks the pair it computes a bridge for; the tally of that
- * same pair (which the pair style makes right after the models, before the
- * next pair) reads and clears the mark: `compute contact/forces ... contacts
- * bridged` counts the pairs that carry a capillary bridge (seed 003 Eq. 11,
- * the capillary bonds).  Two stores per bridged pair. */
+/* A bridge model marks the pair it computes a bridge for, with the bridge's
+ * own normal force (capillary + lubrication, > 0 repulsive, along
+ * (x_i - x_j)/|x_i - x_j|); the tally of that same pair (which the pair
+ * style makes right after the models, before the next pair) reads and
+ * clears the mark: `compute contact/forces ... contacts bridged` counts the
+ * pairs that carry a capillary bridge (seed 003 Eq. 11, the capillary
+ * bonds), `force liquid` sums the bridge's force alone.  Three stores per
+ * bridged pair. */
 extern int bridged_i, bridged_j;
+extern double bridged_fn;
 extern bool bridge_model;  // a bridge model is active (set at its init)
-inline void mark_bridged(int i, int j) {
+inline void mark_bridged(int i, int j, double fn) {
   bridged_i = i;
   bridged_j = j;
+  bridged_fn = fn;
 }
 }  // namespace tally
 }  // namespace agglo

@@ -197,6 +197,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
     countActive(sidata.i, sidata.j);
     const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj, sidata.i, sidata.j, hist, store);
+    agglo::tally::mark_bridged(sidata.i, sidata.j, Fn);  // for compute contact/forces ... contacts bridged
     addForce(Fn, sidata.en, i_forces, j_forces);
   }
 
@@ -220,6 +221,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     double **v = atom->v;
     const double vn = (v[i][0] - v[j][0]) * en[0] + (v[i][1] - v[j][1]) * en[1] + (v[i][2] - v[j][2]) * en[2];
     const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, i, j, hist, store);
+    agglo::tally::mark_bridged(i, j, Fn);  // for compute contact/forces ... contacts bridged
     scdata.has_force_update = true;
     addForce(Fn, en, i_forces, j_forces);
   }
@@ -391,7 +393,6 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     // i is local in the pair loop; j may be a ghost (counted by its owner)
     counts_[i][0] += 1.;
     if (j < nlocal_) counts_[j][0] += 1.;
-    agglo::tally::mark_bridged(i, j);  // for compute contact/forces ... contacts bridged
   }
   inline void countLost(int i, int j) { agglo::countPair(fix_counts_, 1, i, j, atom->nlocal); }
 

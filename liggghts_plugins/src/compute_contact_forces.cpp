@@ -16,30 +16,59 @@
 using namespace LAMMPS_NS;
 
 ComputeContactForces::ComputeContactForces(LAMMPS *lmp, int &iarg, int narg, char **arg)
-    : Compute(lmp, iarg, narg, arg), select_(TOUCHING), pair_(0), pass_step_(-1) {
+    : Compute(lmp, iarg, narg, arg), select_(TOUCHING), force_(TOTAL), part_(BOTH), pair_(0), pass_step_(-1) {
+  // keyword value pairs, each at most once, each value one of a list
+  struct Keyword {
+    const char *name;
+    int *target;
+    const char *const *values;
+    int nvalues;
+    const char *help;
+    bool seen;
+  };
+  static const char *const contacts[] = {"touching", "all", "bridged"};
+  static const char *const forces[] = {"total", "liquid"};
+  static const char *const parts[] = {"both", "compressive", "tensile"};
+  Keyword keywords[] = {
+      {"contacts", &select_, contacts, 3,
+       "touching: overlapping spheres only, all: every pair with a force, bridged: the pairs with a capillary bridge",
+       false},
+      {"force", &force_, forces, 2,
+       "total: the pair's whole force, liquid: the capillary bridge's own force (capillary + lubrication)", false},
+      {"part", &part_, parts, 3,
+       "both: every pair counted, compressive: pairs with f_n > 0 only, tensile: pairs with f_n < 0 only", false},
+  };
+  const int nkeywords = sizeof(keywords) / sizeof(keywords[0]);
+  char msg[400];
   while (iarg < narg) {
-    if (std::strcmp(arg[iarg], "contacts") == 0 && iarg + 1 < narg) {
-      if (std::strcmp(arg[iarg + 1], "touching") == 0)
-        select_ = TOUCHING;
-      else if (std::strcmp(arg[iarg + 1], "all") == 0)
-        select_ = ALL;
-      else if (std::strcmp(arg[iarg + 1], "bridged") == 0)
-        select_ = BRIDGED;
-      else {
-        char msg[256];
-        std::snprintf(msg, sizeof(msg),
-                      "compute contact/forces: contacts '%s' is not allowed (touching: overlapping spheres only, "
-                      "all: every pair with a force, bridged: the pairs with a capillary bridge)",
-                      arg[iarg + 1]);
-        error->all(FLERR, msg);
-      }
-      iarg += 2;
-    } else {
-      char msg[256];
+    int k = 0;
+    while (k < nkeywords && std::strcmp(arg[iarg], keywords[k].name) != 0) ++k;
+    if (k == nkeywords) {
       std::snprintf(msg, sizeof(msg),
-                    "compute contact/forces: unknown keyword '%s' (allowed: contacts touching|all|bridged)", arg[iarg]);
+                    "compute contact/forces: unknown keyword '%s' (allowed: contacts touching|all|bridged, "
+                    "force total|liquid, part both|compressive|tensile)",
+                    arg[iarg]);
       error->all(FLERR, msg);
     }
+    Keyword &kw = keywords[k];
+    if (kw.seen) {
+      std::snprintf(msg, sizeof(msg), "compute contact/forces: keyword '%s' is given twice", kw.name);
+      error->all(FLERR, msg);
+    }
+    kw.seen = true;
+    if (iarg + 1 >= narg) {
+      std::snprintf(msg, sizeof(msg), "compute contact/forces: keyword '%s' needs a value (%s)", kw.name, kw.help);
+      error->all(FLERR, msg);
+    }
+    int v = 0;
+    while (v < kw.nvalues && std::strcmp(arg[iarg + 1], kw.values[v]) != 0) ++v;
+    if (v == kw.nvalues) {
+      std::snprintf(msg, sizeof(msg), "compute contact/forces: %s '%s' is not allowed (%s)", kw.name, arg[iarg + 1],
+                    kw.help);
+      error->all(FLERR, msg);
+    }
+    *kw.target = v;
+    iarg += 2;
   }
   vector_flag = 1;
   size_vector = NV;
@@ -64,8 +93,8 @@ void ComputeContactForces::init() {
   if (!pair_)
     error->all(FLERR, "compute contact/forces: needs pair_style gran (it reads the pair forces of its force pass)");
   if (!atom->radius_flag) error->all(FLERR, "compute contact/forces: needs atoms with a radius (atom_style granular)");
-  if (select_ == BRIDGED && !agglo::tally::bridge_model && comm->me == 0)
-    error->warning(FLERR, "compute contact/forces: contacts bridged, but no bridge model is active (cohesion "
+  if ((select_ == BRIDGED || force_ == LIQUID) && !agglo::tally::bridge_model && comm->me == 0)
+    error->warning(FLERR, "compute contact/forces: contacts bridged or force liquid, but no bridge model is active (cohesion "
                           "richefeu/capillary/viscous with wet types and gamma_s or eta > 0): it counts no pair");
 }
 
@@ -77,7 +106,7 @@ void ComputeContactForces::begin_pass(const void *pair) {
 
 void ComputeContactForces::add_pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx,
                                     double fy, double fz, double delx, double dely, double delz,
-                                    bool bridged) {
+                                    bool bridged, double liquid_fn) {
   if (pair != pair_) return;
   const int *mask = atom->mask;
   if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
@@ -85,10 +114,18 @@ void ComputeContactForces::add_pair(const void *pair, int i, int j, int nlocal, 
   if (l <= 0.) return;
   if (select_ == TOUCHING && l >= atom->radius[i] + atom->radius[j]) return;
   if (select_ == BRIDGED && !bridged) return;
+  // force liquid: the bridge's own normal force; a pair without a bridge has none
+  if (force_ == LIQUID && !bridged) return;
+  const double nx = delx / l, ny = dely / l, nz = delz / l;
+  if (force_ == LIQUID) {
+    fx = liquid_fn * nx;
+    fy = liquid_fn * ny;
+    fz = liquid_fn * nz;
+  }
+  const double fn = fx * nx + fy * ny + fz * nz;
+  if ((part_ == COMPRESSIVE && !(fn > 0.)) || (part_ == TENSILE && !(fn < 0.))) return;
   // newton off: a pair with a ghost is computed on both ranks, each counts half
   const double w = (newton_pair || j < nlocal) ? 1. : 0.5;
-  const double nx = delx / l, ny = dely / l, nz = delz / l;
-  const double fn = fx * nx + fy * ny + fz * nz;
   const double tx = fx - fn * nx, ty = fy - fn * ny, tz = fz - fn * nz;
   sums_[0] += w;
   sums_[1] += w * fn;

@@ -1,4 +1,5 @@
-/* compute ID group contact/forces [contacts touching|all|bridged]
+/* compute ID group contact/forces [contacts touching|all|bridged] [force total|liquid]
+ *                                 [part both|compressive|tensile]
  *
  * Mean normal and tangential force of the particle pairs of the pair style
  * (pair_style gran), taken inside the force pass that the integrator uses:
@@ -10,7 +11,11 @@
  * a distance are left out); `contacts all` counts every pair with a force;
  * `contacts bridged` the pairs that carry a capillary bridge of
  * richefeu/capillary/viscous (touching or not: seed 003 Eq. 11's capillary
- * bonds).
+ * bonds).  `force liquid` takes, in place of the pair's whole force, the
+ * normal force of its capillary bridge alone (capillary + lubrication of
+ * richefeu/capillary/viscous; pairs without a bridge are left out);
+ * `part compressive` (`tensile`) counts only the pairs whose counted force
+ * has f_n > 0 (< 0).  Each keyword at most once.
  *
  * Global vector:
  *   [1] N     number of pairs counted (extensive)
@@ -50,12 +55,14 @@ class ComputeContactForces : public Compute {
   // called by the interposed Pair::ev_setup / Pair::ev_tally_xyz
   void begin_pass(const void *pair);
   void add_pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz,
-                double delx, double dely, double delz, bool bridged);
+                double delx, double dely, double delz, bool bridged, double liquid_fn);
 
  private:
-  enum { TOUCHING, ALL, BRIDGED };
+  enum { TOUCHING, ALL, BRIDGED };    // contacts (the order of the keyword's values)
+  enum { TOTAL, LIQUID };             // force
+  enum { BOTH, COMPRESSIVE, TENSILE };  // part
   static const int NV = 12;
-  int select_;
+  int select_, force_, part_;
   const void *pair_;
   bigint pass_step_;
   double sums_[NV];

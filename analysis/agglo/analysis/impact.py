@@ -31,8 +31,17 @@ TIMESERIES_COLUMNS = [
     "ke_rot",
     "vn_bonds",
     "vn_all",
+    "W_zz_liquid",
+    "W_zz_compressive",
 ]
-STRESS_PAIRS = ("bonds", "all")
+# sigma_zz_series readings -> the time-series column they divide by V_a
+STRESS_COLUMNS = {
+    "bonds": "W_zz_bonds",
+    "all": "W_zz",
+    "liquid": "W_zz_liquid",
+    "compressive": "W_zz_compressive",
+}
+STRESS_PAIRS = tuple(STRESS_COLUMNS)
 PEAK_READINGS = ("largest", "around_peak")
 PAIR_COLUMNS = ["z_i", "z_j", "id_i", "id_j", "fz"]
 
@@ -55,14 +64,18 @@ def sigma_zz_series(series: pd.DataFrame, volume: float, pairs: str = "bonds") -
     Parameters
     ----------
     series : pandas.DataFrame
-        The deck's time series: ``t`` and ``W_zz_bonds`` (``pairs="bonds"``)
-        or ``W_zz`` (``pairs="all"``).
+        The deck's time series: ``t`` and the column of the reading
+        (``STRESS_COLUMNS``: ``W_zz_bonds``, ``W_zz``, ``W_zz_liquid``,
+        ``W_zz_compressive``).
     volume : float
         Agglomerate volume V_a [m^3].
-    pairs : {"bonds", "all"}
+    pairs : {"bonds", "all", "liquid", "compressive"}
         ``bonds``: the pairs that carry a capillary bridge at the step (the
-        paper's N_b capillary bonds); ``all``: every interacting pair
-        (bridges and contacts without a bridge).
+        paper's N_b capillary bonds), their whole force; ``all``: every
+        interacting pair (bridges and contacts without a bridge);
+        ``liquid``: the bonds, each with its bridge's own force (capillary
+        and lubrication, no contact force); ``compressive``: the bonds whose
+        force is repulsive.
 
     Returns
     -------
@@ -73,7 +86,7 @@ def sigma_zz_series(series: pd.DataFrame, volume: float, pairs: str = "bonds") -
         raise ValueError(f"volume = {volume!r} m^3 is not allowed: it must be > 0")
     if pairs not in STRESS_PAIRS:
         raise ValueError(f"pairs = {pairs!r} is not allowed: one of {STRESS_PAIRS}")
-    column = "W_zz_bonds" if pairs == "bonds" else "W_zz"
+    column = STRESS_COLUMNS[pairs]
     if column not in series:
         raise ValueError(
             f"the time series has no {column} column (written by an impact deck before it existed)"
@@ -310,15 +323,19 @@ def summarize(
     """One-row summary of an impact run.
 
     Columns: ``v_i t_i D0 D_stop_over_D0 D_stop_all_over_D0 deposit_fraction Z_lost sigma_p sigma_p_std sigma_c
-    sigma_p_over_sigma_c N_b_peak sigma_p_all_pairs sigma_p_around_peak gdot
+    sigma_p_over_sigma_c N_b_peak sigma_p_all_pairs sigma_p_around_peak sigma_p_liquid
+    sigma_p_compressive height_at_peak_over_H0 gdot
     Ca St I_CS``.  ``Z_lost`` counts the bridges lost since the drop
     started, per particle (each lost bridge counts for both particles, as a
     lost coordination); ``gdot = v_i / D0``.  ``sigma_p`` is seed 003's
     reading: Eq. 11 over the capillary bonds present at each sample (``W_zz_bonds``),
     the mean of the five largest samples; ``N_b_peak`` the bonds at the
     largest; ``sigma_p_all_pairs`` the same over every interacting pair and
-    ``sigma_p_around_peak`` the five samples around the largest in time.
-    Series written before ``W_zz_bonds`` existed use every pair (``W_zz``),
+    ``sigma_p_around_peak`` the five samples around the largest in time;
+    ``sigma_p_liquid`` over the bonds with their bridges' own forces,
+    ``sigma_p_compressive`` over the bonds in compression only, and
+    ``height_at_peak_over_H0`` the agglomerate's height at the largest sample
+    over that at release.  Series written before ``W_zz_bonds`` existed use every pair (``W_zz``),
     or ``pairs`` (an end-of-step pair pass) before ``W_zz`` existed.
 
     With ``reach`` (the rupture distance), D_0 and D_stop are the heights of
@@ -354,6 +371,17 @@ def summarize(
     s_p_around, _ = peak_strength(stress, reading="around_peak")
     k_peak = int(np.argmax(stress["sigma_zz"].to_numpy()))
     n_b_peak = float(series["N_b"].iloc[k_peak]) if "N_b" in series else float("nan")
+    # other readings of Eq. 11 (NaN for series written before their columns existed)
+    extra = {
+        f"sigma_p_{name}": peak_strength(sigma_zz_series(series, volume, name))[0]
+        if STRESS_COLUMNS[name] in series
+        else float("nan")
+        for name in ("liquid", "compressive")
+    }
+    # the agglomerate's height at the peak sample over its height at release (V_a is the
+    # initial volume; the height bounds how much a current volume could differ)
+    height = (series["z_top"] - series["z_low"]).to_numpy()
+    extra["height_at_peak_over_H0"] = float(height[k_peak] / height[0])
     s_c = float(cohesive_stress(gamma, d_mean))
     gdot = v_i / d0
     ca = float(capillary_number(eta, gdot, d_mean, gamma))
@@ -375,6 +403,7 @@ def summarize(
                 "N_b_peak": n_b_peak,
                 "sigma_p_all_pairs": s_p_all,
                 "sigma_p_around_peak": s_p_around,
+                **extra,
                 "gdot": gdot,
                 "Ca": ca,
                 "St": st,

@@ -255,7 +255,9 @@ def run_point(
         summary.insert(0, key, float(value))
     summary["wall_seconds"] = time.time() - start
     stress = obs.sigma_zz_series(series, float(agg["volume"]), "bonds")
-    stress["sigma_zz_all_pairs"] = obs.sigma_zz_series(series, float(agg["volume"]), "all")["sigma_zz"]
+    for name in ("all", "liquid", "compressive"):
+        column = "sigma_zz_all_pairs" if name == "all" else f"sigma_zz_{name}"
+        stress[column] = obs.sigma_zz_series(series, float(agg["volume"]), name)["sigma_zz"]
     stress.insert(0, "step", np.rint(stress["t"] / params["dt"]).astype(int))
     if pairs is not None:  # the end-of-step pass, for comparison
         from_pairs = obs.sigma_zz(pairs, float(agg["volume"])).rename(columns={"sigma_zz": "sigma_zz_pairs"})
