@@ -26,7 +26,7 @@ import yaml
 
 from agglo import validation
 from agglo.scenes import impact as sc
-from agglo.workflow import atomic_write_csv
+from agglo.workflow import atomic_write_csv, atomic_write_text
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "benchmarks" / "impact_ladder.yaml"
@@ -98,6 +98,7 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=1, help="runs at a time")
     parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
     parser.add_argument("--sizes", default="", help="comma-separated subset of the config's sizes")
+    parser.add_argument("--tables-only", action="store_true", help="rewrite the tables and figure from --work")
     args = parser.parse_args()
     cfg = yaml.safe_load(Path(args.config).read_text())
     all_sizes = [int(n) for n in cfg["sizes"]]
@@ -105,7 +106,7 @@ def main() -> None:
     points = [{k: float(v) for k, v in p.items()} for p in cfg["points"]]
     work = Path(args.work)
     engine = {"timeout_s": 14400, "mpi_ranks": args.ranks}
-    for n in sizes:
+    for n in [] if args.tables_only else sizes:
         agg = work / f"n{n}" / "agglomerate"
         if not (agg / "generator.json").exists():
             agg.mkdir(parents=True, exist_ok=True)
@@ -117,6 +118,12 @@ def main() -> None:
                 write_table(work, all_sizes, points)
     table = write_table(work, all_sizes, points)
     print(table.to_string(index=False))
+    if table["n"].nunique() >= 2:
+        repro = validation.impact_ladder_reproduction(table)
+        atomic_write_csv(TABLE.with_name("reproduction.csv"), repro)
+        atomic_write_text(TABLE.with_name("reproduction.md"), validation.impact_ladder_markdown(repro) + "\n")
+        validation.impact_ladder_figure(table, TABLE.with_name("impact_ladder.png"))
+        print(validation.impact_ladder_markdown(repro))
 
 
 if __name__ == "__main__":

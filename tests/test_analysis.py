@@ -342,3 +342,38 @@ def test_erosion_window_of_a_fast_erosion() -> None:
     assert erosion_window_start(t, 0.5 * t, 0.3, 0.3, c_max=0.6) == 0.3
     with pytest.raises(ValueError, match="first samples"):
         erosion_window_start(t, np.where(t > 0.005, 1.0, 0.0), 0.3, 0.3, c_max=0.6)
+
+
+def test_size_ladder_extrapolation_recovers_a_finite_size_law() -> None:
+    """y = y_inf + b N^(-1/3) on four sizes (two points, unequal laws): the fit returns b and
+    y at 31,470 exactly; with a perturbation the prediction's error is the textbook
+    sqrt(x0^T cov x0) of the straight-line fit; I_CS ~ 1/D_0 ~ N^(-1/3) is carried exactly."""
+    from agglo.analysis.impact import size_ladder_extrapolation
+
+    n = np.array([1000.0, 2000.0, 4000.0, 8000.0])
+    rows = []
+    for gamma, y_inf, b in ((1.0, 0.3, 4.0), (14.4, 0.9, -1.5)):
+        y = y_inf + b * n ** (-1.0 / 3.0)
+        for k in range(4):
+            rows.append(
+                {"n": n[k], "gamma": gamma, "eta": 0.01, "v0": 3.0, "I_CS": 0.2 * (1000 / n[k]) ** (1 / 3),
+                 "sigma_p_over_sigma_c": y[k], "D_stop_over_D0": y[k] + (0.01 if k == 1 else 0.0), "Z_lost": np.nan}
+            )
+    out = size_ladder_extrapolation(pd.DataFrame(rows), 31470.0)
+    exact = out[out["observable"] == "sigma_p_over_sigma_c"].set_index("gamma")
+    for gamma, y_inf, b in ((1.0, 0.3, 4.0), (14.4, 0.9, -1.5)):
+        assert exact.loc[gamma, "slope"] == pytest.approx(b, rel=1e-10)
+        assert exact.loc[gamma, "extrapolated"] == pytest.approx(y_inf + b * 31470 ** (-1 / 3), rel=1e-10)
+        assert exact.loc[gamma, "stderr"] == pytest.approx(0.0, abs=1e-10)
+        assert exact.loc[gamma, "I_CS_target"] == pytest.approx(0.2 * (1000 / 31470) ** (1 / 3), rel=1e-12)
+    noisy = out[out["observable"] == "D_stop_over_D0"].iloc[0]
+    x = n ** (-1.0 / 3.0)
+    y = 0.3 + 4.0 * x + np.array([0.0, 0.01, 0.0, 0.0])
+    a_mat = np.column_stack([np.ones(4), x])
+    coef = np.linalg.lstsq(a_mat, y, rcond=None)[0]
+    s2 = float(np.sum((y - a_mat @ coef) ** 2)) / 2
+    x0 = np.array([1.0, 31470 ** (-1 / 3)])
+    assert noisy["stderr"] == pytest.approx(np.sqrt(s2 * x0 @ np.linalg.inv(a_mat.T @ a_mat) @ x0), rel=1e-10)
+    assert out[out["observable"] == "Z_lost"]["extrapolated"].isna().all()  # no finite value, none
+    with pytest.raises(ValueError, match="target_n"):
+        size_ladder_extrapolation(pd.DataFrame(rows), 0.0)

@@ -121,3 +121,56 @@ def test_property_in_the_wrong_style_is_named(
     assert res.returncode != 0 and message, res.output[-1500:]
     for w in words:
         assert w in message, message
+
+
+GOOD_PAIR = f"{WET} bridge_formation initial lubrication stable"
+
+
+@pytest.mark.parametrize(
+    "line, words",
+    [
+        ("fix b all bond/bpm file bonds.txt every 1.5", ["every = 1.5 is not allowed"]),
+        ("fix b all bond/bpm file bonds.txt every 2x", ["every = 2x is not allowed"]),
+        ("fix b all bond/bpm file bonds.txt every 10 every 20", ["'every' is given twice"]),
+        ("fix dt all check/timestep/agglo fraction 0.5x", ["fraction 0.5x is not allowed"]),
+        ("fix dt all check/timestep/agglo fraction nan", ["fraction nan is not allowed"]),
+        ("fix dt all check/timestep/agglo vmax abc", ["vmax abc is not allowed"]),
+        ("fix dt all check/timestep/agglo vmax 0", ["vmax 0 is not allowed"]),
+        ("fix dt all check/timestep/agglo vmax inf", ["vmax inf is not allowed"]),
+        ("fix dt all check/timestep/agglo vmax 1e999", ["vmax 1e999 is not allowed"]),
+        ("fix dt all check/timestep/agglo error no error yes", ["keyword error is given twice"]),
+        ("compute c all contact/forces force", ["keyword 'force' needs a value"]),
+        ("compute c all contact/forces force solid", ["force 'solid' is not allowed", "liquid"]),
+        ("compute c all contact/forces part compressive part tensile", ["keyword 'part' is given twice"]),
+        ("compute c all contact/forces contacts bridges", ["contacts 'bridges' is not allowed"]),
+    ],
+    ids=lambda v: v if isinstance(v, str) else None,
+)
+def test_fix_and_compute_keywords_are_parsed_strictly(
+    tmp_path: Path, agglo_launcher: Path, line: str, words: list[str]
+) -> None:
+    """A value with trailing characters was read as its leading number (`every 1.5` as 1,
+    `fraction 0.5x` as 0.5), a non-number or 0 as `vmax` made the Hertz rows of the advisor
+    vanish; a repeated keyword took its last value.  Each now stops before the first step."""
+    deck = DECK.format(extra=GOOD_PAIR).replace("run 1", f"{line}\nrun 1")
+    (tmp_path / "in.bad").write_text(deck)
+    res = run_deck(tmp_path / "in.bad", tmp_path, {}, timeout=60, check=False)
+    message = res.error_message()
+    assert res.returncode != 0 and message, res.output[-1500:]
+    assert "Step" not in res.output  # stopped before the run's first thermo line
+    for w in words:
+        assert w in message, message
+
+
+def test_lost_atoms_left_at_the_default_are_warned_about(tmp_path: Path, agglo_launcher: Path) -> None:
+    """LIGGGHTS 3.8 drops atoms that leave a fixed box without a word; a deck with a project
+    model that keeps that default gets one warning saying how to switch it, a deck with
+    `thermo_modify lost error` none."""
+    deck = DECK.format(extra=GOOD_PAIR)
+    (tmp_path / "in.default").write_text(deck)
+    res = run_deck(tmp_path / "in.default", tmp_path, {}, timeout=60, check=False)
+    assert res.returncode == 0, res.output[-1500:]
+    assert res.output.count("thermo_modify lost ignore") == 1 and "thermo_modify lost error" in res.output
+    (tmp_path / "in.error").write_text(deck.replace("timestep", "thermo_modify lost error\ntimestep"))
+    res = run_deck(tmp_path / "in.error", tmp_path, {}, timeout=60, check=False)
+    assert res.returncode == 0 and "lost ignore" not in res.output, res.output[-1500:]

@@ -237,3 +237,130 @@ def validate(scene: str, cores: int | None = None, dest: str | Path | None = Non
     for path in collect(scene, results, dest or default):
         print(f"validation: {path}")
     return 0
+
+
+SEED_IMPACT_N = 31470  # spheres of seed 003's agglomerate
+
+
+def impact_published(observable: str, i_cs: float) -> float:
+    """Seed 003's fitted curve of an observable at ``i_cs``: Eq. 14 for sigma_p/sigma_c, Eq. 15
+    for D_stop/D_0; NaN for Z_lost (the seed shows it in Figs. 10 and 15 only)."""
+    from .analysis import fitting
+
+    if observable == "sigma_p_over_sigma_c":
+        p = fitting.PUBLISHED["impact_strength"]
+        return float(fitting.quadratic(i_cs, p["a"], p["b"], p["c"]))
+    if observable == "D_stop_over_D0":
+        p = fitting.PUBLISHED["impact_deposit"]
+        return float(fitting.inverse_power(i_cs, p["d"], p["n"]))
+    return float("nan")
+
+
+def impact_ladder_reproduction(ladder: pd.DataFrame, target_n: float = SEED_IMPACT_N) -> pd.DataFrame:
+    """The size ladder against seed 003: per point and observable, the largest run at its own
+    I_CS and the value carried to the seed's size (:func:`agglo.analysis.impact.size_ladder_extrapolation`)
+    at the I_CS it has there, each with the published curve and the ratio."""
+    from .analysis.impact import size_ladder_extrapolation
+
+    out = size_ladder_extrapolation(ladder, target_n)
+    largest = ladder.sort_values("n").groupby(["gamma", "eta", "v0"], sort=False).tail(1).set_index(
+        ["gamma", "eta", "v0"]
+    )
+    rows = []
+    for r in out.itertuples():
+        big = largest.loc[(r.gamma, r.eta, r.v0)]
+        pub_big = impact_published(r.observable, float(big["I_CS"]))
+        pub_target = impact_published(r.observable, r.I_CS_target)
+        rows.append(
+            {
+                "gamma": r.gamma,
+                "eta": r.eta,
+                "v0": r.v0,
+                "observable": r.observable,
+                "largest_n": r.largest_n,
+                "I_CS_largest": float(big["I_CS"]),
+                "measured_largest": r.at_largest,
+                "published_largest": pub_big,
+                "ratio_largest": r.at_largest / pub_big,
+                "sizes": r.sizes,
+                "I_CS_seed": r.I_CS_target,
+                "extrapolated": r.extrapolated,
+                "stderr": r.stderr,
+                "published_seed": pub_target,
+                "ratio_seed": r.extrapolated / pub_target,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def impact_ladder_markdown(table: pd.DataFrame) -> str:
+    """:func:`impact_ladder_reproduction` as a markdown table (published, measured, ratio)."""
+    names = {"sigma_p_over_sigma_c": "σ_p/σ_c", "D_stop_over_D0": "D_stop/D_0", "Z_lost": "Z_lost"}
+    head = (
+        "| γ_s, η, v0 | quantity | largest run: N, I_CS | measured | published | ratio "
+        "| at 31,470 (sizes): I_CS | carried to 31,470 | published | ratio |\n"
+        "|---|---|---|---|---|---|---|---|---|---|"
+    )
+
+    def num(v: float, fmt: str = ".3g") -> str:
+        return "–" if not np.isfinite(v) else format(v, fmt)
+
+    rows = []
+    for r in table.itertuples():
+        err = "" if not np.isfinite(r.stderr) else f" ± {r.stderr:.2g}"
+        rows.append(
+            f"| {r.gamma:g} N/m, {1e3 * r.eta:g} mPa s, {r.v0:g} m/s | {names.get(r.observable, r.observable)} "
+            f"| {r.largest_n:.0f}, {r.I_CS_largest:.3g} | {num(r.measured_largest)} | {num(r.published_largest)} "
+            f"| {num(r.ratio_largest)} | ({r.sizes}) {r.I_CS_seed:.3g} | {num(r.extrapolated)}{err} "
+            f"| {num(r.published_seed)} | {num(r.ratio_seed)} |"
+        )
+    return "\n".join([head, *rows])
+
+
+def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float = SEED_IMPACT_N) -> Path:
+    """Each observable of the size ladder against N (one colour per point), the fit
+    y = y_inf + b N^(-1/3) carried to ``target_n``, and seed 003's curves at each run's I_CS
+    (open markers, dashed) and at the seed's size (star)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .analysis.impact import LADDER_OBSERVABLES, size_ladder_extrapolation
+
+    names = {"sigma_p_over_sigma_c": "σ_p/σ_c", "D_stop_over_D0": "D_stop/D_0", "Z_lost": "Z_lost"}
+    fits = size_ladder_extrapolation(ladder, target_n)
+    fig, axes = plt.subplots(1, len(LADDER_OBSERVABLES), figsize=(4.2 * len(LADDER_OBSERVABLES), 3.8))
+    grid = np.geomspace(ladder["n"].min(), target_n, 50)
+    for k, ((point, runs), colour) in enumerate(
+        zip(ladder.groupby(["gamma", "eta", "v0"], sort=False), plt.rcParams["axes.prop_cycle"].by_key()["color"])
+    ):
+        runs = runs.sort_values("n")
+        label = f"γ_s {point[0]:g}, η {1e3 * point[1]:g} mPa s, v0 {point[2]:g}"
+        for ax, name in zip(axes, LADDER_OBSERVABLES):
+            ax.plot(runs["n"], runs[name], "o-", color=colour, label=label if name == LADDER_OBSERVABLES[0] else None)
+            fit = fits[(fits["observable"] == name) & (fits["gamma"] == point[0]) & (fits["eta"] == point[1])
+                       & (fits["v0"] == point[2])].iloc[0]
+            if np.isfinite(fit["extrapolated"]):
+                intercept = fit["extrapolated"] - fit["slope"] * target_n ** (-1 / 3)
+                ax.plot(grid, intercept + fit["slope"] * grid ** (-1 / 3), ":", color=colour)
+            published = [impact_published(name, i) for i in runs["I_CS"]]
+            if np.isfinite(published).any():
+                ax.plot(runs["n"], published, "s--", mfc="none", color=colour, alpha=0.7)
+                ax.plot([target_n], [impact_published(name, fit["I_CS_target"])], "*", ms=11, color=colour)
+    for ax, name in zip(axes, LADDER_OBSERVABLES):
+        ax.set_xscale("log")
+        ax.axvline(target_n, color="0.6", lw=0.8)
+        ax.set_xlabel("particles N")
+        ax.set_ylabel(names[name])
+        if name == "sigma_p_over_sigma_c":
+            ax.set_yscale("log")
+    axes[0].legend(fontsize=7)
+    fig.suptitle("impact size ladder: runs (●), fit to 31,470 (dotted), seed 003 Eqs. 14–15 (□ at each run's I_CS, ★ at 31,470)",
+                 fontsize=9)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

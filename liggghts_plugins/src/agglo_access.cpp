@@ -6,6 +6,7 @@
 #include "settings.h"
 #include "output.h"
 #include "pointers.h"
+#include "thermo.h"
 #include "agglo_access.h"
 
 namespace agglo {
@@ -29,6 +30,11 @@ struct OutputRestartFlag {
 template struct Steal<PointersLmp, &LAMMPS_NS::Pointers::lmp>;
 template struct Steal<OutputNextRestart, &LAMMPS_NS::Output::next_restart>;
 template struct Steal<OutputRestartFlag, &LAMMPS_NS::Output::restart_flag>;
+struct ThermoLostFlag {
+  typedef int LAMMPS_NS::Thermo::*type;
+  friend type get(ThermoLostFlag);
+};
+template struct Steal<ThermoLostFlag, &LAMMPS_NS::Thermo::lostflag>;
 
 FixMap *fix_map(LAMMPS_NS::Modify *modify) { return modify->*get(ModifyFixMap()); }
 ComputeMap *compute_map(LAMMPS_NS::Modify *modify) { return modify->*get(ModifyComputeMap()); }
@@ -36,6 +42,10 @@ SettingMap *setting_map(::Settings *settings) { return &(settings->*get(Settings
 LAMMPS_NS::LAMMPS *lmp_of(LAMMPS_NS::Pointers *object) { return object->*get(PointersLmp()); }
 bool restart_due(LAMMPS_NS::Output *output, long long step) {
   return (output->*get(OutputRestartFlag())) && step == output->*get(OutputNextRestart());
+}
+bool lost_is_error(LAMMPS_NS::Output *output) {
+  enum { IGNORE, WARN, ERROR };  // Thermo's values of lostflag (thermo.cpp)
+  return output && output->thermo && output->thermo->*get(ThermoLostFlag()) == ERROR;
 }
 }  // namespace access
 }  // namespace agglo

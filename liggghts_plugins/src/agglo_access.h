@@ -60,6 +60,8 @@ SettingMap *setting_map(::Settings *settings);
 LAMMPS_NS::LAMMPS *lmp_of(LAMMPS_NS::Pointers *object);
 // whether a restart file is written at the end of this step (`restart N` during a run)
 bool restart_due(LAMMPS_NS::Output *output, long long step);
+// whether thermo_modify lost is `error` (LIGGGHTS' default `ignore` drops atoms that leave the box)
+bool lost_is_error(LAMMPS_NS::Output *output);
 
 }  // namespace access
 }  // namespace agglo

@@ -33,8 +33,29 @@
 #include "fix_property_global.h"
 #include "lammps.h"
 #include "modify.h"
+#include "output.h"
+#include "comm.h"
+#include "agglo_access.h"
 
 namespace agglo {
+
+/* A deck that keeps LIGGGHTS' default `thermo_modify lost ignore` loses the
+ * atoms of an unstable run without a word (they leave a fixed box and the
+ * run ends "fine"): one warning per LAMMPS instance, from the first project
+ * model or fix that initialises, saying how to switch it. */
+inline void warnLostAtoms(LAMMPS_NS::LAMMPS *lmp, const char *caller) {
+  static LAMMPS_NS::LAMMPS *warned = 0;
+  if (warned == lmp || agglo::access::lost_is_error(lmp->output)) return;
+  warned = lmp;
+  if (lmp->comm->me != 0) return;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "%s: atoms that leave the box are dropped without an error (LIGGGHTS' default thermo_modify lost "
+                "ignore), so an unstable run can end without a word; add 'thermo_modify lost error' after the "
+                "thermo_style line",
+                caller);
+  lmp->error->warning(FLERR, msg);
+}
 
 inline void addNormalForce(double Fn, const double *en, LIGGGHTS::ContactModels::ForceData &i_forces,
                            LIGGGHTS::ContactModels::ForceData &j_forces) {

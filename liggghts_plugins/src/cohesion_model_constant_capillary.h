@@ -71,6 +71,7 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
   }
 
   void connectToProperties(PropertyRegistry &) {
+    agglo::warnLostAtoms(lmp, "cohesion model constant/capillary");
     if (is_wall_) {
       if (comm->me == 0)
         error->warning(FLERR, "cohesion model constant/capillary: walls are dry, a wall/gran with this model gets "

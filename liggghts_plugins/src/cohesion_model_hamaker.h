@@ -66,6 +66,7 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
   void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
   void connectToProperties(PropertyRegistry &) {
+    agglo::warnLostAtoms(lmp, "cohesion model hamaker");
     if (is_wall_) {
       if (comm->me == 0)
         error->warning(FLERR, "cohesion model hamaker: walls do not attract, a wall/gran with this model gets the "

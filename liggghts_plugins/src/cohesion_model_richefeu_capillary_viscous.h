@@ -103,6 +103,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   }
 
   void connectToProperties(PropertyRegistry &) {
+    agglo::warnLostAtoms(lmp, "cohesion model richefeu/capillary/viscous");
     if (is_wall_) {
       if (comm->me == 0)
         error->warning(FLERR, "cohesion model richefeu/capillary/viscous: walls are dry, a wall/gran with this "

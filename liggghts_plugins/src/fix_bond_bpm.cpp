@@ -1,6 +1,8 @@
 #include <mpi.h>
 #include "fix_bond_bpm.h"
 
+#include "agglo_parse.h"
+
 #include "agglo_model_support.h"
 
 #include <algorithm>
@@ -64,17 +66,29 @@ FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "fix bond/bpm needs finite-size spheres with mass (atom_style granular or sphere)");
   if (!atom->tag_enable || !atom->map_style)
     error->all(FLERR, "fix bond/bpm needs atom ids and an atom map (atom_modify map array)");
+  bool seen_file = false, seen_out = false, seen_every = false;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg) {
       snprintf(msg, sizeof msg, "fix bond/bpm: keyword '%s' needs a value", arg[iarg]);
       error->all(FLERR, msg);
     }
+    bool *seen = !std::strcmp(arg[iarg], "file")    ? &seen_file
+                 : !std::strcmp(arg[iarg], "out")   ? &seen_out
+                 : !std::strcmp(arg[iarg], "every") ? &seen_every
+                                                    : 0;
+    if (seen && *seen) {
+      snprintf(msg, sizeof msg, "fix bond/bpm: keyword '%s' is given twice", arg[iarg]);
+      error->all(FLERR, msg);
+    }
+    if (seen) *seen = true;
     if (!std::strcmp(arg[iarg], "file"))
       file_ = arg[iarg + 1];
     else if (!std::strcmp(arg[iarg], "out"))
       out_ = arg[iarg + 1];
     else if (!std::strcmp(arg[iarg], "every")) {
-      every_ = std::atoi(arg[iarg + 1]);
+      long every = 0;
+      if (!agglo::parseInteger(arg[iarg + 1], every) || every < 1 || every > 2147483647L) every = 0;
+      every_ = static_cast<int>(every);
       if (every_ < 1) {
         snprintf(msg, sizeof msg, "fix bond/bpm: every = %s is not allowed (a number of steps >= 1)", arg[iarg + 1]);
         error->all(FLERR, msg);
@@ -315,7 +329,10 @@ void FixBondBPM::readProperties() {
   }
 }
 
-void FixBondBPM::init() { readProperties(); }
+void FixBondBPM::init() {
+  agglo::warnLostAtoms(lmp, "fix bond/bpm");
+  readProperties();
+}
 
 void FixBondBPM::setup(int vflag) {
   virialSetup(vflag);

@@ -1,6 +1,8 @@
 #include <mpi.h>
 #include "fix_check_timestep_agglo.h"
 
+#include "agglo_parse.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -40,15 +42,26 @@ std::string typePair(int i, int j) {
 FixCheckTimestepAgglo::FixCheckTimestepAgglo(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), fraction_(0.2), vmax_(-1.), error_(true) {
   char msg[256];
+  bool seen_fraction = false, seen_error = false, seen_vmax = false;
   for (int a = 3; a < narg; a += 2) {
     if (a + 1 >= narg) {
       std::snprintf(msg, sizeof msg, "%s: keyword %s needs a value", CALLER, arg[a]);
       error->all(FLERR, msg);
     }
+    bool *seen = std::strcmp(arg[a], "fraction") == 0 ? &seen_fraction
+                 : std::strcmp(arg[a], "error") == 0  ? &seen_error
+                 : std::strcmp(arg[a], "vmax") == 0   ? &seen_vmax
+                                                      : 0;
+    if (seen && *seen) {
+      std::snprintf(msg, sizeof msg, "%s: keyword %s is given twice", CALLER, arg[a]);
+      error->all(FLERR, msg);
+    }
+    if (seen) *seen = true;
     if (std::strcmp(arg[a], "fraction") == 0) {
-      fraction_ = std::atof(arg[a + 1]);
+      if (!agglo::parseFinite(arg[a + 1], fraction_)) fraction_ = -1.;
       if (!(fraction_ > 0. && fraction_ <= 1.)) {
-        std::snprintf(msg, sizeof msg, "%s: fraction %s is not allowed (0 < fraction <= 1)", CALLER, arg[a + 1]);
+        std::snprintf(msg, sizeof msg, "%s: fraction %s is not allowed (a number, 0 < fraction <= 1)", CALLER,
+                      arg[a + 1]);
         error->all(FLERR, msg);
       }
     } else if (std::strcmp(arg[a], "error") == 0) {
@@ -58,9 +71,9 @@ FixCheckTimestepAgglo::FixCheckTimestepAgglo(LAMMPS *lmp, int narg, char **arg)
       }
       error_ = std::strcmp(arg[a + 1], "yes") == 0;
     } else if (std::strcmp(arg[a], "vmax") == 0) {
-      vmax_ = std::atof(arg[a + 1]);
-      if (!(vmax_ >= 0.)) {
-        std::snprintf(msg, sizeof msg, "%s: vmax %s is not allowed (>= 0 m/s)", CALLER, arg[a + 1]);
+      if (!agglo::parseFinite(arg[a + 1], vmax_)) vmax_ = -1.;
+      if (!(vmax_ > 0.)) {
+        std::snprintf(msg, sizeof msg, "%s: vmax %s is not allowed (a finite speed > 0 m/s)", CALLER, arg[a + 1]);
         error->all(FLERR, msg);
       }
     } else {

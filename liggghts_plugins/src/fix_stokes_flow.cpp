@@ -1,6 +1,8 @@
 #include <mpi.h>
 #include "fix_stokes_flow.h"
 
+#include "agglo_model_support.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -173,6 +175,7 @@ int FixStokesFlow::setmask() {
 }
 
 void FixStokesFlow::init() {
+  agglo::warnLostAtoms(lmp, "fix stokes/flow");
   char msg[640];
   Param *params[2] = {&eta_, &gdot_};
   const char *names[2] = {"eta", "gdot"};

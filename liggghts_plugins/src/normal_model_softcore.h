@@ -52,6 +52,7 @@ class NormalModel<SOFTCORE> : public NormalModelBase {
   inline double stressStrainExponent() { return 0.5; }
 
   void connectToProperties(PropertyRegistry &) {
+    agglo::warnLostAtoms(lmp, "model softcore");
     char msg[512];
     ntypes_ = atom->ntypes;
     FixPropertyGlobal *fix = static_cast<FixPropertyGlobal *>(modify->find_fix_property(

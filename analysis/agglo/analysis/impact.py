@@ -411,3 +411,72 @@ def summarize(
             }
         ]
     )
+
+
+LADDER_OBSERVABLES = ("sigma_p_over_sigma_c", "D_stop_over_D0", "Z_lost")
+
+
+def size_ladder_extrapolation(
+    ladder: pd.DataFrame,
+    target_n: float,
+    observables: tuple[str, ...] = LADDER_OBSERVABLES,
+    point: tuple[str, ...] = ("gamma", "eta", "v0"),
+) -> pd.DataFrame:
+    """Each observable of a size ladder carried to ``target_n`` particles, point by point.
+
+    At fixed (gamma_s, eta, v0) an observable y is fitted by least squares as
+    ``y = y_inf + b N^(-1/3)`` over the ladder's sizes (a finite-size term
+    that scales as d/D_0, the surface's share of the agglomerate; D_0 grows
+    as N^(1/3)), and evaluated at ``target_n`` with the standard error of
+    that prediction.  I_CS is carried the same way, as ``I_CS ~ 1/D_0``:
+    ``I_CS(target) = I_CS(N) (N/target)^(1/3)`` averaged over the sizes.
+
+    Parameters
+    ----------
+    ladder : pandas.DataFrame
+        One row per run: ``n``, the ``point`` columns, ``I_CS`` and the ``observables``.
+    target_n : float
+        Particles of the agglomerate to carry the values to (seed 003: 31,470).
+    observables : tuple of str
+        Columns to carry.
+    point : tuple of str
+        Columns that identify a point.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per point and observable: the point, ``observable``, ``sizes``
+        (runs used), ``largest_n``, ``at_largest`` (the value of the largest
+        run), ``slope`` (b), ``extrapolated``, ``stderr`` (NaN with two
+        sizes: no residual left), ``I_CS_target``.
+    """
+    if target_n <= 0:
+        raise ValueError(f"target_n = {target_n!r} is not allowed: it must be > 0")
+    rows = []
+    for key, runs in ladder.groupby(list(point), sort=False):
+        runs = runs.sort_values("n")
+        x = runs["n"].to_numpy(dtype=float) ** (-1.0 / 3.0)
+        i_cs = float(np.mean(runs["I_CS"].to_numpy() * (runs["n"].to_numpy(dtype=float) / target_n) ** (1.0 / 3.0)))
+        for name in observables:
+            y = runs[name].to_numpy(dtype=float)
+            ok = np.isfinite(y)
+            xs, ys = x[ok], y[ok]
+            row = {**dict(zip(point, key)), "observable": name, "sizes": int(ok.sum()), "I_CS_target": i_cs}
+            row["largest_n"] = float(runs["n"].to_numpy()[ok][-1]) if ok.any() else float("nan")
+            row["at_largest"] = float(ys[-1]) if ok.any() else float("nan")
+            if ok.sum() >= 2:
+                design = np.column_stack([np.ones_like(xs), xs])
+                coef, *_ = np.linalg.lstsq(design, ys, rcond=None)
+                at = np.array([1.0, target_n ** (-1.0 / 3.0)])
+                dof = len(xs) - 2
+                if dof > 0:
+                    resid = ys - design @ coef
+                    cov = float(resid @ resid) / dof * np.linalg.inv(design.T @ design)
+                    err = float(np.sqrt(at @ cov @ at))
+                else:
+                    err = float("nan")
+                row.update(slope=float(coef[1]), extrapolated=float(at @ coef), stderr=err)
+            else:
+                row.update(slope=float("nan"), extrapolated=float("nan"), stderr=float("nan"))
+            rows.append(row)
+    return pd.DataFrame(rows)
