@@ -95,9 +95,12 @@ def main() -> None:
     parser.add_argument("--work", required=True, help="folder of the runs (kept; resumes)")
     parser.add_argument("--agglomerate", default="", help="folder with agglomerate.data and generator.json")
     parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--points", default="", help="comma-separated indices of the ladder's points (default: all)")
     args = parser.parse_args()
     cfg = yaml.safe_load(LADDER.read_text())
     points = [{k: float(v) for k, v in p.items()} for p in cfg["points"]]
+    if args.points:
+        points = [points[int(k)] for k in args.points.split(",")]
     work = Path(args.work)
     agg = Path(args.agglomerate) if args.agglomerate else work / "agglomerate"
     if not (agg / "generator.json").exists():
