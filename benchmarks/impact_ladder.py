@@ -4,7 +4,8 @@ Reads ``benchmarks/impact_ladder.yaml`` (sizes, points, the agglomerate's and
 the runs' settings), makes one agglomerate per size with the scene's
 generator and runs every point on it with the scene's run function (rule
 ``impact_run``), until the deposit is at rest in shape.  Resumes: a run whose
-``summary.csv`` exists in ``--work`` is not run again.  After every run the
+``summary.csv`` exists in ``--work``, or whose row is in the committed table, is not
+run again (a later session goes on from the committed table).  After every run the
 table ``docs/validation/impact/ladder/summary.csv`` is rewritten: one row per
 run with N, D_0, D_0/<d>, I_CS, I_CS carried to the seed's D_0 (I_CS ~ 1/D_0
 at fixed gamma_s, eta, v_i: D_0 grows as N^(1/3)), the observables, the
@@ -77,8 +78,23 @@ def ladder_row(n: int, folder: Path) -> dict[str, float]:
     return row
 
 
+KEY = ["n", "gamma", "eta", "v0"]
+
+
+def committed(n: int, point: dict[str, float]) -> bool:
+    """Whether the committed ladder table already has this run (a later session goes on)."""
+    if not TABLE.exists():
+        return False
+    table = pd.read_csv(TABLE)
+    sel = table["n"] == n
+    for k, v in point.items():
+        sel &= table[k] == v
+    return bool(sel.any())
+
+
 def write_table(work: Path, sizes: list[int], points: list[dict[str, float]]) -> pd.DataFrame:
-    """Rewrite the ladder table from every finished run."""
+    """Rewrite the ladder table from every finished run in ``work`` and the rows already
+    committed (a run made in ``work`` replaces its committed row)."""
     rows = [
         ladder_row(n, run_folder(work, n, p))
         for n in sizes
@@ -86,7 +102,10 @@ def write_table(work: Path, sizes: list[int], points: list[dict[str, float]]) ->
         if (run_folder(work, n, p) / "summary.csv").exists()
     ]
     table = pd.DataFrame(rows)
+    if TABLE.exists():
+        table = pd.concat([table, pd.read_csv(TABLE)], ignore_index=True)
     if len(table):
+        table = table.drop_duplicates(KEY, keep="first").sort_values(KEY).reset_index(drop=True)
         atomic_write_csv(TABLE, table)
     return table
 
@@ -108,10 +127,13 @@ def main() -> None:
     engine = {"timeout_s": 14400, "mpi_ranks": args.ranks}
     for n in [] if args.tables_only else sizes:
         agg = work / f"n{n}" / "agglomerate"
-        if not (agg / "generator.json").exists():
+        pending = [p for p in points if not (run_folder(work, n, p) / "summary.csv").exists() and not committed(n, p)]
+        if pending and not (agg / "generator.json").exists():
             agg.mkdir(parents=True, exist_ok=True)
             sc.generate_agglomerate({**cfg["agglomerate"], "n": n}, agg / "agglomerate.data", agg / "generator.json")
-        todo = [p for p in points if not (run_folder(work, n, p) / "summary.csv").exists()]
+        todo = pending
+        if not todo:
+            continue
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
             for folder in pool.map(run_one, [(n, p, cfg["fixed"], engine, str(work)) for p in todo]):
                 print(f"done: {folder}", flush=True)

@@ -59,6 +59,7 @@ BENCHMARKS: dict[str, tuple[list[str], str | None, str]] = {
     "stability_map": ([], "figures/stability_map.png", "largest stable dt against eta and gamma_s"),
     "vdw_drag_cost": (["--n", "16", "--steps", "3000", "--repeat", "3"], None, "hamaker and stokes/flow"),
     "bond_cost": (["--n", "14", "--steps", "2000", "--repeat", "3"], None, "fix bond/bpm"),
+    "generator_cost": (["--sizes", "2000,4000,8000"], None, "impact agglomerate: loose packing in cells"),
     "shear_fragmentation_scale": ([], None, "seed 000 scene: scale-down effects"),
     "raft_engines": ([], None, "seed 002 scene: LIGGGHTS against YADE"),
     "compression_speed": ([], None, "seed 004 scene: plate speed"),
