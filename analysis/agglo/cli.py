@@ -6,6 +6,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import NoReturn
 
 from . import __version__
 
@@ -16,6 +17,16 @@ INPUT_SECTION = {
     "shear_fragmentation": "agglomerate",
     "compression": "agglomerate",
 }
+
+
+class ArgumentParser(argparse.ArgumentParser):
+    """argparse with the agglo command's error format: ``agglo: <command>: <why>`` on one line
+    (the argument and its value, as argparse words it), where to find the options, exit status 2."""
+
+    def error(self, message: str) -> NoReturn:  # noqa: D102
+        words = self.prog.split()
+        where = f"agglo: {words[1]}: " if len(words) > 1 else "agglo: "
+        self.exit(2, f"{where}{message}\nagglo: (`{self.prog} --help` lists the options)\n")
 
 
 def _config_path(argv: Sequence[str]) -> str | None:
@@ -32,7 +43,7 @@ def _make_parser(kind: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
 
     maker = MAKERS[kind]
     cfg = (load_config(_config_path(argv)).get("scenes", {}).get(maker.scene) or {}).get(maker.section, {})
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog=f"agglo make {kind}",
         description=f"Make the {maker.help}. Parameters from the config schema; unset ones from "
         f"the {maker.scene} scene's {maker.section} section of the config, then the schema.",
@@ -48,7 +59,7 @@ def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
 
     cfg = load_config(_config_path(argv)).get("scenes", {}).get(scene) or {}
     sweep = cfg.get("sweep", {})
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog=f"agglo run {scene}",
         description=f"Run one {scene} point into OUTDIR exactly as the Snakemake rule {scene}_run does "
         "(same function, same output files). Unset parameters come from the config's "
@@ -80,7 +91,7 @@ def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
         group_defaults = dict(cfg.get(section, {}))
         for axis, spec in sweep.items():
             group_defaults[axis] = expand_axis(spec)[0]
-        sub = argparse.ArgumentParser(add_help=False)
+        sub = ArgumentParser(add_help=False)
         names = add_section_options(sub, scene, section, group_defaults, "x")
         group = parser.add_argument_group(f"{section} parameters (the input the run makes)")
         for action in sub._actions:
@@ -230,7 +241,7 @@ def _main(argv: list[str]) -> int:
         from .timestep import main as dt_main
 
         return dt_main(argv[1:])
-    parser = argparse.ArgumentParser(prog="agglo", description="agglo: DEM studies of particle agglomerates")
+    parser = ArgumentParser(prog="agglo", description="agglo: DEM studies of particle agglomerates")
     parser.add_argument("--version", action="version", version=f"agglo {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser(

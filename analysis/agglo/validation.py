@@ -342,8 +342,11 @@ def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float
             fit = fits[(fits["observable"] == name) & (fits["gamma"] == point[0]) & (fits["eta"] == point[1])
                        & (fits["v0"] == point[2])].iloc[0]
             if np.isfinite(fit["extrapolated"]):
-                intercept = fit["extrapolated"] - fit["slope"] * target_n ** (-1 / 3)
-                ax.plot(grid, intercept + fit["slope"] * grid ** (-1 / 3), ":", color=colour)
+                if fit["law"] == "power":
+                    curve = fit["extrapolated"] * (grid / target_n) ** fit["slope"]
+                else:
+                    curve = fit["extrapolated"] + fit["slope"] * (grid ** (-1 / 3) - target_n ** (-1 / 3))
+                ax.plot(grid, curve, ":", color=colour)
             published = [impact_published(name, i) for i in runs["I_CS"]]
             if np.isfinite(published).any():
                 ax.plot(runs["n"], published, "s--", mfc="none", color=colour, alpha=0.7)
@@ -356,7 +359,8 @@ def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float
         if name == "sigma_p_over_sigma_c":
             ax.set_yscale("log")
     axes[0].legend(fontsize=7)
-    fig.suptitle("impact size ladder: runs (●), fit to 31,470 (dotted), seed 003 Eqs. 14–15 (□ at each run's I_CS, ★ at 31,470)",
+    fig.suptitle("impact size ladder: runs (●), carried to 31,470 (dotted: σ_p ~ N^b, others y_inf + b N^-1/3), "
+                 "seed 003 Eqs. 14–15 (□ at each run's I_CS, ★ at 31,470)",
                  fontsize=9)
     fig.tight_layout()
     path = Path(path)

@@ -150,6 +150,28 @@ inline std::vector<char> readTypeFlags(LAMMPS_NS::LAMMPS *lmp, const char *calle
   return flags;
 }
 
+/* largest radius of the atoms whose type is flagged, over all ranks; 0 if none */
+inline double maxRadiusOfTypes(LAMMPS_NS::LAMMPS *lmp, const std::vector<char> &flagged) {
+  double rmax = 0.;
+  LAMMPS_NS::Atom *atom = lmp->atom;
+  for (int k = 0; k < atom->nlocal; ++k)
+    if (flagged[atom->type[k]] && atom->radius[k] > rmax) rmax = atom->radius[k];
+  double all = rmax;
+  MPI_Allreduce(&rmax, &all, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+  return all;
+}
+
+/* A length of a model that physics bounds by the particles (a rupture distance, a cut-off, a
+ * roughness): an error naming the property, its value, the length it sets and the bound. */
+inline void requireLengthBelow(LAMMPS_NS::LAMMPS *lmp, const char *caller, const char *name, double value,
+                               const char *length, double L, const char *bound, double B) {
+  if (!(L > B)) return;
+  char msg[640];
+  snprintf(msg, sizeof msg, "%s: property %s = %g is not allowed: %s = %g m exceeds %s = %g m", caller, name, value,
+           length, L, bound, B);
+  lmp->error->all(FLERR, msg);
+}
+
 /* smallest radius of the atoms whose type is flagged, over all ranks; 0 if none */
 inline double minRadiusOfTypes(LAMMPS_NS::LAMMPS *lmp, const std::vector<char> &flagged) {
   double rmin = HUGE_VAL;

@@ -79,7 +79,7 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
       return;
     }
     const double sigma = agglo::scalarProperty(lmp, caller(), "surfaceTension", "sigma, surface tension [N/m]", 0.,
-                                               HUGE_VAL, true, false, ">= 0");
+                                               1e3, true, true, "in [0, 1e3] N/m (no liquid exceeds about 2.5 N/m)");
     sstar_ = agglo::scalarProperty(lmp, caller(), "bridgeRuptureDistance",
                                    "s*, surface gap at which a bridge breaks [m]", 0., HUGE_VAL, false, false, "> 0");
     twopisigma_ = 2. * M_PI * sigma;
@@ -90,8 +90,11 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
     active_ = any_wet && twopisigma_ > 0.;
     if (!active_) return;
     const double rmin = minWetRadius();
-    if (rmin > 0.)
+    if (rmin > 0.) {
+      agglo::requireLengthBelow(lmp, caller(), "bridgeRuptureDistance", sstar_, "s*", sstar_,
+                                "the largest wet particle's diameter", 2. * agglo::maxRadiusOfTypes(lmp, wet_));
       neighbor->register_contact_dist_factor(1. + 1.1 * sstar_ / (2. * rmin));
+    }
     else if (comm->me == 0)
       error->warning(FLERR, "cohesion model constant/capillary: no wet particle exists yet, so the contact range is "
                             "not extended to s*; create the particles before the first run");

@@ -96,8 +96,18 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
     }
     // surfacesClose must run out to h_c for the smallest attracting pair
     const double rmin = minAttractingRadius();
-    if (rmin > 0.)
+    if (rmin > 0.) {
+      // h << R is the law's range of validity (Hamaker's sphere-sphere limit)
+      double rmax = 0.;
+      for (int k = 0; k < atom->nlocal; ++k) rmax = atom->radius[k] > rmax ? atom->radius[k] : rmax;
+      double all = rmax;
+      MPI_Allreduce(&rmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+      agglo::requireLengthBelow(lmp, caller(), "vdwCutoffSeparation", hc_, "h_c", hc_,
+                                "the largest particle's diameter", 2. * all);
+      agglo::requireLengthBelow(lmp, caller(), "vdwMinSeparation", h0_, "h0", h0_, "the smallest attracting "
+                                "particle's radius", rmin);
       neighbor->register_contact_dist_factor(1. + 1.001 * hc_ / (2. * rmin));
+    }
     else if (comm->me == 0)
       error->warning(FLERR, "cohesion model hamaker: no attracting particle exists yet, so the contact range is not "
                             "extended to vdwCutoffSeparation; create the particles before the first run (or set "
@@ -148,6 +158,7 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
 
  private:
   static const char *caller() { return "cohesion model hamaker"; }
+  static constexpr double kMaxHamaker = 1e-16;  // J, 100x the largest measured Hamaker constant
 
   inline void addForce(double Fn, const double *en, ForceData &i_forces, ForceData &j_forces) const {
     agglo::addNormalForce(Fn, en, i_forces, j_forces);
@@ -165,10 +176,11 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
       for (int i = 1; i <= ntypes_; ++i)
         for (int j = 1; j <= ntypes_; ++j) {
           const double A = fix->compute_array(i - 1, j - 1);
-          if (!(A >= 0.) || std::isinf(A)) {
+          if (!(A >= 0. && A <= kMaxHamaker)) {
             snprintf(msg, sizeof msg,
-                     "%s: property hamakerConstant = %g for atom types %d %d is not allowed (A must be >= 0 J in "
-                     "the peratomtypepair form; 0 = no attraction between these types)",
+                     "%s: property hamakerConstant = %g for atom types %d %d is not allowed (A must be in [0, 1e-16] "
+                     "J in the peratomtypepair form, 0 = no attraction between these types; measured Hamaker "
+                     "constants lie within 1e-21 to 1e-18 J)",
                      caller(), A, i, j);
             error->all(FLERR, msg);
           }
@@ -186,10 +198,11 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
       error->all(FLERR, msg);
     }
     const double A = fix->compute_scalar();
-    if (!(A > 0.) || std::isinf(A)) {
+    if (!(A > 0. && A <= kMaxHamaker)) {
       snprintf(msg, sizeof msg,
-               "%s: property hamakerConstant = %g is not allowed (the Hamaker constant A must be > 0 J; to switch "
-               "the attraction off between some types give it as peratomtypepair with 0 entries)",
+               "%s: property hamakerConstant = %g is not allowed (the Hamaker constant A must be in (0, 1e-16] J: "
+               "measured ones lie within 1e-21 to 1e-18 J; to switch the attraction off between some types give "
+               "it as peratomtypepair with 0 entries)",
                caller(), A);
       error->all(FLERR, msg);
     }

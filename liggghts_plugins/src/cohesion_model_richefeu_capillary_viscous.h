@@ -24,6 +24,7 @@ COHESION_MODEL(COHESION_RICHEFEU_CAPILLARY_VISCOUS,richefeu/capillary/viscous,48
 #define COHESION_MODEL_RICHEFEU_CAPILLARY_VISCOUS_H_
 
 #include <mpi.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -110,8 +111,9 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
                               "model gets the plain contact only");
       return;
     }
-    gamma_ = scalarProperty("surfaceTension", "gamma_s, liquid-vapour surface tension [N/m]", 0., HUGE_VAL, true,
-                            false, ">= 0");
+    // no liquid-vapour surface tension exceeds about 2.5 N/m (molten metals); seed 003 goes to 14.4
+    gamma_ = scalarProperty("surfaceTension", "gamma_s, liquid-vapour surface tension [N/m]", 0., 1e3, true, true,
+                            "in [0, 1e3] N/m (no liquid exceeds about 2.5 N/m)");
     theta_ = scalarProperty("bridgeContactAngle", "theta, contact angle [rad]", 0., 0.5 * M_PI, true, false,
                             "in [0, pi/2) rad (radians, not degrees)");
     vb_ = scalarProperty("bridgeVolume", "V_b, liquid volume of one bridge [m^3]", 0., HUGE_VAL, false, false, "> 0");
@@ -144,8 +146,18 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       // (plus 10 % so that rupture is seen inside the range) for the smallest
       // wet pair; dry scenes and liquid-free settings do not extend the range
       const double rmin = minWetRadius();
-      if (rmin > 0.)
+      if (rmin > 0.) {
+        // a pendular bridge spans a gap smaller than its particles; the roughness is a small fraction of a radius
+        agglo::requireLengthBelow(lmp, caller(), "bridgeVolume", vb_, "its rupture distance (1 + theta/2) V_b^(1/3)",
+                                  drupt_, "the largest wet particle's diameter",
+                                  2. * agglo::maxRadiusOfTypes(lmp, wet_));
+        if (do_lub_) {
+          agglo::requireLengthBelow(lmp, caller(), "lubricationRoughness", delta0_, "delta0", delta0_,
+                                    "the smallest wet particle's radius", rmin);
+          if (lubrication_ == LUB_EXPLICIT) warnExplicitLimit();
+        }
         neighbor->register_contact_dist_factor(1. + 1.1 * drupt_ / (2. * rmin));
+      }
       else if (comm->me == 0)
         error->warning(FLERR, "cohesion model richefeu/capillary/viscous: no wet particle exists yet, so the "
                               "contact range is not extended for bridges; insert the wet particles before the "
@@ -229,6 +241,32 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
 
  private:
   static const char *caller() { return "cohesion model richefeu/capillary/viscous"; }
+
+  /* `lubrication explicit` relaxes a pair's closing speed as v' = (1 - c dt/m_eff) v: unstable
+   * beyond dt = 2 m_eff/c, c = 1.5 pi eta R^2/delta0 at contact; the most restrictive pair is
+   * a wet sphere with its like of the smallest m/R^2.  A warning before the first step (the
+   * run can still be what a test of the scheme wants). */
+  void warnExplicitLimit() {
+    double q = HUGE_VAL;  // min m/R^2 over the wet atoms
+    for (int k = 0; k < atom->nlocal; ++k)
+      if (wet_[atom->type[k]] && atom->rmass) {
+        const double r = atom->radius[k];
+        q = std::min(q, atom->rmass[k] / (r * r));
+      }
+    double all = q;
+    MPI_Allreduce(&q, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+    if (!(all < HUGE_VAL)) return;
+    const double limit = all * delta0_ / lub_pref_;  // 2 (m/2) delta0 / (1.5 pi eta R^2)
+    if (update->dt > limit && comm->me == 0) {
+      char msg[512];
+      snprintf(msg, sizeof msg,
+               "%s: lubrication explicit is unstable at dt = %g s for the wet pairs at contact (fluidViscosity = "
+               "%g Pa s, lubricationRoughness = %g m: the limit 2 m*/c is %g s, %.3g times smaller); use "
+               "'lubrication stable' or a time step below the limit",
+               caller(), update->dt, eta_, delta0_, limit, update->dt / limit);
+      error->warning(FLERR, msg);
+    }
+  }
 
   // per-atom bridge counters, shared with compute bridges/atom
   void ensureCountsFix() { fix_counts_ = agglo::bridgeCountsFix(lmp, caller()); }

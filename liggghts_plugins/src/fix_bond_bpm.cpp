@@ -228,6 +228,12 @@ void FixBondBPM::readBonds() {
       seen[2 * k + e] = (i >= 0 && i < atom->nlocal) ? 1 : 0;
     }
   if (nbonds) MPI_Allreduce(&seen[0], &all[0], 2 * nbonds, MPI_INT, MPI_SUM, world);
+  // the radii of both atoms of every bond (from their owners), for the bounds a bond's size has
+  std::vector<double> rad(2 * nbonds, 0.), rad_all(2 * nbonds, 0.);
+  for (int k = 0; k < nbonds; ++k)
+    for (int e = 0; e < 2; ++e)
+      if (seen[2 * k + e]) rad[2 * k + e] = atom->radius[atom->map(static_cast<int>(rows[6 * k + e]))];
+  if (nbonds) MPI_Allreduce(&rad[0], &rad_all[0], 2 * nbonds, MPI_DOUBLE, MPI_MAX, world);
   std::set<std::pair<int, int> > pairs;
   for (int k = 0; k < nbonds; ++k) {
     const int a = static_cast<int>(rows[6 * k]), b = static_cast<int>(rows[6 * k + 1]);
@@ -237,6 +243,23 @@ void FixBondBPM::readBonds() {
                  static_cast<int>(rows[6 * k + 5]), e ? b : a, a, b);
         error->all(FLERR, msg);
       }
+    const double ra = rad_all[2 * k], rbb = rad_all[2 * k + 1], rb = rows[6 * k + 2], l0 = rows[6 * k + 4];
+    if (all[2 * k] == 1 && all[2 * k + 1] == 1) {
+      if (rb > (ra < rbb ? ra : rbb)) {
+        snprintf(msg, sizeof msg,
+                 "fix bond/bpm: %s line %d: r_b = %g of bond %d-%d is not allowed (larger than the smaller "
+                 "particle's radius %g m)",
+                 file_.c_str(), static_cast<int>(rows[6 * k + 5]), rb, a, b, ra < rbb ? ra : rbb);
+        error->all(FLERR, msg);
+      }
+      if (l0 > 2. * (ra + rbb)) {
+        snprintf(msg, sizeof msg,
+                 "fix bond/bpm: %s line %d: L0 = %g of bond %d-%d is not allowed (longer than twice the contact "
+                 "distance R_%d + R_%d = %g m)",
+                 file_.c_str(), static_cast<int>(rows[6 * k + 5]), l0, a, b, a, b, ra + rbb);
+        error->all(FLERR, msg);
+      }
+    }
     if (!pairs.insert(std::make_pair(a < b ? a : b, a < b ? b : a)).second) {
       snprintf(msg, sizeof msg, "fix bond/bpm: %s line %d: bond %d-%d is listed twice", file_.c_str(),
                static_cast<int>(rows[6 * k + 5]), a, b);
@@ -290,10 +313,13 @@ void FixBondBPM::readProperties() {
     targets[p]->assign(n, 0.);
     for (int m = 0; m < n; ++m) {
       const double v = fix->compute_vector(m);
-      const bool good = p == 0 ? v > 0. : (p == 1 ? (v > -1. && v < 0.5) : v >= 0.);
+      // no solid is stiffer than diamond (1.2e12 Pa)
+      const bool good = p == 0 ? (v > 0. && v <= 1e13) : (p == 1 ? (v > -1. && v < 0.5) : v >= 0.);
       if (!good || !std::isfinite(v)) {
         snprintf(msg, sizeof msg, "fix bond/bpm: property %s = %g for bond material %d is not allowed (%s)", names[p],
-                 v, m + 1, p == 0 ? "E must be > 0" : (p == 1 ? "nu must be in (-1, 0.5)" : "strengths must be >= 0"));
+                 v, m + 1,
+                 p == 0 ? "E must be in (0, 1e13] Pa: no solid is stiffer than diamond, 1.2e12 Pa"
+                        : (p == 1 ? "nu must be in (-1, 0.5)" : "strengths must be >= 0"));
         error->all(FLERR, msg);
       }
       (*targets[p])[m] = v;
@@ -323,8 +349,10 @@ void FixBondBPM::readProperties() {
   int mine[2] = {badmat != 0 ? badatom : 0, badmat}, all[2] = {0, 0};
   MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MAX, world);
   if (all[0]) {
-    snprintf(msg, sizeof msg, "fix bond/bpm: a bond of atom %d has material %d, but the properties define %d", all[0],
-             all[1], nmat_);
+    snprintf(msg, sizeof msg,
+             "fix bond/bpm: a bond of atom %d has material %d, but the properties define %d (bond file %s: materials "
+             "1 to %d)",
+             all[0], all[1], nmat_, file_.empty() ? "from the restart file" : file_.c_str(), nmat_);
     error->all(FLERR, msg);
   }
 }

@@ -416,19 +416,28 @@ def summarize(
 LADDER_OBSERVABLES = ("sigma_p_over_sigma_c", "D_stop_over_D0", "Z_lost")
 
 
+# how each observable is carried in N: "surface" y = y_inf + b N^(-1/3) (a finite-size term
+# ~ d/D_0, the surface's share; D_stop/D_0 and Z_lost), "power" y = a N^b (a positive quantity
+# that scales with D_0 ~ N^(1/3): the strength, which follows I_CS ~ 1/D_0)
+LADDER_LAWS = {"sigma_p_over_sigma_c": "power", "D_stop_over_D0": "surface", "Z_lost": "surface"}
+
+
 def size_ladder_extrapolation(
     ladder: pd.DataFrame,
     target_n: float,
     observables: tuple[str, ...] = LADDER_OBSERVABLES,
     point: tuple[str, ...] = ("gamma", "eta", "v0"),
+    laws: dict[str, str] | None = None,
 ) -> pd.DataFrame:
     """Each observable of a size ladder carried to ``target_n`` particles, point by point.
 
-    At fixed (gamma_s, eta, v0) an observable y is fitted by least squares as
-    ``y = y_inf + b N^(-1/3)`` over the ladder's sizes (a finite-size term
-    that scales as d/D_0, the surface's share of the agglomerate; D_0 grows
-    as N^(1/3)), and evaluated at ``target_n`` with the standard error of
-    that prediction.  I_CS is carried the same way, as ``I_CS ~ 1/D_0``:
+    At fixed (gamma_s, eta, v0) an observable y is fitted by least squares
+    over the ladder's sizes with its law (``LADDER_LAWS``, or ``laws``):
+    ``surface``: ``y = y_inf + b N^(-1/3)`` (a finite-size term that scales
+    as d/D_0, the surface's share of the agglomerate; D_0 grows as N^(1/3));
+    ``power``: ``ln y = ln a + b ln N`` (y > 0).  Each is evaluated at
+    ``target_n`` with the standard error of that prediction (for ``power``
+    the error of ln y times y).  I_CS is carried as ``I_CS ~ 1/D_0``:
     ``I_CS(target) = I_CS(N) (N/target)^(1/3)`` averaged over the sizes.
 
     Parameters
@@ -457,17 +466,24 @@ def size_ladder_extrapolation(
         runs = runs.sort_values("n")
         x = runs["n"].to_numpy(dtype=float) ** (-1.0 / 3.0)
         i_cs = float(np.mean(runs["I_CS"].to_numpy() * (runs["n"].to_numpy(dtype=float) / target_n) ** (1.0 / 3.0)))
+        n_all = runs["n"].to_numpy(dtype=float)
         for name in observables:
+            law = (laws or LADDER_LAWS).get(name, "surface")
+            if law not in ("surface", "power"):
+                raise ValueError(f"law = {law!r} for {name} is not allowed: 'surface' or 'power'")
             y = runs[name].to_numpy(dtype=float)
-            ok = np.isfinite(y)
-            xs, ys = x[ok], y[ok]
-            row = {**dict(zip(point, key)), "observable": name, "sizes": int(ok.sum()), "I_CS_target": i_cs}
-            row["largest_n"] = float(runs["n"].to_numpy()[ok][-1]) if ok.any() else float("nan")
-            row["at_largest"] = float(ys[-1]) if ok.any() else float("nan")
+            ok = np.isfinite(y) & (y > 0 if law == "power" else True)
+            row = {**dict(zip(point, key)), "observable": name, "law": law, "sizes": int(ok.sum()), "I_CS_target": i_cs}
+            row["largest_n"] = float(n_all[ok][-1]) if ok.any() else float("nan")
+            row["at_largest"] = float(y[ok][-1]) if ok.any() else float("nan")
+            if law == "surface":
+                xs, ys, x0 = x[ok], y[ok], target_n ** (-1.0 / 3.0)
+            else:
+                xs, ys, x0 = np.log(n_all[ok]), np.log(y[ok]), np.log(target_n)
             if ok.sum() >= 2:
                 design = np.column_stack([np.ones_like(xs), xs])
                 coef, *_ = np.linalg.lstsq(design, ys, rcond=None)
-                at = np.array([1.0, target_n ** (-1.0 / 3.0)])
+                at = np.array([1.0, x0])
                 dof = len(xs) - 2
                 if dof > 0:
                     resid = ys - design @ coef
@@ -475,7 +491,11 @@ def size_ladder_extrapolation(
                     err = float(np.sqrt(at @ cov @ at))
                 else:
                     err = float("nan")
-                row.update(slope=float(coef[1]), extrapolated=float(at @ coef), stderr=err)
+                value = float(at @ coef)
+                if law == "power":
+                    value = float(np.exp(value))
+                    err = err * value
+                row.update(slope=float(coef[1]), extrapolated=value, stderr=err)
             else:
                 row.update(slope=float("nan"), extrapolated=float("nan"), stderr=float("nan"))
             rows.append(row)
