@@ -166,7 +166,7 @@ def test_tensile_breakage_to_the_step_and_none_in_compression(tmp_path: Path) ->
         ("1 7 0.00025 1\n", {}, ["atom id 7 of bond 1-7 does not exist"]),
         ("1 2 -0.00025 1\n", {}, ["r_b = -0.00025", "r_b > 0"]),
         ("1 2 0.00025 3\n", {}, ["material 3", "define 2"]),
-        ("1 2 0.00025 1\n", {"E1": 0.0}, ["bondYoungsModulus = 0", "E must be > 0"]),
+        ("1 2 0.00025 1\n", {"E1": 0.0}, ["bondYoungsModulus = 0", "E must be in (0, 1e13] Pa"]),
         ("1 2 0.00025 1\n", {"NU1": 0.5}, ["bondPoissonsRatio = 0.5", "(-1, 0.5)"]),
         ("1 2 0.00025 1\n", {"smax": -1.0}, ["bondTensileStrength = -1", ">= 0"]),
         ("1 2 0.00025 1\n1 2 0.00025 1\n", {}, ["listed twice"]),

@@ -227,9 +227,10 @@ def test_lubrication_explicit_matches_closed_form_at_small_dt(two_particles) -> 
 
 def test_lubrication_stable_bounded_far_beyond_explicit_limit(two_particles) -> None:
     dt = 10 * DT_LIMIT
-    gap0 = 1.0e5 * DELTA0
+    # from 0.8 d (the bridge, 1.2 gap0, stays below the particles' diameter: the model's bound)
+    gap0 = 0.8e5 * DELTA0
     cprime_over_m = 1.5 * math.pi * (D / 2) ** 2 * ETA / MEFF
-    vrel = 2 * cprime_over_m * math.log(1.0e5)
+    vrel = 2 * cprime_over_m * math.log(0.8e5)
     nsteps = 700
     stable = _approach(two_particles, "stable", gap0, vrel, dt, nsteps)
     h = _half_step_velocity(stable, dt)
@@ -534,7 +535,7 @@ def test_restart_continues_with_the_same_bridges(tmp_path: Path, agglo_launcher:
 @pytest.mark.parametrize(
     "override, words",
     [
-        ({"gamma": -0.1}, ["surfaceTension", "-0.1", ">= 0"]),
+        ({"gamma": -0.1}, ["surfaceTension", "-0.1", "in [0, 1e3]"]),
         ({"theta": 1.6}, ["bridgeContactAngle", "1.6", "[0, pi/2)"]),
         ({"theta": -0.1}, ["bridgeContactAngle", "-0.1"]),
         ({"theta": 30}, ["bridgeContactAngle", "30", "radians, not degrees"]),

@@ -108,13 +108,13 @@ def test_vdw_truncation_reported_and_warned(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     "overrides, words",
     [
-        ({"A": -1e-20}, ["hamakerConstant = -1e-20", "must be > 0"]),
-        ({"A": 0.0}, ["hamakerConstant = 0", "must be > 0"]),
+        ({"A": -1e-20}, ["hamakerConstant = -1e-20", "must be in (0, 1e-16] J"]),
+        ({"A": 0.0}, ["hamakerConstant = 0", "must be in (0, 1e-16] J"]),
         ({"h0": 0.0}, ["vdwMinSeparation = 0", "> 0"]),
         ({"hc": 3e-10}, ["vdwCutoffSeparation = 3e-10", "must be > vdwMinSeparation"]),
         (
             {"pairform": 1, "type2": 2, "Aoff": -1e-21},
-            ["hamakerConstant = -1e-21 for atom types 2 2", ">= 0"],
+            ["hamakerConstant = -1e-21 for atom types 2 2", "in [0, 1e-16] J"],
         ),
     ],
     ids=["A<0", "A=0", "h0=0", "hc<h0", "pair<0"],
