@@ -290,6 +290,7 @@ def _free_flight(folder: Path, tmp_path: Path, rest: dict) -> tuple[list[str], p
         "hdrop": 5e-3,
         "every": 100,
         "dt": 5e-8,
+        "restplane": 0,  # the detector's tolerances alone (in flight it never touches the plane)
         **rest,
     }
     run_deck(DECK, tmp_path, variables, timeout=120)
@@ -371,6 +372,19 @@ def test_shape_at_rest_detector_of_the_impact_deck(
         assert (rest, step) == (1, 500 * first) and step < 4000
     else:
         assert (rest, step) == (0, 4000)
+
+
+@pytest.mark.parametrize("restshape", [0, 1])
+def test_a_drop_in_flight_is_never_at_rest(
+    tmp_path: Path, agglo_launcher: Path, agglomerate: tuple[Path, dict], restshape: int
+) -> None:
+    """The free flight that stops above with tolerances it meets runs to its maximum when a
+    check counts only on the plane (restplane 1, the default): a slow drop (v0 = 0.25 m/s on
+    400 spheres falls 6.7 ms, longer than five 1 ms checks) was declared at rest in flight."""
+    tol = {"restshape": 1, "vntol": 1e-2} if restshape else {"ketol": 10.0, "ztol": 1.0}
+    words, series = _free_flight(agglomerate[0], tmp_path, {**tol, "restplane": 1})
+    assert (int(words[1]), int(words[3])) == (0, 4000)
+    assert float(series["z_low"].min()) > 0  # it never reached the plane
 
 
 @pytest.mark.parametrize(
