@@ -358,6 +358,10 @@ def bound_cases() -> list[Case]:
     )
     for rows, what in (("1 2 2.5e-4 1 1e30\n", "L0 = 1e30"), ("1 2 1e-3 1\n", "r_b = 1e-3")):
         cases.append(Case("physics bounds", what, bond_deck, ["bonds.txt", what.split(" =")[0]], False, {"bonds.txt": rows}))
+    # the advisor in error mode stops a deck whose dt is 10x the bond limit (it let it through
+    # when the smallest row was a resolution row)
+    adv = bond_deck.replace("timestep 1e-8", "timestep 4e-4").replace(BOND_FIX, BOND_FIX + "\nfix dt all check/timestep/agglo")
+    cases.append(Case("physics bounds", "advisor: dt 10x the bond limit", adv, ["check/timestep/agglo", "bonds"], False, {"bonds.txt": BOND_ROWS}))
     # explicit lubrication far beyond its step (a test of the scheme may want that: a warning)
     wet = MODELS["richefeu"]
     props = {n: (st, v) for n, (st, v, _) in wet.props.items()}
@@ -449,11 +453,20 @@ def cli_cases() -> list[tuple[str, list[str], str]]:
             return vals
         return []
 
+    from agglo.cli import INPUT_SECTION
+
     for scene, section in sections["run"]:
         sch = scene_schema_of(schema, scene)
         for name, p in sch["properties"].get(section, {}).get("properties", {}).items():
             for v in bad_values(p):
                 out.append((f"run {scene}", ["run", scene, "OUT", f"--{name}", v], name))
+        # the input the run makes (--agglomerate-n, --bed-sigma_p ...)
+        inp = INPUT_SECTION.get(scene)
+        for name, p in (sch["properties"].get(inp, {}).get("properties", {}) if inp else {}).items():
+            if p.get("type") == "array":
+                continue
+            for v in bad_values(p):
+                out.append((f"run {scene} (input)", ["run", scene, "OUT", f"--{inp}-{name}", v], name))
     for kind, scene, section in sections["make"]:
         sch = scene_schema_of(schema, scene)
         for name, p in sch["properties"].get(section, {}).get("properties", {}).items():
@@ -516,6 +529,50 @@ def classify_cli_all(cases: list[tuple[str, list[str], str]], workdir: Path) -> 
     return classes
 
 
+def sweep_cases() -> list[tuple[str, dict, str]]:
+    """(what, config, words) for bad sweep axes of every scene: the values the sweep
+    validation must refuse before any job (as the Snakefile runs it)."""
+    schema = yaml.safe_load((ROOT / "workflows" / "config" / "schema.yaml").read_text())
+    default = yaml.safe_load((ROOT / "workflows" / "config" / "default.yaml").read_text())
+    cases = []
+    for scene, cfg in default["scenes"].items():
+        for axis in cfg.get("sweep", {}):
+            for bad, why in (
+                ([float("nan")], "nan"),
+                ([float("inf")], "inf"),
+                ({"lin": [0.01, 1.0, 2.5]}, "n = 2.5"),
+                ({"log": [-1.0, 1.0, 3]}, "log lo < 0"),
+                ({"lin": [0.0, 1.0, 0]}, "n = 0"),
+                ("abc", "a string"),
+            ):
+                config = {"scenes": {scene: {**cfg, "sweep": {**cfg["sweep"], axis: bad}}}}
+                cases.append((f"{scene}.{axis} = {why}", config, axis))
+        config = {"scenes": {scene: {**cfg, "sweep": {**cfg["sweep"], "bogus": [1.0]}}}}
+        cases.append((f"{scene}.bogus", config, "bogus"))
+    del schema
+    return cases
+
+
+def classify_sweep(config: dict, words: str) -> str:
+    """The sweep validation of the Snakefile (schema, then every axis value against the
+    parameter's schema): named if it raises with the axis in the message."""
+    import jsonschema
+    from agglo.workflow import validate_sweep_axes
+
+    schema = yaml.safe_load((ROOT / "workflows" / "config" / "schema.yaml").read_text())
+    try:
+        validate_sweep_axes(config, schema)
+    except ValueError as exc:
+        return "named" if words in str(exc) else "unnamed"
+    except Exception:  # noqa: BLE001
+        return "traceback"
+    try:  # what the Snakefile's schema validation says first
+        jsonschema.validate(config, schema)
+    except jsonschema.ValidationError as exc:
+        return "named" if words in str(exc.path) + exc.message else "unnamed"
+    return "silent"
+
+
 def test_bad_input_fuzz(tmp_path: Path, agglo_launcher: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """At least 300 generated bad inputs: 0 crash, 0 silent, 0 unnamed, 0 late, 0 traceback."""
     decks = deck_cases()
@@ -523,8 +580,10 @@ def test_bad_input_fuzz(tmp_path: Path, agglo_launcher: Path, capsys: pytest.Cap
     with ThreadPoolExecutor(max_workers=2) as pool:
         deck_classes = list(pool.map(lambda kc: classify_deck(kc[1], tmp_path / f"d{kc[0]}"), enumerate(decks)))
     cli_classes = classify_cli_all(cli, tmp_path / "cli")
+    sweeps = sweep_cases()
     rows = [(c.group, f"{c.group}: {c.name}", k) for c, k in zip(decks, deck_classes)]
     rows += [(g, " ".join(a), k) for (g, a, _), k in zip(cli, cli_classes)]
+    rows += [("sweep config", what, classify_sweep(cfg, words)) for what, cfg, words in sweeps]
     totals = Counter(k for _, _, k in rows)
     groups = Counter((g, k) for g, _, k in rows)
     bad = [(what, k) for _, what, k in rows if k not in ("named", "stock", "warned")]

@@ -164,7 +164,11 @@ def validate_sweep_axes(config: Mapping[str, Any], schema: Mapping[str, Any]) ->
             if found is None:
                 raise ValueError(f"config: {where} sweeps no known parameter of scene {scene!r}")
             section, pschema = found
-            for value in expand_axis(spec):
+            try:
+                values = expand_axis(spec)
+            except ValueError as exc:
+                raise ValueError(f"config: {where}: {exc}") from None
+            for value in values:
                 check_parameter(f"config: {where}", axis, value, pschema)
 
 
