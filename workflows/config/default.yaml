@@ -25,8 +25,8 @@ scenes:
       dt: 5.0e-8
       relax_steps: 20000
       # until the deposit is at rest in shape (checked every 1 ms, 5 calm
-      # checks in a row), at most 20 ms after the release (the 0.25 m/s drop
-      # reaches the plane after 6.7 ms)
+      # checks in a row), at most 20 ms after the release (the 0.4 m/s drop
+      # reaches the plane after 4.5 ms)
       impact_time: 0.02
       rest_check_steps: 20000
       rest_window: 5
@@ -37,11 +37,11 @@ scenes:
       gamma: [1.0, 14.4]
       eta: [0.01, 1.0]
       # I_CS = (v_i/D_0) <d> (rho <d>/gamma_s)^(1/2) falls as the agglomerate
-      # grows: on these 400 spheres (D_0 = 7.6 mm) v0 0.25-1 m/s puts the
-      # points at I_CS 0.013-0.16, the range seed 003's parameters span on its
-      # 31,470 spheres (0.010-0.18; docs/validation/impact.md); its own v0
-      # of 1-5 m/s would give 0.04-0.8 here
-      v0: [0.25, 0.5, 1.0]
+      # grows: on these 400 spheres (D_0 = 7.6 mm) v0 0.4 and 1 m/s put the
+      # points at I_CS 0.018-0.15, inside the range seed 003's parameters span
+      # on its 31,470 spheres (0.010-0.18; docs/validation/impact.md); its own
+      # v0 of 1-5 m/s would give 0.04-0.8 here
+      v0: [0.4, 1.0]
   erosion:
     # Scaled down from seed 001: ~600 bed particles instead of 20,000,
     # agglomerates of 60 instead of 300, soft contacts (k_n = 1e3 N/m, still
