@@ -306,6 +306,8 @@ def impact_ladder_markdown(table: pd.DataFrame) -> str:
         return "–" if not np.isfinite(v) else format(v, fmt)
 
     rows = []
+    order = {name: k for k, name in enumerate(names)}
+    table = table.assign(_o=table["observable"].map(order)).sort_values(["I_CS_seed", "_o"])
     for r in table.itertuples():
         err = "" if not np.isfinite(r.stderr) else f" ± {r.stderr:.2g}"
         rows.append(
