@@ -55,7 +55,9 @@ def main() -> None:
         t1 = time.perf_counter()
         pos, _ = gen.loose_packing(d, 0.3, seed=1)
         t2 = time.perf_counter()
-        print(f"| {len(d)} | {t1 - t0:.2f} | {t2 - t1:.2f} | {(t1 - t0) / (t2 - t1):.1f} | {np.array_equal(ref, pos)} |")
+        print(
+            f"| {len(d)} | {t1 - t0:.2f} | {t2 - t1:.2f} | {(t1 - t0) / (t2 - t1):.1f} | {np.array_equal(ref, pos)} |"
+        )
 
 
 if __name__ == "__main__":

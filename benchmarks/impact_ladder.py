@@ -67,9 +67,19 @@ def ladder_row(n: int, folder: Path) -> dict[str, float]:
         "I_CS_at_seed_D0": float(summary["I_CS"]) * (n / SEED_N) ** (1.0 / 3.0),
         **{
             k: float(summary[k])
-            for k in ("sigma_p_over_sigma_c", "D_stop_over_D0", "D_stop_all_over_D0", "deposit_fraction", "Z_lost")
+            for k in (
+                "sigma_p_over_sigma_c",
+                "D_stop_over_D0",
+                "D_stop_all_over_D0",
+                "deposit_fraction",
+                "Z_lost",
+            )
         },
-        **{k: float(v) for k, v in readings.items() if k.endswith("_over_sigma_c") and k != "sigma_p_over_sigma_c"},
+        **{
+            k: float(v)
+            for k, v in readings.items()
+            if k.endswith("_over_sigma_c") and k != "sigma_p_over_sigma_c"
+        },
         "N_b_peak": float(summary["N_b_peak"]),
         "at_rest": float(summary["at_rest"]),
         "t_end": float(summary["t_end"]),
@@ -117,7 +127,9 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=1, help="runs at a time")
     parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
     parser.add_argument("--sizes", default="", help="comma-separated subset of the config's sizes")
-    parser.add_argument("--tables-only", action="store_true", help="rewrite the tables and figure from --work")
+    parser.add_argument(
+        "--tables-only", action="store_true", help="rewrite the tables and figure from --work"
+    )
     args = parser.parse_args()
     cfg = yaml.safe_load(Path(args.config).read_text())
     all_sizes = [int(n) for n in cfg["sizes"]]
@@ -127,10 +139,14 @@ def main() -> None:
     engine = {"timeout_s": 14400, "mpi_ranks": args.ranks}
     for n in [] if args.tables_only else sizes:
         agg = work / f"n{n}" / "agglomerate"
-        pending = [p for p in points if not (run_folder(work, n, p) / "summary.csv").exists() and not committed(n, p)]
+        pending = [
+            p for p in points if not (run_folder(work, n, p) / "summary.csv").exists() and not committed(n, p)
+        ]
         if pending and not (agg / "generator.json").exists():
             agg.mkdir(parents=True, exist_ok=True)
-            sc.generate_agglomerate({**cfg["agglomerate"], "n": n}, agg / "agglomerate.data", agg / "generator.json")
+            sc.generate_agglomerate(
+                {**cfg["agglomerate"], "n": n}, agg / "agglomerate.data", agg / "generator.json"
+            )
         todo = pending
         if not todo:
             continue

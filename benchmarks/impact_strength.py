@@ -63,8 +63,10 @@ def run_one(args: tuple[str, dict[str, float], str, str]) -> dict[str, Any]:
     """One variant on one point; returns its row."""
     label, point, agg_dir, work = args
     agg = Path(agg_dir)
-    folder = Path(work) / label.split(" (")[0].replace(" ", "_").replace(",", "").replace("/", "_") / (
-        "_".join(f"{k}{v:g}" for k, v in point.items())
+    folder = (
+        Path(work)
+        / label.split(" (")[0].replace(" ", "_").replace(",", "").replace("/", "_")
+        / ("_".join(f"{k}{v:g}" for k, v in point.items()))
     )
     outputs = {k: str(folder / f"{k}.csv") for k in ("summary", "series", "stress")}
     outputs["params"] = str(folder / "params.json")
@@ -95,7 +97,9 @@ def main() -> None:
     parser.add_argument("--work", required=True, help="folder of the runs (kept; resumes)")
     parser.add_argument("--agglomerate", default="", help="folder with agglomerate.data and generator.json")
     parser.add_argument("--jobs", type=int, default=1)
-    parser.add_argument("--points", default="", help="comma-separated indices of the ladder's points (default: all)")
+    parser.add_argument(
+        "--points", default="", help="comma-separated indices of the ladder's points (default: all)"
+    )
     args = parser.parse_args()
     cfg = yaml.safe_load(LADDER.read_text())
     points = [{k: float(v) for k, v in p.items()} for p in cfg["points"]]
@@ -105,7 +109,9 @@ def main() -> None:
     agg = Path(args.agglomerate) if args.agglomerate else work / "agglomerate"
     if not (agg / "generator.json").exists():
         agg.mkdir(parents=True, exist_ok=True)
-        sc.generate_agglomerate({**cfg["agglomerate"], "n": N}, agg / "agglomerate.data", agg / "generator.json")
+        sc.generate_agglomerate(
+            {**cfg["agglomerate"], "n": N}, agg / "agglomerate.data", agg / "generator.json"
+        )
     tasks = [(label, p, str(agg), str(work)) for label in VARIANTS for p in points]
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
         table = pd.DataFrame(list(pool.map(run_one, tasks)))
@@ -126,8 +132,10 @@ def main() -> None:
     for key in validation.IMPACT_READINGS:
         ratio = base_rows[f"{key}_over_sigma_c"] / base_rows["published"]
         print(f"| {key} | {np.median(ratio):.3g} |")
-    print(f"\nheight at the peak / at release: {base_rows['height_at_peak_over_H0'].min():.3f}-"
-          f"{base_rows['height_at_peak_over_H0'].max():.3f}")
+    print(
+        f"\nheight at the peak / at release: {base_rows['height_at_peak_over_H0'].min():.3f}-"
+        f"{base_rows['height_at_peak_over_H0'].max():.3f}"
+    )
 
 
 if __name__ == "__main__":

@@ -356,8 +356,16 @@ def test_size_ladder_extrapolation_recovers_a_finite_size_law() -> None:
         y = y_inf + b * n ** (-1.0 / 3.0)
         for k in range(4):
             rows.append(
-                {"n": n[k], "gamma": gamma, "eta": 0.01, "v0": 3.0, "I_CS": 0.2 * (1000 / n[k]) ** (1 / 3),
-                 "sigma_p_over_sigma_c": y[k], "D_stop_over_D0": y[k] + (0.01 if k == 1 else 0.0), "Z_lost": np.nan}
+                {
+                    "n": n[k],
+                    "gamma": gamma,
+                    "eta": 0.01,
+                    "v0": 3.0,
+                    "I_CS": 0.2 * (1000 / n[k]) ** (1 / 3),
+                    "sigma_p_over_sigma_c": y[k],
+                    "D_stop_over_D0": y[k] + (0.01 if k == 1 else 0.0),
+                    "Z_lost": np.nan,
+                }
             )
     laws = {"sigma_p_over_sigma_c": "surface", "D_stop_over_D0": "surface", "Z_lost": "surface"}
     out = size_ladder_extrapolation(pd.DataFrame(rows), 31470.0, laws=laws)
@@ -380,6 +388,8 @@ def test_size_ladder_extrapolation_recovers_a_finite_size_law() -> None:
         size_ladder_extrapolation(pd.DataFrame(rows), 0.0)
     # the power law (the strength's default): y = 3 N^-0.2 exactly, and its error propagated
     table = pd.DataFrame(rows).assign(sigma_p_over_sigma_c=lambda t: 3.0 * t["n"] ** -0.2)
-    power = size_ladder_extrapolation(table, 31470.0).set_index("observable").loc["sigma_p_over_sigma_c"].iloc[0]
+    power = (
+        size_ladder_extrapolation(table, 31470.0).set_index("observable").loc["sigma_p_over_sigma_c"].iloc[0]
+    )
     assert power["law"] == "power" and power["slope"] == pytest.approx(-0.2, rel=1e-10)
-    assert power["extrapolated"] == pytest.approx(3.0 * 31470 ** -0.2, rel=1e-10)
+    assert power["extrapolated"] == pytest.approx(3.0 * 31470**-0.2, rel=1e-10)

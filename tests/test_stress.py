@@ -264,7 +264,9 @@ def test_contact_forces_liquid_part_and_sign_selection(
             w_liquid = np.array([-kappa_r * l_ab[a] * l_ab[b] / r_ab for a, b in COMPONENTS])
             assert row[0] == 1, step
             assert row[1] == pytest.approx(-kappa_r * r_ab, rel=1e-9), step
-            np.testing.assert_allclose(row[2:8], w_liquid, rtol=0, atol=1e-9 * kappa_r * r_ab, err_msg=f"{step}")
+            np.testing.assert_allclose(
+                row[2:8], w_liquid, rtol=0, atol=1e-9 * kappa_r * r_ab, err_msg=f"{step}"
+            )
         pairs = []  # (f_n, l) of A-B and A-C from the forces on B and on C
         for k in (2, 3):
             branch = x[k] - x[1]

@@ -263,8 +263,11 @@ def impact_ladder_reproduction(ladder: pd.DataFrame, target_n: float = SEED_IMPA
     from .analysis.impact import size_ladder_extrapolation
 
     out = size_ladder_extrapolation(ladder, target_n)
-    largest = ladder.sort_values("n").groupby(["gamma", "eta", "v0"], sort=False).tail(1).set_index(
-        ["gamma", "eta", "v0"]
+    largest = (
+        ladder.sort_values("n")
+        .groupby(["gamma", "eta", "v0"], sort=False)
+        .tail(1)
+        .set_index(["gamma", "eta", "v0"])
     )
     rows = []
     for r in out.itertuples():
@@ -334,15 +337,26 @@ def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float
     fits = size_ladder_extrapolation(ladder, target_n)
     fig, axes = plt.subplots(1, len(LADDER_OBSERVABLES), figsize=(4.2 * len(LADDER_OBSERVABLES), 3.8))
     grid = np.geomspace(ladder["n"].min(), target_n, 50)
-    for k, ((point, runs), colour) in enumerate(
-        zip(ladder.groupby(["gamma", "eta", "v0"], sort=False), plt.rcParams["axes.prop_cycle"].by_key()["color"])
+    for (point, runs), colour in zip(
+        ladder.groupby(["gamma", "eta", "v0"], sort=False),
+        plt.rcParams["axes.prop_cycle"].by_key()["color"],
     ):
         runs = runs.sort_values("n")
         label = f"γ_s {point[0]:g}, η {1e3 * point[1]:g} mPa s, v0 {point[2]:g}"
         for ax, name in zip(axes, LADDER_OBSERVABLES):
-            ax.plot(runs["n"], runs[name], "o-", color=colour, label=label if name == LADDER_OBSERVABLES[0] else None)
-            fit = fits[(fits["observable"] == name) & (fits["gamma"] == point[0]) & (fits["eta"] == point[1])
-                       & (fits["v0"] == point[2])].iloc[0]
+            ax.plot(
+                runs["n"],
+                runs[name],
+                "o-",
+                color=colour,
+                label=label if name == LADDER_OBSERVABLES[0] else None,
+            )
+            fit = fits[
+                (fits["observable"] == name)
+                & (fits["gamma"] == point[0])
+                & (fits["eta"] == point[1])
+                & (fits["v0"] == point[2])
+            ].iloc[0]
             if np.isfinite(fit["extrapolated"]):
                 if fit["law"] == "power":
                     curve = fit["extrapolated"] * (grid / target_n) ** fit["slope"]
@@ -361,9 +375,11 @@ def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float
         if name == "sigma_p_over_sigma_c":
             ax.set_yscale("log")
     axes[0].legend(fontsize=7)
-    fig.suptitle("impact size ladder: runs (●), carried to 31,470 (dotted: σ_p ~ N^b, others y_inf + b N^-1/3), "
-                 "seed 003 Eqs. 14–15 (□ at each run's I_CS, ★ at 31,470)",
-                 fontsize=9)
+    fig.suptitle(
+        "impact size ladder: runs (●), carried to 31,470 (dotted: σ_p ~ N^b, others y_inf + b N^-1/3), "
+        "seed 003 Eqs. 14–15 (□ at each run's I_CS, ★ at 31,470)",
+        fontsize=9,
+    )
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

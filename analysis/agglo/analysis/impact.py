@@ -373,9 +373,11 @@ def summarize(
     n_b_peak = float(series["N_b"].iloc[k_peak]) if "N_b" in series else float("nan")
     # other readings of Eq. 11 (NaN for series written before their columns existed)
     extra = {
-        f"sigma_p_{name}": peak_strength(sigma_zz_series(series, volume, name))[0]
-        if STRESS_COLUMNS[name] in series
-        else float("nan")
+        f"sigma_p_{name}": (
+            peak_strength(sigma_zz_series(series, volume, name))[0]
+            if STRESS_COLUMNS[name] in series
+            else float("nan")
+        )
         for name in ("liquid", "compressive")
     }
     # the agglomerate's height at the peak sample over its height at release (V_a is the
@@ -465,7 +467,9 @@ def size_ladder_extrapolation(
     for key, runs in ladder.groupby(list(point), sort=False):
         runs = runs.sort_values("n")
         x = runs["n"].to_numpy(dtype=float) ** (-1.0 / 3.0)
-        i_cs = float(np.mean(runs["I_CS"].to_numpy() * (runs["n"].to_numpy(dtype=float) / target_n) ** (1.0 / 3.0)))
+        i_cs = float(
+            np.mean(runs["I_CS"].to_numpy() * (runs["n"].to_numpy(dtype=float) / target_n) ** (1.0 / 3.0))
+        )
         n_all = runs["n"].to_numpy(dtype=float)
         for name in observables:
             law = (laws or LADDER_LAWS).get(name, "surface")
@@ -473,7 +477,13 @@ def size_ladder_extrapolation(
                 raise ValueError(f"law = {law!r} for {name} is not allowed: 'surface' or 'power'")
             y = runs[name].to_numpy(dtype=float)
             ok = np.isfinite(y) & (y > 0 if law == "power" else True)
-            row = {**dict(zip(point, key)), "observable": name, "law": law, "sizes": int(ok.sum()), "I_CS_target": i_cs}
+            row = {
+                **dict(zip(point, key)),
+                "observable": name,
+                "law": law,
+                "sizes": int(ok.sum()),
+                "I_CS_target": i_cs,
+            }
             row["largest_n"] = float(n_all[ok][-1]) if ok.any() else float("nan")
             row["at_largest"] = float(y[ok][-1]) if ok.any() else float("nan")
             if law == "surface":
