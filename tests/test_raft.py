@@ -82,7 +82,7 @@ def test_constant_bridge_forms_on_contact_and_breaks_beyond_sstar(tmp_path: Path
     [
         ({"A": 0.0}, ["softcorePrefactor = 0", "> 0"]),
         ({"sstar": 0.0}, ["bridgeRuptureDistance = 0", "> 0"]),
-        ({"sigma": -1.0}, ["surfaceTension = -1", ">= 0"]),
+        ({"sigma": -1.0}, ["surfaceTension = -1", "in [0, 1e3]"]),
     ],
     ids=["A=0", "sstar=0", "sigma<0"],
 )
