@@ -14,7 +14,9 @@ alone:
 - ``overlap=0.02``: the packing ended at a largest overlap of 2 % of r
   instead of 0.5 % (the seed does not give its threshold);
 - ``cut0.63``: the seed's 0.63 read as the density of the whole cylinder (a
-  piece cut from a periodic packing, rough ends, about 7550 spheres).
+  piece cut from a periodic packing, rough ends, about 7550 spheres);
+- ``e=0.1``, ``e=0.9``: the particles' restitution (their Hertz-Tsuji
+  damping, which the seed does not give) at 0.1 and 0.9 instead of 0.5.
 
 The base point itself is the sweep's run (Eb1 = 2e7, seed 1).  Each variant's
 summary goes to ``<out>/<variant>/summary.csv`` (a finished variant is not
@@ -51,6 +53,8 @@ VARIANTS: dict[str, tuple[dict[str, Any], dict[str, float]]] = {
     "apart": ({"overlap": None}, {}),
     "overlap=0.02": ({"overlap": 2.0e-2}, {}),
     "cut0.63": ({"packing": "cut", "eta": 0.63}, {}),
+    "e=0.1": ({}, {"e": 0.1}),
+    "e=0.9": ({}, {"e": 0.9}),
 }
 
 
