@@ -127,6 +127,7 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=1, help="runs at a time")
     parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per run")
     parser.add_argument("--sizes", default="", help="comma-separated subset of the config's sizes")
+    parser.add_argument("--points", default="", help="comma-separated indices of the config's points to run")
     parser.add_argument(
         "--tables-only", action="store_true", help="rewrite the tables and figure from --work"
     )
@@ -139,8 +140,9 @@ def main() -> None:
     engine = {"timeout_s": 14400, "mpi_ranks": args.ranks}
     for n in [] if args.tables_only else sizes:
         agg = work / f"n{n}" / "agglomerate"
+        chosen = [points[int(k)] for k in args.points.split(",")] if args.points else points
         pending = [
-            p for p in points if not (run_folder(work, n, p) / "summary.csv").exists() and not committed(n, p)
+            p for p in chosen if not (run_folder(work, n, p) / "summary.csv").exists() and not committed(n, p)
         ]
         if pending and not (agg / "generator.json").exists():
             agg.mkdir(parents=True, exist_ok=True)

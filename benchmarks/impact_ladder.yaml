@@ -3,10 +3,10 @@
 # spheres (the seed's: 31,470), every run to rest in shape, at the
 # validation sweep's settings.  The points span the seed's I_CS range at the
 # seed's D_0 (I_CS ~ 1/D_0: 0.010-0.18) and both viscosity regimes.
-#   .venv/bin/python benchmarks/impact_ladder.py --work /tmp/impact-ladder
+#   .venv/bin/python benchmarks/impact_ladder.py --work /tmp/impact-ladder [--sizes 16000 --ranks 2]
 # (resumes: a run with a summary is not run again; writes
 # docs/validation/impact/ladder/summary.csv as the runs finish)
-sizes: [1000, 2000, 4000, 8000]
+sizes: [1000, 2000, 4000, 8000, 16000]   # 16000: on 2 MPI ranks (--ranks 2)
 points:
   - {gamma: 14.4, eta: 3.0, v0: 1.0}
   - {gamma: 14.4, eta: 0.01, v0: 5.0}

@@ -171,25 +171,28 @@ class Agglomerate:
         """Agglomerate volume: solid volume over the core packing fraction [m^3]."""
         return float(np.sum(np.pi / 6.0 * self.particles["d"] ** 3) / self.packing_fraction())
 
-    def coordination(self, tolerance: float) -> float:
-        """Mean number of neighbours whose surface gap is below ``tolerance``."""
+    def _gaps(self, reach: float) -> np.ndarray:
+        """Surface gaps of every pair whose centres are closer than d_max + ``reach`` (each pair
+        once; a k-d tree, so memory grows with the pairs, not with N^2)."""
+        from scipy.spatial import cKDTree
+
         xyz = self.particles[["x", "y", "z"]].to_numpy()
         d = self.particles["d"].to_numpy()
-        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (
-            d[:, None] + d[None, :]
-        )
-        np.fill_diagonal(gap, np.inf)
-        return float((gap < tolerance).sum() / len(d))
+        pairs = cKDTree(xyz).query_pairs(float(d.max()) + max(reach, 0.0), output_type="ndarray")
+        if len(pairs) == 0:
+            return np.zeros(0)
+        i, j = pairs[:, 0], pairs[:, 1]
+        return np.sqrt(((xyz[i] - xyz[j]) ** 2).sum(axis=1)) - 0.5 * (d[i] + d[j])
+
+    def coordination(self, tolerance: float) -> float:
+        """Mean number of neighbours whose surface gap is below ``tolerance``."""
+        return float(2 * (self._gaps(tolerance) < tolerance).sum() / len(self.particles))
 
     def max_overlap(self) -> float:
         """Largest overlap between two particles, relative to d_min."""
-        xyz = self.particles[["x", "y", "z"]].to_numpy()
-        d = self.particles["d"].to_numpy()
-        gap = np.sqrt(((xyz[:, None, :] - xyz[None, :, :]) ** 2).sum(axis=2)) - 0.5 * (
-            d[:, None] + d[None, :]
-        )
-        np.fill_diagonal(gap, np.inf)
-        return float(max(0.0, -gap.min()) / d.min())
+        gaps = self._gaps(0.0)
+        smallest = float(gaps.min()) if len(gaps) else 0.0
+        return float(max(0.0, -smallest) / self.particles["d"].min())
 
     def report(self, bond_gap: float) -> dict[str, object]:
         """Packing fraction, coordination (gap < bond_gap), counts per class, size histogram."""
