@@ -28,11 +28,11 @@ import yaml
 from agglo import validation
 from agglo.scenes import impact as sc
 from agglo.workflow import atomic_write_csv, atomic_write_text
+from convergence import run_outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "benchmarks" / "impact_ladder.yaml"
 TABLE = ROOT / "docs" / "validation" / "impact" / "ladder" / "summary.csv"
-SEED_N = 31470  # spheres of seed 003's agglomerate
 
 
 def run_folder(work: Path, n: int, point: dict[str, float]) -> Path:
@@ -45,8 +45,7 @@ def run_one(args: tuple[int, dict[str, float], dict[str, Any], dict[str, Any], s
     n, point, fixed, engine, work = args
     folder = run_folder(Path(work), n, point)
     agg = Path(work) / f"n{n}" / "agglomerate"
-    outputs = {k: str(folder / f"{k}.csv") for k in ("summary", "series", "stress")}
-    outputs["params"] = str(folder / "params.json")
+    outputs = run_outputs(folder, ("summary", "series", "stress"))
     sc.run_point(point, fixed, engine, agg / "agglomerate.data", agg / "generator.json", outputs)
     return folder
 
@@ -64,7 +63,7 @@ def ladder_row(n: int, folder: Path) -> dict[str, float]:
         "D0": D0,
         "D0_over_d": D0 / d_mean,
         "I_CS": float(summary["I_CS"]),
-        "I_CS_at_seed_D0": float(summary["I_CS"]) * (n / SEED_N) ** (1.0 / 3.0),
+        "I_CS_at_seed_D0": float(summary["I_CS"]) * (n / validation.SEED_IMPACT_N) ** (1.0 / 3.0),
         **{
             k: float(summary[k])
             for k in (
@@ -91,15 +90,17 @@ def ladder_row(n: int, folder: Path) -> dict[str, float]:
 KEY = ["n", "gamma", "eta", "v0"]
 
 
-def committed(n: int, point: dict[str, float]) -> bool:
-    """Whether the committed ladder table already has this run (a later session goes on)."""
+def committed_runs() -> set[tuple[float, ...]]:
+    """The (n, gamma, eta, v0) of the runs the committed ladder table already has (a later
+    session goes on from them)."""
     if not TABLE.exists():
-        return False
-    table = pd.read_csv(TABLE)
-    sel = table["n"] == n
-    for k, v in point.items():
-        sel &= table[k] == v
-    return bool(sel.any())
+        return set()
+    return {tuple(float(v) for v in row) for row in pd.read_csv(TABLE)[KEY].itertuples(index=False)}
+
+
+def run_key(n: int, point: dict[str, float]) -> tuple[float, ...]:
+    """A run's (n, gamma, eta, v0), as in :func:`committed_runs`."""
+    return (float(n), *(float(point[k]) for k in KEY[1:]))
 
 
 def write_table(work: Path, sizes: list[int], points: list[dict[str, float]]) -> pd.DataFrame:
@@ -138,11 +139,14 @@ def main() -> None:
     points = [{k: float(v) for k, v in p.items()} for p in cfg["points"]]
     work = Path(args.work)
     engine = {"timeout_s": 14400, "mpi_ranks": args.ranks}
+    done = committed_runs()
     for n in [] if args.tables_only else sizes:
         agg = work / f"n{n}" / "agglomerate"
         chosen = [points[int(k)] for k in args.points.split(",")] if args.points else points
         pending = [
-            p for p in chosen if not (run_folder(work, n, p) / "summary.csv").exists() and not committed(n, p)
+            p
+            for p in chosen
+            if not (run_folder(work, n, p) / "summary.csv").exists() and run_key(n, p) not in done
         ]
         if pending and not (agg / "generator.json").exists():
             agg.mkdir(parents=True, exist_ok=True)

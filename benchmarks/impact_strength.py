@@ -31,9 +31,9 @@ import pandas as pd
 import yaml
 
 from agglo import validation
-from agglo.analysis import fitting
 from agglo.scenes import impact as sc
 from agglo.workflow import atomic_write_csv
+from convergence import run_outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 LADDER = ROOT / "benchmarks" / "impact_ladder.yaml"
@@ -68,8 +68,7 @@ def run_one(args: tuple[str, dict[str, float], str, str]) -> dict[str, Any]:
         / label.split(" (")[0].replace(" ", "_").replace(",", "").replace("/", "_")
         / ("_".join(f"{k}{v:g}" for k, v in point.items()))
     )
-    outputs = {k: str(folder / f"{k}.csv") for k in ("summary", "series", "stress")}
-    outputs["params"] = str(folder / "params.json")
+    outputs = run_outputs(folder, ("summary", "series", "stress"))
     if not Path(outputs["summary"]).exists():
         sc.run_point(
             point,
@@ -81,8 +80,7 @@ def run_one(args: tuple[str, dict[str, float], str, str]) -> dict[str, Any]:
         )
     summary = pd.read_csv(outputs["summary"]).iloc[0]
     readings = validation.impact_readings([(summary, pd.read_csv(outputs["stress"]))]).iloc[0]
-    pub = fitting.PUBLISHED["impact_strength"]
-    published = float(fitting.quadratic(float(summary["I_CS"]), pub["a"], pub["b"], pub["c"]))
+    published = validation.impact_published("sigma_p_over_sigma_c", float(summary["I_CS"]))
     row: dict[str, Any] = {"variant": label, **point, "I_CS": float(summary["I_CS"]), "published": published}
     for key in validation.IMPACT_READINGS:
         row[f"{key}_over_sigma_c"] = float(readings[f"{key}_over_sigma_c"])

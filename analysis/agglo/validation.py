@@ -240,6 +240,8 @@ def validate(scene: str, cores: int | None = None, dest: str | Path | None = Non
 
 
 SEED_IMPACT_N = 31470  # spheres of seed 003's agglomerate
+# the ladder's observables as the tables and the figure name them
+LADDER_NAMES = {"sigma_p_over_sigma_c": "σ_p/σ_c", "D_stop_over_D0": "D_stop/D_0", "Z_lost": "Z_lost"}
 
 
 def impact_published(observable: str, i_cs: float) -> float:
@@ -298,7 +300,7 @@ def impact_ladder_reproduction(ladder: pd.DataFrame, target_n: float = SEED_IMPA
 
 def impact_ladder_markdown(table: pd.DataFrame) -> str:
     """:func:`impact_ladder_reproduction` as a markdown table (published, measured, ratio)."""
-    names = {"sigma_p_over_sigma_c": "σ_p/σ_c", "D_stop_over_D0": "D_stop/D_0", "Z_lost": "Z_lost"}
+    names = LADDER_NAMES
     head = (
         "| γ_s, η, v0 | quantity | largest run: N, I_CS | measured | published | ratio "
         "| at 31,470 (sizes): I_CS | carried to 31,470 | published | ratio |\n"
@@ -323,9 +325,9 @@ def impact_ladder_markdown(table: pd.DataFrame) -> str:
 
 
 def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float = SEED_IMPACT_N) -> Path:
-    """Each observable of the size ladder against N (one colour per point), the fit
-    y = y_inf + b N^(-1/3) carried to ``target_n``, and seed 003's curves at each run's I_CS
-    (open markers, dashed) and at the seed's size (star)."""
+    """Each observable of the size ladder against N (one colour per point), its fit carried to
+    ``target_n`` (the law of :data:`agglo.analysis.impact.LADDER_LAWS`), and seed 003's curves
+    at each run's I_CS (open markers, dashed) and at the seed's size (star)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -333,7 +335,7 @@ def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float
 
     from .analysis.impact import LADDER_OBSERVABLES, size_ladder_extrapolation
 
-    names = {"sigma_p_over_sigma_c": "σ_p/σ_c", "D_stop_over_D0": "D_stop/D_0", "Z_lost": "Z_lost"}
+    names = LADDER_NAMES
     fits = size_ladder_extrapolation(ladder, target_n)
     fig, axes = plt.subplots(1, len(LADDER_OBSERVABLES), figsize=(4.2 * len(LADDER_OBSERVABLES), 3.8))
     grid = np.geomspace(ladder["n"].min(), target_n, 50)
