@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 namespace agglo {
 
@@ -31,6 +32,14 @@ inline bool parseInteger(const char *text, long &value) {
   if (end == text || *end || errno == ERANGE) return false;
   value = x;
   return true;
+}
+
+// whether the keyword arg[iarg] was given before, among the keyword value pairs that start at
+// arg[first] (arg[first], arg[first + 2], ... up to iarg - 2): each keyword at most once
+inline bool repeatsKeyword(char **arg, int first, int iarg) {
+  for (int k = first; k < iarg; k += 2)
+    if (!std::strcmp(arg[k], arg[iarg])) return true;
+  return false;
 }
 
 }  // namespace agglo

@@ -98,12 +98,9 @@ class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
     const double rmin = minAttractingRadius();
     if (rmin > 0.) {
       // h << R is the law's range of validity (Hamaker's sphere-sphere limit)
-      double rmax = 0.;
-      for (int k = 0; k < atom->nlocal; ++k) rmax = atom->radius[k] > rmax ? atom->radius[k] : rmax;
-      double all = rmax;
-      MPI_Allreduce(&rmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+      const std::vector<char> every_type(ntypes_ + 1, 1);
       agglo::requireLengthBelow(lmp, caller(), "vdwCutoffSeparation", hc_, "h_c", hc_,
-                                "the largest particle's diameter", 2. * all);
+                                "the largest particle's diameter", 2. * agglo::maxRadiusOfTypes(lmp, every_type));
       agglo::requireLengthBelow(lmp, caller(), "vdwMinSeparation", h0_, "h0", h0_, "the smallest attracting "
                                 "particle's radius", rmin);
       neighbor->register_contact_dist_factor(1. + 1.001 * hc_ / (2. * rmin));

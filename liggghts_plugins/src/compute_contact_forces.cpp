@@ -1,6 +1,7 @@
 #include <mpi.h>
 #include "compute_contact_forces.h"
 
+#include "agglo_parse.h"
 #include "agglo_tally.h"
 #include "atom.h"
 #include "comm.h"
@@ -24,22 +25,21 @@ ComputeContactForces::ComputeContactForces(LAMMPS *lmp, int &iarg, int narg, cha
     const char *const *values;
     int nvalues;
     const char *help;
-    bool seen;
   };
   static const char *const contacts[] = {"touching", "all", "bridged"};
   static const char *const forces[] = {"total", "liquid"};
   static const char *const parts[] = {"both", "compressive", "tensile"};
   Keyword keywords[] = {
       {"contacts", &select_, contacts, 3,
-       "touching: overlapping spheres only, all: every pair with a force, bridged: the pairs with a capillary bridge",
-       false},
+       "touching: overlapping spheres only, all: every pair with a force, bridged: the pairs with a capillary bridge"},
       {"force", &force_, forces, 2,
-       "total: the pair's whole force, liquid: the capillary bridge's own force (capillary + lubrication)", false},
+       "total: the pair's whole force, liquid: the capillary bridge's own force (capillary + lubrication)"},
       {"part", &part_, parts, 3,
-       "both: every pair counted, compressive: pairs with f_n > 0 only, tensile: pairs with f_n < 0 only", false},
+       "both: every pair counted, compressive: pairs with f_n > 0 only, tensile: pairs with f_n < 0 only"},
   };
   const int nkeywords = sizeof(keywords) / sizeof(keywords[0]);
   char msg[400];
+  const int first = iarg;
   while (iarg < narg) {
     int k = 0;
     while (k < nkeywords && std::strcmp(arg[iarg], keywords[k].name) != 0) ++k;
@@ -50,12 +50,11 @@ ComputeContactForces::ComputeContactForces(LAMMPS *lmp, int &iarg, int narg, cha
                     arg[iarg]);
       error->all(FLERR, msg);
     }
-    Keyword &kw = keywords[k];
-    if (kw.seen) {
+    const Keyword &kw = keywords[k];
+    if (agglo::repeatsKeyword(arg, first, iarg)) {
       std::snprintf(msg, sizeof(msg), "compute contact/forces: keyword '%s' is given twice", kw.name);
       error->all(FLERR, msg);
     }
-    kw.seen = true;
     if (iarg + 1 >= narg) {
       std::snprintf(msg, sizeof(msg), "compute contact/forces: keyword '%s' needs a value (%s)", kw.name, kw.help);
       error->all(FLERR, msg);

@@ -66,21 +66,15 @@ FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "fix bond/bpm needs finite-size spheres with mass (atom_style granular or sphere)");
   if (!atom->tag_enable || !atom->map_style)
     error->all(FLERR, "fix bond/bpm needs atom ids and an atom map (atom_modify map array)");
-  bool seen_file = false, seen_out = false, seen_every = false;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg) {
       snprintf(msg, sizeof msg, "fix bond/bpm: keyword '%s' needs a value", arg[iarg]);
       error->all(FLERR, msg);
     }
-    bool *seen = !std::strcmp(arg[iarg], "file")    ? &seen_file
-                 : !std::strcmp(arg[iarg], "out")   ? &seen_out
-                 : !std::strcmp(arg[iarg], "every") ? &seen_every
-                                                    : 0;
-    if (seen && *seen) {
+    if (agglo::repeatsKeyword(arg, 3, iarg)) {
       snprintf(msg, sizeof msg, "fix bond/bpm: keyword '%s' is given twice", arg[iarg]);
       error->all(FLERR, msg);
     }
-    if (seen) *seen = true;
     if (!std::strcmp(arg[iarg], "file"))
       file_ = arg[iarg + 1];
     else if (!std::strcmp(arg[iarg], "out"))

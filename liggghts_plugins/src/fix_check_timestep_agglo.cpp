@@ -42,21 +42,15 @@ std::string typePair(int i, int j) {
 FixCheckTimestepAgglo::FixCheckTimestepAgglo(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), fraction_(0.2), vmax_(-1.), error_(true) {
   char msg[256];
-  bool seen_fraction = false, seen_error = false, seen_vmax = false;
   for (int a = 3; a < narg; a += 2) {
     if (a + 1 >= narg) {
       std::snprintf(msg, sizeof msg, "%s: keyword %s needs a value", CALLER, arg[a]);
       error->all(FLERR, msg);
     }
-    bool *seen = std::strcmp(arg[a], "fraction") == 0 ? &seen_fraction
-                 : std::strcmp(arg[a], "error") == 0  ? &seen_error
-                 : std::strcmp(arg[a], "vmax") == 0   ? &seen_vmax
-                                                      : 0;
-    if (seen && *seen) {
+    if (agglo::repeatsKeyword(arg, 3, a)) {
       std::snprintf(msg, sizeof msg, "%s: keyword %s is given twice", CALLER, arg[a]);
       error->all(FLERR, msg);
     }
-    if (seen) *seen = true;
     if (std::strcmp(arg[a], "fraction") == 0) {
       if (!agglo::parseFinite(arg[a + 1], fraction_)) fraction_ = -1.;
       if (!(fraction_ > 0. && fraction_ <= 1.)) {

@@ -2,6 +2,7 @@
 #include "fix_stokes_flow.h"
 
 #include "agglo_model_support.h"
+#include "agglo_parse.h"
 
 #include <cmath>
 #include <cstdio>
@@ -55,11 +56,10 @@ FixStokesFlow::FixStokesFlow(LAMMPS *lmp, int narg, char **arg)
   int iarg = 3;
   while (iarg < narg) {
     const char *key = arg[iarg];
-    for (int prev = 3; prev < iarg; prev += 2)
-      if (!std::strcmp(arg[prev], key)) {
-        snprintf(msg, sizeof msg, "fix stokes/flow: keyword '%s' is given twice", key);
-        error->all(FLERR, msg);
-      }
+    if (agglo::repeatsKeyword(arg, 3, iarg)) {
+      snprintf(msg, sizeof msg, "fix stokes/flow: keyword '%s' is given twice", key);
+      error->all(FLERR, msg);
+    }
     if (iarg + 1 >= narg) {
       snprintf(msg, sizeof msg, "fix stokes/flow: keyword '%s' needs a value", key);
       error->all(FLERR, msg);
