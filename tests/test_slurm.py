@@ -40,6 +40,37 @@ def _have_slurm() -> str | None:
     return None
 
 
+def _stale_own_conf(conf: Path) -> bool:
+    """Whether ``conf`` was left by an earlier run of this fixture that was killed.
+
+    Such a file names the cluster ``agglotest`` and daemons whose pid files are gone or name
+    no running process; a configuration of a real SLURM, or of a run still going, is neither.
+
+    Parameters
+    ----------
+    conf : Path
+        The SLURM configuration found at the standard place.
+
+    Returns
+    -------
+    bool
+        True when the file can be replaced.
+    """
+    text = conf.read_text(errors="replace")
+    if "ClusterName=agglotest" not in text.splitlines()[:1]:
+        return False
+    for line in text.splitlines():
+        key, _, value = line.partition("=")
+        if key in ("SlurmctldPidFile", "SlurmdPidFile"):
+            pidfile = Path(value)
+            try:
+                os.kill(int(pidfile.read_text().split()[0]), 0)
+            except (OSError, ValueError, IndexError):
+                continue
+            return False  # a daemon of that run is alive
+    return True
+
+
 @pytest.fixture(scope="module")
 def slurm(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
     why = _have_slurm()
@@ -53,7 +84,7 @@ def slurm(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
     # the standard place: the executor plugin's job steps (srun inside the job) read it there,
     # they do not get SLURM_CONF; never over a machine's own configuration
     conf = Path("/etc/slurm/slurm.conf")
-    if conf.exists():
+    if conf.exists() and not _stale_own_conf(conf):
         pytest.fail(f"{conf} exists (a real SLURM here?): the test does not replace it")
     conf.parent.mkdir(parents=True, exist_ok=True)
     cpus = os.cpu_count() or 2
