@@ -61,6 +61,7 @@ add_library(agglo_liggghts SHARED
   src/fix_stokes_flow.cpp
   src/fix_bond_bpm.cpp
   src/fix_restart_forces.cpp
+  src/fix_neighbor_affine.cpp
   src/fix_check_timestep_agglo.cpp)
 add_dependencies(agglo_liggghts agglo_styles)
 target_link_libraries(agglo_liggghts PUBLIC agglo_liggghts_headers PRIVATE ${CMAKE_DL_LIBS})

@@ -46,6 +46,7 @@
 #include "fix_stokes_flow.h"
 #include "fix_bond_bpm.h"
 #include "fix_restart_forces.h"
+#include "fix_neighbor_affine.h"
 
 #ifndef AGGLO_VERSION
 #define AGGLO_VERSION "0.1.0"
@@ -344,6 +345,7 @@ const FixEntry agglo_fixes[] = {
     {"stokes/flow", &fix_creator<FixStokesFlow>},
     {"bond/bpm", &fix_creator<FixBondBPM>},
     {"agglo/restart/forces", &fix_creator<FixRestartForces>},
+    {"neighbor/affine", &fix_creator<FixNeighborAffine>},
     {"check/timestep/agglo", &fix_creator<FixCheckTimestepAgglo>},
 };
 
