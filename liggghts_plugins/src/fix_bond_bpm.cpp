@@ -37,30 +37,35 @@ inline void cross(const double *a, const double *b, double *c) {
 }
 inline double norm(const double *a) { return std::sqrt(dot(a, a)); }
 
-/* rotate v about the unit axis k by the angle with cosine c and sine s (Rodrigues) */
-inline void rotate(double *v, const double *k, double c, double s) {
+/* rotate v about the unit axis k by the angle with cosine c, sine s and 1 - c = omc (Rodrigues) */
+inline void rotate(double *v, const double *k, double c, double s, double omc) {
   double kxv[3];
   cross(k, v, kxv);
-  const double kv = dot(k, v);
-  for (int d = 0; d < 3; ++d) v[d] = v[d] * c + kxv[d] * s + k[d] * kv * (1. - c);
+  const double kv = dot(k, v) * omc;
+  for (int d = 0; d < 3; ++d) v[d] = v[d] * c + kxv[d] * s + k[d] * kv;
 }
 
-/* rotate v by the smallest rotation that takes unit a to unit b */
-inline void rotate_between(double *v, const double *a, const double *b) {
-  double axis[3];
-  cross(a, b, axis);
-  const double s = norm(axis);
-  const double c = dot(a, b);
-  if (s < 1e-300) return;  // parallel (antiparallel cannot happen within one step)
-  for (int d = 0; d < 3; ++d) axis[d] /= s;
-  rotate(v, axis, c, s);
+/* cosine, sine and 1 - cosine of an angle; a bond turns by far less than 0.01 rad in a step,
+ * where the series to t^7 is exact to double precision (its first left-out term is t^8/8!
+ * < 3e-21) and 1 - c keeps its digits */
+inline void turn(double t, double &c, double &s, double &omc) {
+  if (std::fabs(t) < 1e-2) {
+    const double t2 = t * t;
+    s = t * (1. - t2 / 6. * (1. - t2 / 20. * (1. - t2 / 42.)));
+    omc = 0.5 * t2 * (1. - t2 / 12. * (1. - t2 / 30. * (1. - t2 / 56.)));
+    c = 1. - omc;
+  } else {
+    c = std::cos(t);
+    s = std::sin(t);
+    omc = 1. - c;
+  }
 }
 
 }  // namespace
 
 FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), nmat_(0), beta_(0.), nb_(0), partner_(0), state_(0), fb_(0), nmax_fb_(0),
-      every_(0) {
+    : Fix(lmp, narg, arg), nmat_(0), beta_(0.), nb_(0), partner_(0), state_(0), outs_(0), fb_(0), nmax_fb_(0),
+      every_(0), seconds_(0.), bond_steps_(0.) {
   char msg[640];
   if (!atom->sphere_flag || !atom->rmass || !atom->omega || !atom->torque)
     error->all(FLERR, "fix bond/bpm needs finite-size spheres with mass (atom_style granular or sphere)");
@@ -119,6 +124,7 @@ FixBondBPM::~FixBondBPM() {
   memory->destroy(nb_);
   memory->destroy(partner_);
   memory->destroy(state_);
+  memory->destroy(outs_);
   memory->destroy(fb_);
 }
 
@@ -270,6 +276,7 @@ void FixBondBPM::readBonds() {
     partner_[i][m] = other;
     double *s = &state_[i][m * NS];
     for (int q = 0; q < NS; ++q) s[q] = 0.;
+    for (int q = 0; q < NO; ++q) outs_[i][m * NO + q] = 0.;
     s[S_RB] = rows[6 * k + 2];
     s[S_MAT] = rows[6 * k + 3];
     s[S_L0] = rows[6 * k + 4] > 0. ? rows[6 * k + 4] : -1.;
@@ -352,6 +359,7 @@ void FixBondBPM::readProperties() {
 }
 
 void FixBondBPM::init() {
+  seconds_ = bond_steps_ = 0.;
   agglo::warnLostAtoms(lmp, "fix bond/bpm");
   readProperties();
 }
@@ -362,8 +370,10 @@ void FixBondBPM::setup(int vflag) {
 }
 
 void FixBondBPM::post_force(int vflag) {
+  const double start = MPI_Wtime();
   virialSetup(vflag);
   computeBonds(false);
+  seconds_ += MPI_Wtime() - start;
 }
 
 /* The virial of the bonds on the steps that ask for it (vflag from the
@@ -378,6 +388,8 @@ void FixBondBPM::virialSetup(int vflag) {
 /* The bond forces of this step.  `setup`: forces from the stored state and
  * the present positions, no increments and no breakage (as contact history
  * is not updated in a setup pass). */
+static const int PREFETCH_AHEAD = 2;
+
 void FixBondBPM::computeBonds(bool setup) {
   char msg[512];
   const int nall = atom->nlocal + atom->nghost;
@@ -392,10 +404,24 @@ void FixBondBPM::computeBonds(bool setup) {
   double *rmass = atom->rmass;
   const double dt = update->dt;
   const int nlocal = atom->nlocal;
+  // F_n, sigma, tau are read by the table only: recorded in the setup pass and on the steps a
+  // table is written (every N, the run's last step), and for a bond when it breaks
+  const bigint step = update->ntimestep;
+  const bool record =
+      setup || (!out_.empty() && (step == update->laststep || (every_ > 0 && step % every_ == 0)));
   for (int i = 0; i < nlocal; ++i) {
+    // the rows of the atoms' bond states lie MAXB * NS doubles apart: each is a
+    // new stream the hardware prefetcher finds only after its first misses, so
+    // fetch the row two atoms ahead now (docs/benchmarks.md, "BPM bonds")
+    if (i + PREFETCH_AHEAD < nlocal) {
+      const char *row = reinterpret_cast<const char *>(state_[i + PREFETCH_AHEAD]);
+      const int bytes = nb_[i + PREFETCH_AHEAD] * NS * static_cast<int>(sizeof(double));
+      for (int c = 0; c < bytes; c += 64) __builtin_prefetch(row + c, 1, 3);
+    }
     for (int k = 0; k < nb_[i]; ++k) {
       double *s = &state_[i][k * NS];
       if (s[S_BROKEN] >= 0.) continue;
+      if (!setup) bond_steps_ += 1.;
       int j = atom->map(partner_[i][k]);
       if (j < 0) {
         snprintf(msg, sizeof msg,
@@ -429,9 +455,10 @@ void FixBondBPM::computeBonds(bool setup) {
       const double rb = s[S_RB], L0 = s[S_L0];
       const double A = M_PI * rb * rb, I = 0.25 * M_PI * rb * rb * rb * rb, J = 2. * I;
       const double E = E_[mat], G = E / (2. * (1. + nu_[mat]));
-      double *Ft = &s[S_FT], *Mn = &s[S_MN], *Mt = &s[S_MT];
+      double *Ft = &s[S_FT], *Mt = &s[S_MT];
+      double &mn = s[S_MN];
       const double ri[3] = {0.5 * L * n[0], 0.5 * L * n[1], 0.5 * L * n[2]};  // i -> bond centre
-      double vrel[3], vt[3], wn[3], wt[3];
+      double vrel[3], vt[3], wt[3], w;
       {
         double wi_r[3], wj_r[3];
         const double rj[3] = {-ri[0], -ri[1], -ri[2]};
@@ -441,47 +468,60 @@ void FixBondBPM::computeBonds(bool setup) {
         const double vn = dot(vrel, n);
         for (int q = 0; q < 3; ++q) vt[q] = vrel[q] - vn * n[q];
         double wrel[3] = {omega[j][0] - omega[i][0], omega[j][1] - omega[i][1], omega[j][2] - omega[i][2]};
-        const double w = dot(wrel, n);
-        for (int q = 0; q < 3; ++q) {
-          wn[q] = w * n[q];
-          wt[q] = wrel[q] - wn[q];
-        }
+        w = dot(wrel, n);
+        for (int q = 0; q < 3; ++q) wt[q] = wrel[q] - w * n[q];
       }
       if (!setup) {
-        // follow the bond: the turn of its axis, then the pair's mean spin about it
-        rotate_between(Ft, np, n);
-        rotate_between(Mt, np, n);
+        // follow the bond: the smallest rotation that takes the last axis to the
+        // present one (axis np x n, sine |np x n|, cosine np.n), then the pair's
+        // mean spin about it; both turn F_t and M_t alike
+        double axis[3];
+        cross(np, n, axis);
+        const double sb = norm(axis);
+        if (sb >= 1e-300) {  // parallel: no turn (antiparallel cannot happen within one step)
+          const double inv = 1. / sb, cb = dot(np, n);
+          for (int q = 0; q < 3; ++q) axis[q] *= inv;
+          // 1 - cos from the sine where the turn is small (cb near 1 would lose its digits)
+          const double omc = cb > 0. ? sb * sb / (1. + cb) : 1. - cb;
+          rotate(Ft, axis, cb, sb, omc);
+          rotate(Mt, axis, cb, sb, omc);
+        }
         const double twist = dt * 0.5 * (dot(omega[i], n) + dot(omega[j], n));
         if (twist != 0.) {
-          rotate(Ft, n, std::cos(twist), std::sin(twist));
-          rotate(Mt, n, std::cos(twist), std::sin(twist));
+          double ct, st, omt;
+          turn(twist, ct, st, omt);
+          rotate(Ft, n, ct, st, omt);
+          rotate(Mt, n, ct, st, omt);
         }
         const double ftn = dot(Ft, n), mtn = dot(Mt, n);
-        const double mn_len = dot(Mn, np);  // the torsion moment keeps its value along the (new) axis
         for (int q = 0; q < 3; ++q) {
           Ft[q] -= ftn * n[q];
           Mt[q] -= mtn * n[q];
-          Mn[q] = mn_len * n[q];
         }
+        // the torsion moment keeps its value along the (new) axis
         const double kt = A * G / L0, kn_tw = J * G / L0, kb = I * E / L0;
         for (int q = 0; q < 3; ++q) {
           Ft[q] += dt * vt[q] * kt;
-          Mn[q] += dt * wn[q] * kn_tw;
           Mt[q] += dt * wt[q] * kb;
         }
+        mn += dt * w * kn_tw;
         np[0] = n[0];
         np[1] = n[1];
         np[2] = n[2];
       }
       const double Fn = (L - L0) / L0 * A * E;
-      const double ft = norm(Ft), mn = norm(Mn), mt = norm(Mt);
+      const double ft = norm(Ft), mt = norm(Mt);
       const double sigma = Fn / A + mt * rb / I;
-      const double tau = ft / A + mn * rb / J;
-      s[S_FN] = Fn;
-      s[S_SIGMA] = sigma;
-      s[S_TAU] = tau;
-      if (!setup && ((Fn > 0. && sigma > smax_[mat]) || tau > tmax_[mat])) {
-        s[S_BROKEN] = static_cast<double>(update->ntimestep);
+      const double tau = ft / A + std::fabs(mn) * rb / J;
+      const bool breaks = !setup && ((Fn > 0. && sigma > smax_[mat]) || tau > tmax_[mat]);
+      if (record || breaks) {
+        double *o = &outs_[i][k * NO];
+        o[O_FN] = Fn;
+        o[O_SIGMA] = sigma;
+        o[O_TAU] = tau;
+      }
+      if (breaks) {
+        s[S_BROKEN] = static_cast<double>(step);
         continue;
       }
       double F[3];
@@ -498,7 +538,7 @@ void FixBondBPM::computeBonds(bool setup) {
       for (int q = 0; q < 3; ++q) {
         fb_[i][q] += F[q];
         fb_[j][q] -= F[q];
-        const double M = Mn[q] + Mt[q];
+        const double M = mn * np[q] + Mt[q];  // np is the present axis here
         fb_[i][3 + q] += M + arm[q];
         fb_[j][3 + q] += -M + arm[q];
       }
@@ -564,6 +604,15 @@ void FixBondBPM::end_of_step() {
 }
 
 void FixBondBPM::post_run() {
+  double mine[2] = {seconds_, bond_steps_}, all[2] = {0., 0.};
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0 && all[1] > 0.) {
+    char msg[256];
+    snprintf(msg, sizeof msg, "fix bond/bpm: %.6g s in the bond forces for %.6g bond-steps: %.4g ns per bond and step\n",
+             all[0], all[1], 1e9 * all[0] / all[1]);
+    if (screen) fputs(msg, screen);
+    if (logfile) fputs(msg, logfile);
+  }
   if (!out_.empty()) writeTable();
 }
 
@@ -582,8 +631,9 @@ void FixBondBPM::writeTable() {
         const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
         L = norm(d);
       }
+      const double *o = &outs_[i][k * NO];
       const double row[ncol] = {double(atom->tag[i]), double(partner_[i][k]), s[S_MAT], s[S_RB], s[S_L0], L,
-                                s[S_FN], norm(&s[S_FT]), norm(&s[S_MN]), norm(&s[S_MT]), s[S_SIGMA], s[S_TAU],
+                                o[O_FN], norm(&s[S_FT]), std::fabs(s[S_MN]), norm(&s[S_MT]), o[O_SIGMA], o[O_TAU],
                                 s[S_BROKEN]};
       rows.insert(rows.end(), row, row + ncol);
     }
@@ -627,6 +677,7 @@ void FixBondBPM::grow_arrays(int nmax) {
   memory->grow(nb_, nmax, "bond/bpm:nb");
   memory->grow(partner_, nmax, MAXB, "bond/bpm:partner");
   memory->grow(state_, nmax, MAXB * NS, "bond/bpm:state");
+  memory->grow(outs_, nmax, MAXB * NO, "bond/bpm:outs");
 }
 
 void FixBondBPM::copy_arrays(int i, int j, int) {
@@ -634,7 +685,46 @@ void FixBondBPM::copy_arrays(int i, int j, int) {
   for (int k = 0; k < nb_[i]; ++k) {
     partner_[j][k] = partner_[i][k];
     for (int q = 0; q < NS; ++q) state_[j][k * NS + q] = state_[i][k * NS + q];
+    for (int q = 0; q < NO; ++q) outs_[j][k * NO + q] = outs_[i][k * NO + q];
   }
+}
+
+/* one bond as the NF-double record of exchange buffers and restart files (M_n a vector) */
+int FixBondBPM::packBond(int i, int k, double *buf) const {
+  const double *s = &state_[i][k * NS], *o = &outs_[i][k * NO];
+  buf[F_RB] = s[S_RB];
+  buf[F_MAT] = s[S_MAT];
+  buf[F_L0] = s[S_L0];
+  buf[F_BROKEN] = s[S_BROKEN];
+  for (int q = 0; q < 3; ++q) {
+    buf[F_NPREV + q] = s[S_NPREV + q];
+    buf[F_FT + q] = s[S_FT + q];
+    buf[F_MN + q] = s[S_MN] * s[S_NPREV + q];
+    buf[F_MT + q] = s[S_MT + q];
+  }
+  buf[F_FN] = o[O_FN];
+  buf[F_SIGMA] = o[O_SIGMA];
+  buf[F_TAU] = o[O_TAU];
+  return NF;
+}
+
+int FixBondBPM::unpackBond(int i, int k, const double *buf) {
+  double *s = &state_[i][k * NS], *o = &outs_[i][k * NO];
+  s[S_RB] = buf[F_RB];
+  s[S_MAT] = buf[F_MAT];
+  s[S_L0] = buf[F_L0];
+  s[S_BROKEN] = buf[F_BROKEN];
+  for (int q = 0; q < 3; ++q) {
+    s[S_NPREV + q] = buf[F_NPREV + q];
+    s[S_FT + q] = buf[F_FT + q];
+    s[S_MT + q] = buf[F_MT + q];
+  }
+  // the torsion moment lies along the last axis (a record of an earlier version too)
+  s[S_MN] = dot(&buf[F_MN], &buf[F_NPREV]);
+  o[O_FN] = buf[F_FN];
+  o[O_SIGMA] = buf[F_SIGMA];
+  o[O_TAU] = buf[F_TAU];
+  return NF;
 }
 
 int FixBondBPM::pack_exchange(int i, double *buf) {
@@ -642,7 +732,7 @@ int FixBondBPM::pack_exchange(int i, double *buf) {
   buf[m++] = nb_[i];
   for (int k = 0; k < nb_[i]; ++k) {
     buf[m++] = partner_[i][k];
-    for (int q = 0; q < NS; ++q) buf[m++] = state_[i][k * NS + q];
+    m += packBond(i, k, &buf[m]);
   }
   return m;
 }
@@ -652,7 +742,7 @@ int FixBondBPM::unpack_exchange(int nlocal, double *buf) {
   nb_[nlocal] = static_cast<int>(buf[m++]);
   for (int k = 0; k < nb_[nlocal]; ++k) {
     partner_[nlocal][k] = static_cast<int>(buf[m++]);
-    for (int q = 0; q < NS; ++q) state_[nlocal][k * NS + q] = buf[m++];
+    m += unpackBond(nlocal, k, &buf[m]);
   }
   return m;
 }
@@ -662,7 +752,7 @@ int FixBondBPM::pack_restart(int i, double *buf) {
   buf[m++] = nb_[i];
   for (int k = 0; k < nb_[i]; ++k) {
     buf[m++] = partner_[i][k];
-    for (int q = 0; q < NS; ++q) buf[m++] = state_[i][k * NS + q];
+    m += packBond(i, k, &buf[m]);
   }
   buf[0] = m;
   return m;
@@ -676,16 +766,17 @@ void FixBondBPM::unpack_restart(int nlocal, int nth) {
   nb_[nlocal] = static_cast<int>(extra[nlocal][m++]);
   for (int k = 0; k < nb_[nlocal]; ++k) {
     partner_[nlocal][k] = static_cast<int>(extra[nlocal][m++]);
-    for (int q = 0; q < NS; ++q) state_[nlocal][k * NS + q] = extra[nlocal][m++];
+    m += unpackBond(nlocal, k, &extra[nlocal][m]);
   }
 }
 
-int FixBondBPM::size_restart(int nlocal) { return 2 + nb_[nlocal] * (1 + NS); }
+int FixBondBPM::size_restart(int nlocal) { return 2 + nb_[nlocal] * (1 + NF); }
 
-int FixBondBPM::maxsize_restart() { return 2 + MAXB * (1 + NS); }
+int FixBondBPM::maxsize_restart() { return 2 + MAXB * (1 + NF); }
 
 double FixBondBPM::memory_usage() {
-  return double(atom->nmax) * (sizeof(int) * (1 + MAXB) + sizeof(double) * MAXB * NS) + 12. * nmax_fb_ * sizeof(double);
+  return double(atom->nmax) * (sizeof(int) * (1 + MAXB) + sizeof(double) * MAXB * (NS + NO)) +
+         12. * nmax_fb_ * sizeof(double);
 }
 
 double FixBondBPM::bondStiffnessEigenvalue(double E, double nu, double rb, double L0, double mi, double ri,

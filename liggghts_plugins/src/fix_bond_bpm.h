@@ -35,6 +35,8 @@
  * Output: global vector [1] intact bonds, [2] broken bonds; with "out FILE"
  * a table "id1 id2 material r_b L0 L F_n |F_t| |M_n| |M_t| sigma tau broken_step"
  * of every bond at the end of each run (and every N steps with "every N").
+ * At the end of each run the log gets the time spent in the bond forces per
+ * bond and step (CPU time summed over the ranks).
  */
 #ifdef FIX_CLASS
 FixStyle(bond/bpm,FixBondBPM)
@@ -81,11 +83,19 @@ class FixBondBPM : public Fix {
   static double bondStiffnessEigenvalue(double E, double nu, double rb, double L0, double mi, double ri,
                                         double mj, double rj);
 
-  enum { MAXB = 24, NS = 19 };
-  // state slots of one bond
+  // In memory a bond's state is NS doubles, walked every step: r_b, material,
+  // L0, the step it broke (-1: intact), the last axis, F_t, M_t and the torsion
+  // moment as its value along the axis; its last F_n, sigma and tau (NO more)
+  // are kept apart and written only where they are read (output steps, the
+  // step it breaks).  Migration and restart files carry the NF-double record
+  // of earlier versions (M_n as a vector), so restart files stay readable.
+  enum { MAXB = 24, NS = 14, NO = 3, NF = 19 };
+  enum { S_RB = 0, S_MAT = 1, S_L0 = 2, S_BROKEN = 3, S_NPREV = 4, S_FT = 7, S_MT = 10, S_MN = 13 };
+  enum { O_FN = 0, O_SIGMA = 1, O_TAU = 2 };
+  // the record in exchange buffers and restart files
   enum {
-    S_RB = 0, S_MAT = 1, S_L0 = 2, S_BROKEN = 3, S_NPREV = 4, S_FT = 7, S_MN = 10, S_MT = 13,
-    S_FN = 16, S_SIGMA = 17, S_TAU = 18
+    F_RB = 0, F_MAT = 1, F_L0 = 2, F_BROKEN = 3, F_NPREV = 4, F_FT = 7, F_MN = 10, F_MT = 13,
+    F_FN = 16, F_SIGMA = 17, F_TAU = 18
   };
 
  private:
@@ -96,9 +106,12 @@ class FixBondBPM : public Fix {
   int *nb_;          // bonds owned by each atom
   int **partner_;    // [atom][k] partner atom id
   double **state_;   // [atom][k*NS + slot]
+  double **outs_;    // [atom][k*NO + slot]: F_n, sigma, tau where last recorded
   double **fb_;      // bond forces, torques [6] and per-atom virial [6] of the step, local + ghost
   int nmax_fb_;
   int every_;
+  double seconds_;     // time in the bond forces during the run (post_force), this rank
+  double bond_steps_;  // intact bonds summed over those steps, this rank
 
   void readBonds();
   void readProperties();
@@ -106,6 +119,8 @@ class FixBondBPM : public Fix {
   void virialSetup(int vflag);
   void writeTable();
   void countBonds(double &intact, double &broken);
+  int packBond(int i, int k, double *buf) const;
+  int unpackBond(int i, int k, const double *buf);
 };
 
 }  // namespace LAMMPS_NS
