@@ -86,7 +86,7 @@ def test_shrinking_box_exact_with_fewer_rebuilds_than_stock(tmp_path: Path) -> N
     """A 3D gas of two sphere sizes and densities in a periodic box shrunk by 10 % with
     remap x: the affine rule's run is the every-step run bit for bit (no sphere has three
     simultaneous contacts whose sum order could change), with fewer rebuilds than LAMMPS'
-    check (measured 23 against 74)."""
+    check (measured 24 against 74)."""
     args = {"nsteps": 3000, "dt": 1e-6, "vmax": 0.2, "L1": 0.0115, "out": "end.txt"}
     runs = {}
     for name, rule in (("every", EVERY), ("stock", STOCK), ("affine", AFFINE)):
