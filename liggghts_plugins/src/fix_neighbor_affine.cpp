@@ -24,8 +24,7 @@ FixNeighborAffine::FixNeighborAffine(LAMMPS *lmp, int narg, char **arg)
   scalar_flag = 1;  // f_ID: rebuilds forced in the current run
   global_freq = 1;
   extscalar = 0;
-  for (int k = 0; k < 6; ++k) h_hold_[k] = 0.;
-  for (int k = 0; k < 3; ++k) boxlo_hold_[k] = 0.;
+  for (int k = 0; k < 6; ++k) hinv_hold_[k] = 0.;
 }
 
 FixNeighborAffine::~FixNeighborAffine() { memory->destroy(lambda_); }
@@ -51,7 +50,7 @@ void FixNeighborAffine::setup_pre_neighbor() { record(); }
 
 void FixNeighborAffine::pre_neighbor() { record(); }
 
-/* positions as fractions of the box at the build (LAMMPS' x2lamda) */
+/* positions as fractions of the box at the build */
 void FixNeighborAffine::record() {
   const int nlocal = atom->nlocal;
   if (nlocal > maxhold_) {
@@ -59,18 +58,10 @@ void FixNeighborAffine::record() {
     memory->destroy(lambda_);
     memory->create(lambda_, maxhold_, 3, "neighbor/affine:lambda");
   }
-  const double *hi = domain->h_inv;
-  const double *lo = domain->boxlo;
   double **x = atom->x;
-  for (int i = 0; i < nlocal; ++i) {
-    const double d0 = x[i][0] - lo[0], d1 = x[i][1] - lo[1], d2 = x[i][2] - lo[2];
-    lambda_[i][0] = hi[0] * d0 + hi[5] * d1 + hi[4] * d2;
-    lambda_[i][1] = hi[1] * d1 + hi[3] * d2;
-    lambda_[i][2] = hi[2] * d2;
-  }
+  for (int i = 0; i < nlocal; ++i) domain->x2lamda(x[i], lambda_[i]);
   nhold_ = nlocal;
-  for (int k = 0; k < 6; ++k) h_hold_[k] = domain->h[k];
-  for (int k = 0; k < 3; ++k) boxlo_hold_[k] = lo[k];
+  for (int k = 0; k < 6; ++k) hinv_hold_[k] = domain->h_inv[k];
 }
 
 /* after the drift, before Neighbor::decide(): force a rebuild where a pair
@@ -78,18 +69,15 @@ void FixNeighborAffine::record() {
 void FixNeighborAffine::post_integrate() {
   const double *h = domain->h;
   const double *lo = domain->boxlo;
-  // F = H G^-1 with G the box at the build; both upper triangular (LAMMPS' h_inv of G)
-  const double *g = h_hold_;
-  const double i0 = 1. / g[0], i1 = 1. / g[1], i2 = 1. / g[2];
-  const double ginv01 = -g[5] * i0 * i1;
-  const double ginv12 = -g[3] * i1 * i2;
-  const double ginv02 = (g[5] * g[3] - g[4] * g[1]) * i0 * i1 * i2;
-  const double a00 = h[0] * i0 - 1., a11 = h[1] * i1 - 1., a22 = h[2] * i2 - 1.;  // F - 1
-  const double f01 = h[0] * ginv01 + h[5] * i1;
-  const double f12 = h[1] * ginv12 + h[3] * i2;
-  const double f02 = h[0] * ginv02 + h[5] * ginv12 + h[4] * i2;
+  // F - 1 with F = H G^-1, G the box at the build (both upper triangular, Voigt order xx yy zz yz xz xy)
+  const double *gi = hinv_hold_;
+  const double a00 = h[0] * gi[0] - 1., a11 = h[1] * gi[1] - 1., a22 = h[2] * gi[2] - 1.;
+  const double f01 = h[0] * gi[5] + h[5] * gi[1];
+  const double f12 = h[1] * gi[3] + h[3] * gi[2];
+  const double f02 = h[0] * gi[4] + h[5] * gi[3] + h[4] * gi[2];
   const double eps = std::sqrt(a00 * a00 + a11 * a11 + a22 * a22 + f01 * f01 + f12 * f12 + f02 * f02);
 
+  // the affine image of each build position, lo + H lambda (LAMMPS' lamda2x written out: every step, every atom)
   double **x = atom->x;
   const int n = atom->nlocal < nhold_ ? atom->nlocal : nhold_;
   double dmax2 = 0.;

@@ -52,8 +52,7 @@ class FixNeighborAffine : public Fix {
   double **lambda_;  // fractional coordinates of the local atoms at the last build
   int maxhold_;
   int nhold_;
-  double h_hold_[6];     // the box's shape matrix at the last build (Voigt: xx yy zz yz xz xy)
-  double boxlo_hold_[3];
+  double hinv_hold_[6];  // the inverse of the box's shape matrix at the last build (Voigt: xx yy zz yz xz xy)
   bigint forced_;        // rebuilds this fix forced in the run
 };
 
