@@ -87,7 +87,6 @@ def main() -> None:
                     "data": f"{args.agglomerate}.data",
                     "bonds": f"{args.agglomerate}_bonds.txt",
                     "nsteps": args.steps // 4,
-                    "bonded": 1,
                     "sort": 1000,
                     "cutoff": 1.2e-3,
                     "dt": 1e-7,

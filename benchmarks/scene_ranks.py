@@ -37,12 +37,12 @@ from pathlib import Path
 
 import yaml
 
-from agglo.liggghts import mpirun_prefix, run_deck
+from agglo.liggghts import run_deck
 from agglo.paths import launcher, repo_root
 from agglo.scenes import erosion, impact
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from wet_cost import LL_CACHE, PROFILE_EVENTS, mpi_excluded  # noqa: E402
+from wet_cost import callgrind_rank_work  # noqa: E402
 
 ROOT = repo_root()
 GRIDS = {
@@ -110,31 +110,16 @@ def parse_run(output: str) -> dict[str, float]:
 def rank_work(
     deck: Path, variables: dict[str, object], procs: str, nprocs: int, steps: int, work: Path
 ) -> list[int]:
-    """Instructions per step of each rank outside MPI (callgrind, the difference of two runs)."""
-    valgrind, annotate = shutil.which("valgrind"), shutil.which("callgrind_annotate")
-    if valgrind is None or annotate is None:
-        raise SystemExit("--work needs valgrind and callgrind_annotate (Debian package valgrind)")
+    """Instructions per step of each rank outside MPI, heaviest first (callgrind, the difference of two runs)."""
     key = "nimpact" if "nimpact" in variables else "nsteps"
 
-    def count(n: int) -> list[int]:
-        with tempfile.TemporaryDirectory(dir=work) as out:
-            cmd = mpirun_prefix(nprocs) + [valgrind, "--tool=callgrind", "--cache-sim=yes", LL_CACHE]
-            cmd += [f"--callgrind-out-file={out}/cg.%p", str(launcher()), "-in", str(deck), "-echo", "none",
-                    "-screen", "none", "-log", "none"]  # fmt: skip
-            for name, value in {**variables, key: n, "procs": procs}.items():
-                cmd += ["-var", name, repr(value) if isinstance(value, float) else str(value)]
-            subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=out)
-            found = []
-            for f in sorted(Path(out).glob("cg.*")):
-                shown = subprocess.run(
-                    [annotate, "--inclusive=yes", "--threshold=100", f"--show={PROFILE_EVENTS}", str(f)],
-                    capture_output=True, text=True, check=True,
-                ).stdout  # fmt: skip
-                found.append(mpi_excluded(shown)[0])
-        return sorted(found, reverse=True)
+    def command(n: int) -> list[str]:
+        cmd = [str(launcher()), "-in", str(deck), "-echo", "none", "-screen", "none", "-log", "none"]
+        for name, value in {**variables, key: n, "procs": procs}.items():
+            cmd += ["-var", name, repr(value) if isinstance(value, float) else str(value)]
+        return cmd
 
-    long, short = count(20 + steps), count(20)
-    return [int((a - b) / steps) for a, b in zip(long, short)]
+    return [int(ir) for ir, _ in callgrind_rank_work(command, nprocs, steps, 20, work)]
 
 
 def main() -> None:

@@ -36,6 +36,7 @@ import re
 import shutil
 import subprocess
 import tempfile
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -164,22 +165,23 @@ def mpi_excluded(annotated: str) -> tuple[int, int]:
     return work[0], sum(work[1:])
 
 
-def rank_work(
-    data: Path, case: dict[str, object], nprocs: int, steps: int, start: int = 20
+def callgrind_rank_work(
+    command: Callable[[int], Sequence[str]], nprocs: int, steps: int, start: int, workdir: Path
 ) -> list[tuple[float, float]]:
-    """Work per step of each rank of ``case`` on ``nprocs`` ranks (callgrind, MPI excluded).
+    """Work per step of each rank of a LIGGGHTS command (callgrind, MPI calls excluded).
 
     Parameters
     ----------
-    data : pathlib.Path
-        The ball's data file.
-    case : dict
-        Deck variables of the case.
+    command : callable
+        The launcher's command line for a run of the given number of steps
+        (without ``mpirun`` and valgrind); it runs in a temporary folder.
     nprocs : int
         MPI ranks.
     steps, start : int
         Runs of ``start + steps`` and ``start`` steps; their difference over
         ``steps`` cancels start-up and set-up.
+    workdir : pathlib.Path
+        Where the temporary folders of the runs go.
 
     Returns
     -------
@@ -192,10 +194,10 @@ def rank_work(
         raise SystemExit("--work needs valgrind and callgrind_annotate (Debian package valgrind)")
 
     def count(n: int) -> list[tuple[int, int]]:
-        with tempfile.TemporaryDirectory(dir=data.parent) as out:
+        with tempfile.TemporaryDirectory(dir=workdir) as out:
             args = mpirun_prefix(nprocs) + [valgrind, "--tool=callgrind", "--cache-sim=yes", LL_CACHE]
-            args += [f"--callgrind-out-file={out}/cg.%p", *deck_command(data, case, n)]
-            subprocess.run(args, capture_output=True, text=True, check=True, cwd=data.parent)
+            args += [f"--callgrind-out-file={out}/cg.%p", *command(n)]
+            subprocess.run(args, capture_output=True, text=True, check=True, cwd=out)
             found = []
             for f in sorted(Path(out).glob("cg.*")):
                 shown = subprocess.run(
@@ -211,6 +213,30 @@ def rank_work(
 
     long, short = count(start + steps), count(start)
     return [((a[0] - b[0]) / steps, (a[1] - b[1]) / steps) for a, b in zip(long, short)]
+
+
+def rank_work(
+    data: Path, case: dict[str, object], nprocs: int, steps: int, start: int = 20
+) -> list[tuple[float, float]]:
+    """Work per step of each rank of ``case`` on ``nprocs`` ranks (:func:`callgrind_rank_work` on the ball deck).
+
+    Parameters
+    ----------
+    data : pathlib.Path
+        The ball's data file.
+    case : dict
+        Deck variables of the case.
+    nprocs : int
+        MPI ranks.
+    steps, start : int
+        Runs of ``start + steps`` and ``start`` steps.
+
+    Returns
+    -------
+    list of tuple of float
+        Per rank, heaviest first: instructions and last-level misses per step.
+    """
+    return callgrind_rank_work(lambda n: deck_command(data, case, n), nprocs, steps, start, data.parent)
 
 
 def work_table(
