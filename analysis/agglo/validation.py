@@ -22,7 +22,19 @@ OUTPUTS: dict[str, tuple[str, str | None, str]] = {
     # seed 004 §3.3 (Fig. 11) and §3.2 (Fig. 10): tables written by collect() from the runs
     "compression_stiffness": ("compression", None, "figures/compression_breakage.png"),
     "compression_bonds": ("compression", None, "figures/compression_breakage.png"),
+    # seed 002: the paper's protocol (LIGGGHTS), its inertia arm and YADE beside LIGGGHTS
+    "raft": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
+    "raft_rho": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
+    "raft_engines": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
 }
+
+
+def destination(sweep: str) -> Path:
+    """Where a validation sweep's results go, relative to the repository: ``docs/validation/<scene>``
+    for a scene's main sweep, ``docs/validation/<scene>/<arm>`` for a sweep named ``<scene>_<arm>``."""
+    scene = OUTPUTS[sweep][0]
+    arm = sweep[len(scene) + 1 :] if sweep != scene else ""
+    return Path("docs") / "validation" / scene / arm if arm else Path("docs") / "validation" / scene
 
 
 def fit_markdown(fit: pd.DataFrame) -> str:
@@ -233,7 +245,7 @@ def validate(scene: str, cores: int | None = None, dest: str | Path | None = Non
     status = subprocess.call(cmd, cwd=root)
     if status != 0:
         return status
-    default = root / "docs" / "validation" / scene.replace("compression_", "compression/")
+    default = root / destination(scene)
     for path in collect(scene, results, dest or default):
         print(f"validation: {path}")
     return 0
