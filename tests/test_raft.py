@@ -240,6 +240,69 @@ def test_tail_fit_recovers_known_nc() -> None:
     assert fit["N_c_stderr"] < 0.1
 
 
+def synthetic_realizations(
+    rng: np.random.Generator,
+    beta: float,
+    scatter: float,
+    realizations: int = 5,
+    gdots: tuple[float, ...] = (0.1, 0.2, 0.5, 1.0, 2.0),
+    clusters: int = 4000,
+    delta: float = 1.56,
+) -> pd.DataFrame:
+    """Cluster tables of runs whose N_c = 3 gdot^-beta exp(eps), eps ~ N(0, scatter) per run:
+    sizes with P(N >= n) = exp(-(n - 1)/N_c) exactly, R_g = N^(1/delta) with 5 % noise."""
+    parts = []
+    for r in range(1, realizations + 1):
+        for g in gdots:
+            nc = 3.0 * g**-beta * math.exp(rng.normal(0.0, scatter))
+            n = 1 + np.floor(rng.exponential(nc, clusters)).astype(int)
+            rg = n ** (1.0 / delta) * np.exp(rng.normal(0.0, 0.05, clusters))
+            parts.append(
+                pd.DataFrame(
+                    {"engine": "liggghts", "gdot": g, "realization": r, "method": "bridges", "n": n, "rg": rg}
+                )
+            )
+    return pd.concat(parts, ignore_index=True)
+
+
+def test_beta_error_is_the_realizations_scatter() -> None:
+    """The fit's error of beta from the realizations (jackknife), against the true spread of
+    the estimate over independent constructed sweeps with a known beta and a known run-to-run
+    scatter of N_c; identical realizations carry no scatter; one realization falls back to
+    the fit's own error."""
+    rng = np.random.default_rng(7)
+    draws: dict[str, list[tuple[float, float, float]]] = {"beta": [], "N_c": []}
+    for _ in range(30):
+        fit = scene.pooled_fits(synthetic_realizations(rng, beta=0.68, scatter=0.15))
+        b = fit[fit["quantity"] == "beta"].iloc[0]
+        assert b["errors_from"] == "realizations" and b["realizations"] == 5
+        nc = fit[(fit["quantity"] == "N_c") & (fit["gdot"] == 0.5)].iloc[0]
+        for name, row in (("beta", b), ("N_c", nc)):
+            draws[name].append((row["value"], row["stderr"], row["stderr_samples"]))
+    for name, rows in draws.items():
+        value, err, err_samples = np.array(rows).T
+        spread = float(np.std(value, ddof=1))
+        # the jackknife error is the spread it claims (within the sampling of 30 sweeps)
+        assert 0.6 < float(np.mean(err)) / spread < 1.6, name
+        if name == "beta":
+            assert abs(np.mean(value) - 0.68) < 3 * spread / math.sqrt(len(value)) + 0.01
+        else:  # N_c's tail-fit error sees the pooled samples only, not the run-to-run scatter
+            assert float(np.mean(err_samples)) < 0.5 * spread
+    # five copies of one realization: no scatter between realizations
+    one = synthetic_realizations(rng, beta=0.68, scatter=0.15, realizations=1)
+    copies = pd.concat([one.assign(realization=r) for r in range(1, 6)], ignore_index=True)
+    fit = scene.pooled_fits(copies)
+    assert (fit["stderr"] < 1e-9).all() and (fit["errors_from"] == "realizations").all()
+    single = scene.pooled_fits(one)
+    assert (single["errors_from"] == "samples").all()
+    assert np.allclose(single["stderr"], single["stderr_samples"])
+    per = scene.realization_fits(synthetic_realizations(rng, beta=0.68, scatter=0.15))
+    betas = per[per["quantity"] == "beta"]["value"]
+    assert len(betas) == 5 and abs(betas.mean() - 0.68) < 0.15
+    deltas = per[per["quantity"] == "delta"]["value"]
+    assert np.allclose(deltas, 1.56, atol=0.05)
+
+
 def test_fractal_dimension_of_triangular_lattice_patches_is_two() -> None:
     rows = []
     for rings in range(2, 12):

@@ -164,6 +164,103 @@ def test_exponent_fit_recovers_known_power_law() -> None:
     assert set(fits["group"]) == {"all", "a", "b"}
 
 
+def realization_table(rng: np.random.Generator, scatter: float, seeds: int = 4) -> pd.DataFrame:
+    """Runs of two contexts at 5 Fa, each realization with its own exponent -0.3 + eps_r,
+    eps_r ~ N(0, scatter), and 1 % noise per run."""
+    fa = np.geomspace(0.05, 1.0, 5)
+    rows = []
+    for ctx in ("a", "b"):
+        for s in range(1, seeds + 1):
+            alpha = -0.3 + rng.normal(0.0, scatter)
+            for f in fa:
+                rows.append(
+                    {
+                        "Fa": f,
+                        "ctx": ctx,
+                        "seed": s,
+                        "rg_over_a": 2.0 * f**alpha * math.exp(rng.normal(0, 0.01)),
+                    }
+                )
+    return pd.DataFrame(rows)
+
+
+def test_exponent_errors_from_realizations() -> None:
+    """The exponent's error from the realizations (jackknife over seeds) is the spread of the
+    estimate over independent constructed sweeps with a known run-to-run scatter of the
+    exponent; the fit's own error misses it; copies of one realization carry none; contexts
+    with one exponent agree (chi^2), contexts with exponents 0.1 apart do not."""
+    rng = np.random.default_rng(11)
+    alphas, errors, fit_errors = [], [], []
+    for _ in range(40):
+        fits = frag.exponent_table(
+            realization_table(rng, 0.05), ["rg_over_a"], group="ctx", realization="seed"
+        )
+        row = fits[fits["group"] == "a"].iloc[0]
+        assert row["errors_from"] == "realizations" and row["realizations"] == 4
+        alphas.append(row["alpha"])
+        errors.append(row["alpha_stderr"])
+        fit_errors.append(row["alpha_stderr_fit"])
+    spread = float(np.std(alphas, ddof=1))  # expected 0.05 / sqrt(4) = 0.025
+    assert 0.6 < float(np.mean(errors)) / spread < 1.6
+    assert float(np.mean(fit_errors)) < 0.8 * spread  # the pooled fit sees part of it only
+    assert abs(np.mean(alphas) + 0.3) < 3 * spread / math.sqrt(len(alphas))
+    one = realization_table(rng, 0.05, seeds=1)
+    copies = pd.concat([one.assign(seed=s) for s in range(1, 4)], ignore_index=True)
+    fits = frag.exponent_table(copies, ["rg_over_a"], group="ctx", realization="seed")
+    assert (fits["alpha_stderr"] < 1e-9).all()
+    fits = frag.exponent_table(one, ["rg_over_a"], group="ctx", realization="seed")
+    assert (fits["errors_from"] == "fit").all()
+    # agreement between contexts
+    same = frag.exponent_agreement(
+        frag.exponent_table(
+            realization_table(rng, 0.05, seeds=5), ["rg_over_a"], group="ctx", realization="seed"
+        )
+    ).iloc[0]
+    assert same["contexts"] == 2 and same["dof"] == 1
+    shifted = realization_table(rng, 0.02, seeds=5)
+    b = shifted["ctx"] == "b"
+    shifted.loc[b, "rg_over_a"] *= shifted.loc[b, "Fa"] ** 0.1
+    apart = frag.exponent_agreement(
+        frag.exponent_table(shifted, ["rg_over_a"], group="ctx", realization="seed")
+    )
+    assert apart.iloc[0]["max_pair_sigma"] > 3 and apart.iloc[0]["p"] < 0.01
+    assert same["p"] > apart.iloc[0]["p"]
+
+
+@pytest.mark.parametrize("hamaker", [1.0e-20, 4.0e-20])
+def test_fixed_modulus_overlap_at_fmax_is_hertz(tmp_path: Path, hamaker: float) -> None:
+    """At a fixed Young's modulus two Hamaker constants at the same Fa are no rescaling of each
+    other: a pair held together by F_max = A a/(12 h0^2) comes to rest (LIGGGHTS, Hertz,
+    damped by the liquid) at the Hertz overlap (3 F_max / (4 E* sqrt(a/2)))^(2/3),
+    E* = E/(2(1 - nu^2)): 4^(2/3) = 2.52 times deeper for 4 A; the scene's time-step helper
+    reports that overlap."""
+    from agglo.io import read_dump
+    from agglo.liggghts import run_deck
+    from conftest import DECKS
+
+    a, e_mod, nu, h0 = 1.0e-6, 355.47, 0.3, 4.0e-8
+    fmax = hamaker * a / (12 * h0**2)
+    e_star = e_mod / (2 * (1 - nu**2))
+    delta = (3 * fmax / (4 * e_star * math.sqrt(a / 2))) ** (2 / 3)
+    p = scene.resolved_parameters({"hamaker": hamaker, "Fa": 0.2}, {"youngs_modulus": e_mod, "h0": h0})
+    lim = scene.time_step(p)
+    assert lim["overlap_at_fmax"] == pytest.approx(delta / a, rel=1e-12)
+    variables = {"a": a, "E": e_mod, "nu": nu, "A": hamaker, "h0": h0, "hc": 12 * h0, "eta": 1e-3}
+    run_deck(
+        DECKS / "vdw_rest.in",
+        tmp_path,
+        {**variables, "dt": lim["dt"], "nsteps": 4000, "out": "d.txt"},
+        timeout=120,
+    )
+    x = read_dump(tmp_path / "d.txt").sort_values("id")["x"].to_numpy()
+    overlap = 2 * a - (x[1] - x[0])
+    assert overlap == pytest.approx(delta, rel=1e-6)
+    if hamaker > 1e-20:
+        assert delta / (3 * 1e-20 * a / (12 * h0**2) / (4 * e_star * math.sqrt(a / 2))) ** (
+            2 / 3
+        ) == pytest.approx(4 ** (2 / 3))
+
+
 # ---------------------------------------------------------------- scene
 
 
@@ -218,9 +315,9 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
         "engine": {"mpi_ranks": 1, "timeout_s": 300},
         "scenes": {
             "shear_fragmentation": {
-                "agglomerate": {"n": 48, "seed": 2},
+                "agglomerate": {"n": 48},
                 "fixed": {"min_strain": 3.0, "window": 2, "max_strain": 8.0, "h0": 4e-8},
-                "sweep": {"gdot": [3.0, 10.0, 30.0]},
+                "sweep": {"gdot": [3.0, 10.0, 30.0], "seed": [2, 3]},
             }
         },
     }
@@ -229,7 +326,12 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
     res = tmp_path / "res"
     assert (res / "figures" / "shear_fragmentation_master_curves.png").stat().st_size > 10_000
     table = pd.read_csv(res / "shear_fragmentation" / "summary.csv")
-    assert len(table) == 3
+    assert len(table) == 6 and sorted(table["seed"].unique()) == [2, 3]
+    # the seed axis: one CCA agglomerate per seed, each the generator's for that seed
+    for s in (2, 3):
+        units = pd.read_csv(res / "shear_fragmentation" / "agglomerate" / f"seed~{float(s)}" / "cca_unit_radius.csv")
+        expected = cca.make_cca(48, 1.8, 1.3, 1.0, seed=s).positions
+        assert np.allclose(units[["x", "y", "z"]].to_numpy(), expected, atol=1e-9)
     # Fa from each run's parameters, by its definition
     fa = frag.fragmentation_number(
         table["eta"], table["gdot"], table["radius"], table["hamaker"], table["h0"]
@@ -243,6 +345,10 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
     assert np.array_equal(series["n_fragments"].to_numpy(), series["n_fragments_deck"].to_numpy())
     fit = pd.read_csv(res / "shear_fragmentation" / "fit.csv")
     assert set(fit["quantity"]) == set(scene.OBSERVABLES)
+    assert (fit["errors_from"] == "realizations").any()
+    # the criteria beside the scene's: touching spheres make at least as many fragments
+    assert (table["n_fragments_contact"] >= table["n_fragments"]).all()
+    assert (table["n_fragments_hc"] <= table["n_fragments"]).all()
 
 
 def test_scene_np2_equals_serial(tmp_path: Path) -> None:

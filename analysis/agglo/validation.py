@@ -26,6 +26,17 @@ OUTPUTS: dict[str, tuple[str, str | None, str]] = {
     "raft": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
     "raft_rho": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
     "raft_engines": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
+    # seed 000: contexts (a, A) at one Young's modulus, and the h0 ladder
+    "shear_fragmentation": (
+        "shear_fragmentation",
+        "shear_fragmentation/fit.csv",
+        "figures/shear_fragmentation_master_curves.png",
+    ),
+    "shear_fragmentation_h0": (
+        "shear_fragmentation",
+        "shear_fragmentation/fit.csv",
+        "figures/shear_fragmentation_master_curves.png",
+    ),
 }
 
 
@@ -157,7 +168,7 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
     for name, src in sources.items():
         shutil.copyfile(src, dest / name)
         written.append(dest / name)
-    if fit_rel is not None:
+    if fit_rel is not None and scene not in ("raft", "shear_fragmentation"):  # those: tables below
         (dest / "fit.md").write_text(fit_markdown(pd.read_csv(sources["fit.csv"])) + "\n")
         written.append(dest / "fit.md")
     if scene == "compression":
@@ -177,6 +188,10 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
             from .scenes.compression import figures
 
             figures(dest / "summary.csv", [str(r / "curve.csv") for r in runs], dest / Path(fig_rel).name)
+    if scene == "raft":
+        written += raft_tables(results, dest, Path(fig_rel).name)
+    if scene == "shear_fragmentation":
+        written += shear_fragmentation_tables(results, dest, Path(fig_rel).name)
     if scene == "impact":
         from .workflow import atomic_write_csv
 
@@ -190,6 +205,92 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
         atomic_write_csv(dest / "readings_fit.csv", readings_fits(readings))
         written += [dest / "readings.csv", dest / "readings_fit.csv"]
     return written
+
+
+def raft_tables(results: Path, dest: Path, figure: str) -> list[Path]:
+    """The raft sweep's fits, figure and reproduction table recomputed from its runs' clusters by the
+    present analysis (errors from the realizations): ``fit.csv``, ``realizations.csv`` (each
+    realization's own beta, delta, N_c), ``reproduction.csv`` and ``reproduction.md``."""
+    from .scenes import raft
+    from .workflow import atomic_write_csv, atomic_write_text
+
+    files = raft.sweep_cluster_files(results)
+    fits = raft.master_curves(
+        files, results / "raft" / "summary.csv", figure=dest / figure, fit=dest / "fit.csv"
+    )
+    clusters = raft.load_clusters(files)
+    atomic_write_csv(dest / "realizations.csv", raft.realization_fits(clusters))
+    table = raft.reproduction_table(fits, clusters)
+    atomic_write_csv(dest / "reproduction.csv", table)
+    head = (
+        "| engine | quantity | γ̇ T0 | measured ± error (from) | published | ratio | deviation / σ | tail rms, largest |\n"
+        "|---|---|---|---|---|---|---|---|"
+    )
+    rows = []
+    for r in table.itertuples():
+        gdot = "" if pd.isna(r.gdot) else f"{r.gdot:g}"
+        pub = "–" if pd.isna(r.published) else f"{r.published:g} ± {r.published_error:g}"
+        ratio = "–" if pd.isna(r.ratio) else f"{r.ratio:.3g}"
+        dev = "–" if pd.isna(r.deviation_sigma) else f"{r.deviation_sigma:+.1f}"
+        tail = f"{r.tail_rms:.2f}, {r.largest}" if r.quantity == "N_c" and "tail_rms" in table else ""
+        rows.append(
+            f"| {r.engine} | {r.quantity} | {gdot} | {r.measured:.3g} ± {r.error:.2g} ({r.realizations} "
+            f"{r.errors_from}) | {pub} | {ratio} | {dev} | {tail} |"
+        )
+    atomic_write_text(dest / "reproduction.md", "\n".join([head, *rows]) + "\n")
+    return [dest / n for n in ("fit.csv", "realizations.csv", "reproduction.csv", "reproduction.md")]
+
+
+def shear_fragmentation_tables(results: Path, dest: Path, figure: str) -> list[Path]:
+    """The shear-fragmentation sweep's exponents recomputed from its runs by the present analysis
+    (errors from the CCA realizations): ``fit.csv`` and the figure; ``agreement.csv``/``.md``
+    (whether the contexts' exponents agree, per observable and fragment criterion);
+    ``means.csv`` (every observable's mean and SD over realizations per context and Fa, or
+    per h0 for the ladder, with the run cost)."""
+    from .analysis import fragments as frag
+    from .scenes import shear_fragmentation as sf
+    from .workflow import atomic_write_csv, atomic_write_text
+
+    summary = results / "shear_fragmentation" / "summary.csv"
+    sf.master_curves(summary, figure=dest / figure, fit=dest / "fit.csv")
+    table = pd.read_csv(summary)
+    table["context"] = sf.context_label(table)
+    realization = "seed" if "seed" in table else None
+    parts = []
+    for suffix, what in (
+        ("", "gap <= 0.1 a (the scene's)"),
+        ("_contact", "gap <= 0.02 a"),
+        ("_hc", "gap <= h_c"),
+    ):
+        columns = [f"{q}{suffix}" for q in sf.OBSERVABLES]
+        if not all(c in table for c in columns):
+            continue
+        f = frag.exponent_table(table, columns, group="context", realization=realization)
+        agree = frag.exponent_agreement(f)
+        agree.insert(0, "criterion", what)
+        parts.append(agree)
+    agreement = pd.concat(parts, ignore_index=True)
+    atomic_write_csv(dest / "agreement.csv", agreement)
+    head = (
+        "| criterion | quantity | contexts | weighted mean α | χ² (dof) | p | largest pair difference / σ |\n"
+    )
+    head += "|---|---|---|---|---|---|---|"
+    rows = [
+        f"| {r.criterion} | {r.quantity} | {r.contexts} | {r.alpha_mean:.3f} ± {r.alpha_mean_stderr:.3f} | "
+        f"{r.chi2:.2f} ({r.dof}) | {r.p:.3g} | {r.max_pair_sigma:.2f} |"
+        for r in agreement.itertuples()
+    ]
+    atomic_write_text(dest / "agreement.md", "\n".join([head, *rows]) + "\n")
+    table["Fa_point"] = [float(f"{v:.6g}") for v in table["Fa"]]  # Fa recomputed per run: round-off
+    keys = ["h0"] if table["h0"].nunique() > 1 else ["context", "Fa_point"]
+    observed = [f"{q}{s}" for s in ("", "_contact", "_hc") for q in sf.OBSERVABLES]
+    cols = [c for c in observed if c in table] + ["steps", "wall_seconds", "dt", "strain"]
+    g = table.groupby(keys)[cols]
+    means = g.mean().add_suffix("_mean").join(g.std(ddof=1).add_suffix("_sd")).reset_index()
+    means["runs"] = g.size().to_numpy()
+    means["steady_runs"] = table.groupby(keys)["steady"].sum().to_numpy()
+    atomic_write_csv(dest / "means.csv", means)
+    return [dest / n for n in ("fit.csv", "agreement.csv", "agreement.md", "means.csv")]
 
 
 def compression_tables(name: str, summary: pd.DataFrame, dest: Path) -> list[Path]:

@@ -76,8 +76,9 @@ scenes:
   shear_fragmentation:
     # Scaled down from seed 000 (see docs/scenes/shear_fragmentation.md):
     # 256 spheres, h0 = 40 nm instead of ~0.4 nm (a/h0 = 25-50) and soft
-    # contacts (overlap 2 % of a under F_max), so that a run to the
-    # quasi-stationary state takes ~10^5 steps.
+    # contacts of one Young's modulus for every run (355.47 Pa: overlap 2 %
+    # of a under F_max at a = 1 um, A = 1e-20 J), so that a run to the
+    # quasi-stationary state takes ~10^5 steps; fragments: gaps <= 0.1 a.
     agglomerate:
       n: 256
       df: 1.8
@@ -89,7 +90,8 @@ scenes:
       hc_over_h0: 12.0
       eta: 1.0e-3
       friction: 0.3
-      overlap_at_fmax: 0.02
+      youngs_modulus: 355.47
+      fragment_gap_over_a: 0.1
       dt_safety: 0.2
       min_strain: 10.0
       window: 5
@@ -97,7 +99,7 @@ scenes:
     sweep:
       radius: [1.0e-6, 2.0e-6]
       hamaker: [1.0e-20, 4.0e-20]
-      gdot: [2.0, 6.0, 18.0]
+      Fa: [0.07, 0.2, 0.6]
   raft:
     # Shortened from seed 002 (see docs/scenes/raft.md): strain 20 + 20
     # sampled instead of 100 + 100, one realization instead of 20, three

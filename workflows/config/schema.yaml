@@ -230,11 +230,13 @@ definitions:
           max_strain: {type: number, exclusiveMinimum: 0, default: 40.0, description: "strain at most"}
           ztol: {type: number, exclusiveMinimum: 0, default: 0.02, description: "relative coordination tolerance"}
           skin_over_a: {type: number, exclusiveMinimum: 0, default: 0.5, description: "neighbour skin / a"}
+          fragment_gap_over_a: {type: number, exclusiveMinimum: 0, default: 0.1, description: "largest surface gap / a joining two spheres into one fragment (observables and the steady-state check)"}
       sweep:
         type: object
         minProperties: 1
         additionalProperties: false
         properties:
+          seed: {$ref: "#/definitions/axis", description: "CCA realizations: one agglomerate per seed"}
           gdot: {$ref: "#/definitions/axis"}
           Fa: {$ref: "#/definitions/axis"}
           eta: {$ref: "#/definitions/axis"}

@@ -4,14 +4,25 @@ if scene_enabled("shear_fragmentation"):
     SHEARFRAG = SCENES["shear_fragmentation"]
     SHEARFRAG_SPACE = paramspace("shear_fragmentation")
 
+    # CCA realizations: a sweep axis `seed` gives every seed its own agglomerate
+    SHEARFRAG_SEEDED = "seed" in SHEARFRAG["sweep"]
+    SHEARFRAG_AGG = f"{RESULTS}/shear_fragmentation/agglomerate" + ("/seed~{seed}" if SHEARFRAG_SEEDED else "")
+
+    def shearfrag_agglomerate(wildcards, name):
+        path = f"{SHEARFRAG_AGG}/{name}"
+        return path.format(seed=wildcards.seed) if SHEARFRAG_SEEDED else path
+
     rule shear_fragmentation_agglomerate:
         output:
-            table=f"{RESULTS}/shear_fragmentation/agglomerate/cca_unit_radius.csv",
-            info=f"{RESULTS}/shear_fragmentation/agglomerate/cca.json",
+            table=f"{SHEARFRAG_AGG}/cca_unit_radius.csv",
+            info=f"{SHEARFRAG_AGG}/cca.json",
         log:
-            f"{RESULTS}/logs/shear_fragmentation_agglomerate.log",
+            f"{RESULTS}/logs/shear_fragmentation_agglomerate" + ("_seed~{seed}" if SHEARFRAG_SEEDED else "") + ".log",
         params:
-            agglomerate=SHEARFRAG["agglomerate"],
+            agglomerate=lambda wildcards: {
+                **SHEARFRAG["agglomerate"],
+                **({"seed": int(float(wildcards.seed))} if SHEARFRAG_SEEDED else {}),
+            },
         conda:
             "../envs/agglo.yaml"
         script:
@@ -20,8 +31,8 @@ if scene_enabled("shear_fragmentation"):
     rule shear_fragmentation_run:
         input:
             code=SCENE_CODE["shear_fragmentation"],
-            table=rules.shear_fragmentation_agglomerate.output.table,
-            info=rules.shear_fragmentation_agglomerate.output.info,
+            table=lambda wildcards: shearfrag_agglomerate(wildcards, "cca_unit_radius.csv"),
+            info=lambda wildcards: shearfrag_agglomerate(wildcards, "cca.json"),
         output:
             summary=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/summary.csv",
             series=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/timeseries.csv",

@@ -7,8 +7,10 @@ Definitions
 -----------
 fragment
     A connected component of the graph whose edges join spheres i, j with
-    surface gap ``|x_i - x_j| - R_i - R_j <= threshold``; the scene uses the
-    van der Waals cut-off ``h_c`` (spheres that attract each other).
+    surface gap ``|x_i - x_j| - R_i - R_j <= threshold``; the scene uses
+    ``threshold = 0.1 a`` (``fragment_gap_over_a``), a criterion that does not
+    change with h0/a, and reports ``0.02 a`` (touching) and the van der Waals
+    cut-off ``h_c`` beside it.
 R_g
     Radius of gyration of a fragment's spheres as solid spheres of equal
     density: ``R_g^2 = sum_k m_k (|x_k - x_c|^2 + 3/5 R_k^2) / sum_k m_k``
@@ -213,7 +215,24 @@ def steady_state(series: pd.DataFrame, window: int) -> pd.DataFrame:
     return pd.DataFrame([row])
 
 
-def exponent_table(table: pd.DataFrame, quantities: list[str], group: str | None = None) -> pd.DataFrame:
+def _power_law(fa: np.ndarray, y: np.ndarray) -> tuple[float, float, float, int]:
+    """``alpha, its fit stderr, prefactor, points`` of ``y = C Fa^alpha`` (NaN under 3 points)."""
+    x = np.log(np.asarray(fa, dtype=float))
+    y = np.asarray(y, dtype=float)
+    ok = np.isfinite(x) & np.isfinite(y) & (y > 0)
+    n = int(np.count_nonzero(ok))
+    if n < 3 or np.ptp(x[ok]) == 0:
+        return math.nan, math.nan, math.nan, n
+    xs, ys = x[ok], np.log(y[ok])
+    coef, cov = np.polyfit(xs, ys, 1, cov="unscaled")
+    resid = ys - np.polyval(coef, xs)
+    cov = cov * float(np.sum(resid**2)) / (len(xs) - 2)  # residual variance, n - 2 dof
+    return float(coef[0]), float(np.sqrt(cov[0, 0])), float(np.exp(coef[1])), n
+
+
+def exponent_table(
+    table: pd.DataFrame, quantities: list[str], group: str | None = None, realization: str | None = None
+) -> pd.DataFrame:
     """Power-law fits ``y = C Fa^alpha`` of steady observables, per group.
 
     Parameters
@@ -224,12 +243,18 @@ def exponent_table(table: pd.DataFrame, quantities: list[str], group: str | None
         Columns to fit.
     group : str, optional
         Column that labels the contexts (fitted separately, plus ``all``).
+    realization : str, optional
+        Column that labels independent realizations (the CCA seed). Where a group
+        has two or more, ``alpha_stderr`` is the jackknife over realizations (each
+        left out in turn, ``sqrt((R-1)/R sum (alpha_r - mean)^2)``): the runs of one
+        realization share its initial structure, the realizations are independent.
+        Otherwise it is the fit's own error; ``errors_from`` says which.
 
     Returns
     -------
     pandas.DataFrame
-        ``quantity group alpha alpha_stderr prefactor points``; NaN where a
-        group has fewer than 3 runs.
+        ``quantity group alpha alpha_stderr alpha_stderr_fit prefactor points
+        realizations errors_from``; NaN where a group has fewer than 3 runs.
     """
     rows = []
     groups = [("all", table)]
@@ -237,33 +262,94 @@ def exponent_table(table: pd.DataFrame, quantities: list[str], group: str | None
         groups += [(str(k), g) for k, g in table.groupby(group)]
     for q in quantities:
         for name, part in groups:
-            x = np.log(part["Fa"].to_numpy(float))
-            y = part[q].to_numpy(float)
-            ok = np.isfinite(x) & np.isfinite(y) & (y > 0)
-            if np.count_nonzero(ok) < 3 or np.ptp(x[ok]) == 0:
-                rows.append(
-                    {
-                        "quantity": q,
-                        "group": name,
-                        "alpha": np.nan,
-                        "alpha_stderr": np.nan,
-                        "prefactor": np.nan,
-                        "points": int(np.count_nonzero(ok)),
-                    }
+            alpha, err, prefactor, points = _power_law(part["Fa"], part[q])
+            seeds = (
+                sorted(part[realization].unique()) if realization is not None and realization in part else []
+            )
+            source, used = "fit", err
+            if len(seeds) >= 2 and np.isfinite(alpha):
+                jack = np.array(
+                    [
+                        _power_law(
+                            part.loc[part[realization] != s, "Fa"], part.loc[part[realization] != s, q]
+                        )[0]
+                        for s in seeds
+                    ]
                 )
-                continue
-            xs, ys = x[ok], np.log(y[ok])
-            coef, cov = np.polyfit(xs, ys, 1, cov="unscaled")
-            resid = ys - np.polyval(coef, xs)
-            cov = cov * float(np.sum(resid**2)) / (len(xs) - 2)  # residual variance, n - 2 dof
+                if np.all(np.isfinite(jack)):
+                    r = len(jack)
+                    used, source = (
+                        float(math.sqrt((r - 1) / r * np.sum((jack - jack.mean()) ** 2))),
+                        "realizations",
+                    )
             rows.append(
                 {
                     "quantity": q,
                     "group": name,
-                    "alpha": float(coef[0]),
-                    "alpha_stderr": float(np.sqrt(cov[0, 0])),
-                    "prefactor": float(np.exp(coef[1])),
-                    "points": int(np.count_nonzero(ok)),
+                    "alpha": alpha,
+                    "alpha_stderr": used,
+                    "alpha_stderr_fit": err,
+                    "prefactor": prefactor,
+                    "points": points,
+                    "realizations": max(len(seeds), 1),
+                    "errors_from": source,
                 }
             )
+    return pd.DataFrame(rows)
+
+
+def exponent_agreement(fits: pd.DataFrame) -> pd.DataFrame:
+    """Whether the contexts' exponents of each observable agree within their errors.
+
+    Parameters
+    ----------
+    fits : pandas.DataFrame
+        :func:`exponent_table` with groups (the row ``all`` is left out).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per quantity: ``contexts``, the error-weighted mean exponent ``alpha_mean`` and its
+        error, ``chi2`` about it with ``dof`` = contexts - 1, its p-value ``p``, and
+        ``max_pair_sigma``, the largest difference of two contexts over their errors in
+        quadrature.
+    """
+    from scipy.stats import chi2 as chi2_dist
+
+    rows = []
+    for q, part in fits[fits["group"] != "all"].groupby("quantity", sort=False):
+        ok = part[np.isfinite(part["alpha"]) & np.isfinite(part["alpha_stderr"]) & (part["alpha_stderr"] > 0)]
+        a, s = ok["alpha"].to_numpy(float), ok["alpha_stderr"].to_numpy(float)
+        if len(a) < 2:
+            rows.append(
+                {
+                    "quantity": q,
+                    "contexts": len(a),
+                    "alpha_mean": math.nan,
+                    "alpha_mean_stderr": math.nan,
+                    "chi2": math.nan,
+                    "dof": 0,
+                    "p": math.nan,
+                    "max_pair_sigma": math.nan,
+                }
+            )
+            continue
+        w = 1.0 / s**2
+        mean = float(np.sum(w * a) / np.sum(w))
+        chi2 = float(np.sum(w * (a - mean) ** 2))
+        pair = max(
+            abs(a[i] - a[j]) / math.hypot(s[i], s[j]) for i in range(len(a)) for j in range(i + 1, len(a))
+        )
+        rows.append(
+            {
+                "quantity": q,
+                "contexts": len(a),
+                "alpha_mean": mean,
+                "alpha_mean_stderr": float(1.0 / math.sqrt(np.sum(w))),
+                "chi2": chi2,
+                "dof": len(a) - 1,
+                "p": float(chi2_dist.sf(chi2, len(a) - 1)),
+                "max_pair_sigma": float(pair),
+            }
+        )
     return pd.DataFrame(rows)

@@ -349,58 +349,220 @@ def run_point(
     return summary
 
 
+def _pooled_estimates(part: pd.DataFrame) -> dict[tuple[str, float], tuple[float, float]]:
+    """N_c per gdot, delta and beta of one engine's bridge clusters, samples and realizations pooled.
+
+    Returns
+    -------
+    dict
+        ``(quantity, gdot) -> (value, stderr from the pooled samples)``; gdot NaN for delta, beta.
+    """
+    out: dict[tuple[str, float], tuple[float, float]] = {}
+    ncs = []
+    for gdot, g in part.groupby("gdot"):
+        t = c2.tail_fit(c2.cumulative_distribution(g["n"]))
+        out[("N_c", float(gdot))] = (t["N_c"], t["N_c_stderr"])
+        ncs.append((gdot, t["N_c"], t["N_c_stderr"]))
+    d = c2.fractal_dimension(part)
+    out[("delta", math.nan)] = (d["delta"], d["delta_stderr"])
+    arr = np.array([x for x in ncs if np.isfinite(x[1]) and x[1] > 0], dtype=float).reshape(-1, 3)
+    if len(arr) >= 2:
+        x, y = np.log(arr[:, 0]), np.log(arr[:, 1])
+        if len(arr) >= 3:
+            coef, cov = np.polyfit(x, y, 1, cov="unscaled")
+            resid = y - np.polyval(coef, x)
+            err = math.sqrt(cov[0, 0] * float(np.sum(resid**2)) / (len(x) - 2))
+        else:
+            coef = np.polyfit(x, y, 1)
+            # two points: propagate the N_c errors
+            rel = arr[:, 2] / arr[:, 1]
+            err = float(math.sqrt(np.sum(rel**2)) / abs(x[1] - x[0]))
+        out[("beta", math.nan)] = (-float(coef[0]), err)
+    return out
+
+
+def _key(quantity: str, gdot: float) -> tuple[str, float]:
+    return (quantity, float(gdot))
+
+
 def pooled_fits(clusters: pd.DataFrame) -> pd.DataFrame:
-    """N_c per engine and shear rate (pooled realizations), delta per engine, beta per engine.
+    """N_c per engine and shear rate, delta and beta per engine, with errors from the realizations.
+
+    Every estimate pools the samples of all realizations (as the paper's ensemble
+    average). Its error is the jackknife over realizations (each left out in turn,
+    ``sqrt((R-1)/R sum (theta_r - mean theta_r)^2)``) when a shear rate or an engine
+    has two or more realizations: the samples of one run are correlated, the
+    realizations are independent. With one realization the error is the fit's own
+    (``stderr_samples``), and ``errors_from`` says which.
 
     Parameters
     ----------
     clusters : pandas.DataFrame
-        Concatenated cluster tables with ``engine gdot method n rg``.
+        Concatenated cluster tables with ``engine gdot method n rg`` and
+        optionally ``realization`` (one realization if absent).
 
     Returns
     -------
     pandas.DataFrame
-        Rows ``engine quantity gdot value stderr`` for ``N_c`` (per gdot),
-        ``delta`` and ``beta`` (gdot NaN), with the published values.
+        Rows ``engine quantity gdot value stderr stderr_samples realizations errors_from``
+        for ``N_c`` (per gdot), ``delta`` and ``beta`` (gdot NaN), with the published values.
     """
     rows = []
     b = clusters[clusters["method"] == "bridges"]
+    if "realization" not in b:
+        b = b.assign(realization=1)
     for eng, part in b.groupby("engine"):
-        ncs = []
-        for gdot, g in part.groupby("gdot"):
-            t = c2.tail_fit(c2.cumulative_distribution(g["n"]))
-            rows.append(
-                {"engine": eng, "quantity": "N_c", "gdot": gdot, "value": t["N_c"], "stderr": t["N_c_stderr"]}
-            )
-            ncs.append((gdot, t["N_c"], t["N_c_stderr"]))
-        d = c2.fractal_dimension(part)
-        rows.append(
-            {
-                "engine": eng,
-                "quantity": "delta",
-                "gdot": math.nan,
-                "value": d["delta"],
-                "stderr": d["delta_stderr"],
-            }
+        full = _pooled_estimates(part)
+        seeds = sorted(part["realization"].unique())
+        left_out = (
+            [_pooled_estimates(part[part["realization"] != r]) for r in seeds] if len(seeds) >= 2 else []
         )
-        arr = np.array([x for x in ncs if np.isfinite(x[1]) and x[1] > 0], dtype=float).reshape(-1, 3)
-        if len(arr) >= 2:
-            x, y = np.log(arr[:, 0]), np.log(arr[:, 1])
-            if len(arr) >= 3:
-                coef, cov = np.polyfit(x, y, 1, cov="unscaled")
-                resid = y - np.polyval(coef, x)
-                err = math.sqrt(cov[0, 0] * float(np.sum(resid**2)) / (len(x) - 2))
+        for (quantity, gdot), (value, err_samples) in full.items():
+            if quantity == "N_c":
+                present = part.loc[part["gdot"] == gdot, "realization"].unique()
+                used = [e for r, e in zip(seeds, left_out) if r in present]
             else:
-                coef = np.polyfit(x, y, 1)
-                # two points: propagate the N_c errors
-                rel = arr[:, 2] / arr[:, 1]
-                err = float(math.sqrt(np.sum(rel**2)) / abs(x[1] - x[0]))
+                present, used = seeds, left_out
+            jack = np.array([e.get(_key(quantity, gdot), (math.nan, math.nan))[0] for e in used], dtype=float)
+            if len(present) >= 2 and len(jack) == len(present) and np.all(np.isfinite(jack)):
+                n = len(jack)
+                err, source = (
+                    float(math.sqrt((n - 1) / n * np.sum((jack - jack.mean()) ** 2))),
+                    "realizations",
+                )
+            else:
+                err, source = err_samples, "samples"
             rows.append(
-                {"engine": eng, "quantity": "beta", "gdot": math.nan, "value": -float(coef[0]), "stderr": err}
+                {
+                    "engine": eng,
+                    "quantity": quantity,
+                    "gdot": gdot,
+                    "value": value,
+                    "stderr": err,
+                    "stderr_samples": err_samples,
+                    "realizations": len(present),
+                    "errors_from": source,
+                }
             )
     table = pd.DataFrame(rows)
     table["published"] = table["quantity"].map({"beta": PUBLISHED["beta"], "delta": PUBLISHED["delta"]})
     return table
+
+
+def realization_fits(clusters: pd.DataFrame) -> pd.DataFrame:
+    """beta, delta and N_c of each realization on its own (its samples pooled over its shear rates).
+
+    Parameters
+    ----------
+    clusters : pandas.DataFrame
+        As for :func:`pooled_fits`, with ``realization``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``engine realization quantity gdot value stderr`` (the fit's own error).
+    """
+    b = clusters[clusters["method"] == "bridges"]
+    rows = []
+    for (eng, seed), part in b.groupby(["engine", "realization"]):
+        for (quantity, gdot), (value, err) in _pooled_estimates(part).items():
+            rows.append(
+                {
+                    "engine": eng,
+                    "realization": seed,
+                    "quantity": quantity,
+                    "gdot": gdot,
+                    "value": value,
+                    "stderr": err,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+# seed 002's numbers for the reproduction table (its simulations, §3.2-3.3; the
+# experiments beside them where the paper gives them)
+PUBLISHED_SOURCES = {
+    "beta": "§3.3: beta = 0.68 ± 0.02 (DEM); 0.65 ± 0.06 (experiment)",
+    "delta": "§3.2, Fig. 4: delta = 1.56 ± 0.03 (DEM, all shear rates); 1.5-1.6",
+}
+
+
+def reproduction_table(fits: pd.DataFrame, clusters: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Seed 002 reproduced: beta, delta and N_c per shear rate of each engine, with errors and ratios.
+
+    Parameters
+    ----------
+    fits : pandas.DataFrame
+        :func:`pooled_fits` of the sweep.
+    clusters : pandas.DataFrame, optional
+        The pooled cluster tables; when given, each N_c row also says how exponential
+        the tail is: the rms residual of ln P about the fitted line over 0.001 <= P <= 0.1,
+        and the largest cluster.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``engine quantity gdot measured error errors_from realizations published
+        published_error source ratio deviation_sigma`` (``deviation_sigma``: the
+        difference from the published value over the two errors in quadrature),
+        plus ``tail_rms`` and ``largest`` for N_c rows when ``clusters`` is given.
+    """
+    rows = []
+    for r in fits.itertuples():
+        pub = PUBLISHED.get(r.quantity, math.nan)
+        pub_err = PUBLISHED.get(f"{r.quantity}_err", math.nan)
+        row = {
+            "engine": r.engine,
+            "quantity": r.quantity,
+            "gdot": r.gdot,
+            "measured": r.value,
+            "error": r.stderr,
+            "errors_from": getattr(r, "errors_from", "samples"),
+            "realizations": getattr(r, "realizations", 1),
+            "published": pub,
+            "published_error": pub_err,
+            "source": PUBLISHED_SOURCES.get(r.quantity, "Fig. 5 only (no value in the text)"),
+            "ratio": r.value / pub if np.isfinite(pub) else math.nan,
+            "deviation_sigma": (
+                (r.value - pub) / math.hypot(r.stderr, pub_err) if np.isfinite(pub) else math.nan
+            ),
+        }
+        if clusters is not None and r.quantity == "N_c":
+            g = clusters[
+                (clusters["method"] == "bridges")
+                & (clusters["engine"] == r.engine)
+                & (clusters["gdot"] == r.gdot)
+            ]
+            d = c2.cumulative_distribution(g["n"])
+            d = d[(d["P"] >= 0.001) & (d["P"] <= 0.1)]
+            resid = (
+                np.log(d["P"].to_numpy())
+                + d["N"].to_numpy() / r.value
+                - np.mean(np.log(d["P"].to_numpy()) + d["N"].to_numpy() / r.value)
+            )
+            row["tail_rms"] = float(np.sqrt(np.mean(resid**2))) if len(d) else math.nan
+            row["largest"] = int(g["n"].max()) if len(g) else 0
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def load_clusters(cluster_files: list[str]) -> pd.DataFrame:
+    """The union of runs' ``clusters.csv`` with each run's engine, gdot and realization (from the
+    ``summary.csv`` beside it)."""
+    parts = []
+    for f in cluster_files:
+        s = pd.read_csv(Path(f).with_name("summary.csv")).iloc[0]
+        part = pd.read_csv(f)
+        part["engine"], part["gdot"] = s["engine"], float(s["gdot"])
+        part["realization"] = int(s.get("realization", 1))
+        parts.append(part)
+    return pd.concat(parts, ignore_index=True)
+
+
+def sweep_cluster_files(results: str | Path) -> list[str]:
+    """The ``clusters.csv`` of every finished raft run under a sweep's results folder."""
+    runs = Path(results).glob("raft/*/runs/*/clusters.csv")
+    return sorted(str(p) for p in runs if p.with_name("summary.csv").exists())
 
 
 def master_curves(
@@ -425,13 +587,7 @@ def master_curves(
     """
     from ..analysis.figures import new_figure
 
-    parts = []
-    for f in cluster_files:
-        s = pd.read_csv(Path(f).with_name("summary.csv")).iloc[0]
-        t = pd.read_csv(f)
-        t["engine"], t["gdot"] = s["engine"], float(s["gdot"])
-        parts.append(t)
-    clusters = pd.concat(parts, ignore_index=True)
+    clusters = load_clusters(cluster_files)
     fits = pooled_fits(clusters)
     atomic_write_csv(fit, fits)
     runs = pd.read_csv(summary)

@@ -52,6 +52,16 @@ FIXED_DEFAULTS: dict[str, float] = {
     "max_strain": 40.0,
     "ztol": 0.02,
     "skin_over_a": 0.5,
+    # fragments: spheres whose surface gap is at most this fraction of a (independent of h0/a);
+    # the run also reports the observables under the alternatives of ALTERNATIVE_CRITERIA
+    "fragment_gap_over_a": 0.1,
+}
+
+# other fragment criteria whose steady observables every run reports beside the scene's:
+# suffix -> gap as a function of (a, hc)
+ALTERNATIVE_CRITERIA: dict[str, Any] = {
+    "_contact": lambda a, hc: 0.02 * a,  # touching (the contacts' overlap is ~2 % of a under F_max)
+    "_hc": lambda a, hc: hc,  # within the van der Waals cut-off (the criterion before, ~h0-dependent)
 }
 
 OBSERVABLES = ["n_fragments", "rg_over_a", "packing_density", "coordination"]
@@ -101,7 +111,11 @@ def resolved_parameters(point: Mapping[str, float], fixed: Mapping[str, float]) 
             frag.max_vdw_force(params["hamaker"], params["radius"], params["h0"])
         )
         params["gdot"] = params["Fa"] * fmax / (6.0 * math.pi * params["eta"] * a * a)
-    require_positive("shear fragmentation", params, ("radius", "density", "hamaker", "h0", "eta", "gdot"))
+    require_positive(
+        "shear fragmentation",
+        params,
+        ("radius", "density", "hamaker", "h0", "eta", "gdot", "fragment_gap_over_a"),
+    )
     if not params["hc_over_h0"] > 1:
         raise ValueError(f"shear fragmentation run: hc_over_h0 = {params['hc_over_h0']!r} must be > 1")
     return params
@@ -184,7 +198,7 @@ def deck_variables(params: Mapping[str, float], limits: Mapping[str, float], dat
         "window": int(params["window"]),
         "maxchecks": max(1, int(math.ceil(params["max_strain"] / per_check))),
         "ztol": params["ztol"],
-        "clcut": 2.0 * a + hc,
+        "clcut": 2.0 * a + params["fragment_gap_over_a"] * a,
         "skin": params["skin_over_a"] * a,
     }
 
@@ -288,13 +302,18 @@ def run_point(
     wall = time.time() - start
     frames = read_dump(work / "frames.dump")
     frames["radius"] = params["radius"]
-    pictures(out_dir, frames, float(variables["hc"]), point)
-    hc = float(variables["hc"])
-    series = frag.snapshot_summary(frames, threshold=hc, contact_gap=0.0)
+    gap = params["fragment_gap_over_a"] * params["radius"]
+    pictures(out_dir, frames, gap, point)
+    series = frag.snapshot_summary(frames, threshold=gap, contact_gap=0.0)
     series.insert(1, "strain", series["step"] * float(variables["dt"]) * params["gdot"])
     checks, steady = read_checks(work / "checks.txt")
     series = series.merge(checks, on="step", how="left")
     summary = frag.steady_state(series, int(params["window"]))
+    for suffix, rule in ALTERNATIVE_CRITERIA.items():
+        other = frag.snapshot_summary(frames, threshold=rule(params["radius"], float(variables["hc"])))
+        steady_other = frag.steady_state(other, int(params["window"]))
+        for col in steady_other.columns:
+            summary[f"{col}{suffix}"] = steady_other[col].iloc[0]
     fa = float(
         frag.fragmentation_number(
             params["eta"], params["gdot"], params["radius"], params["hamaker"], params["h0"]
@@ -354,7 +373,9 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
 
     table = pd.read_csv(summary)
     table["context"] = context_label(table)
-    fits = frag.exponent_table(table, OBSERVABLES, group="context")
+    fits = frag.exponent_table(
+        table, OBSERVABLES, group="context", realization="seed" if "seed" in table else None
+    )
     atomic_write_csv(fit, fits)
     labels = {
         "n_fragments": "fragments",
