@@ -143,7 +143,7 @@ def summary_floats(summary: pd.Series, *names: str, **renamed: str) -> dict[str,
 
 
 # the columns an erosion study reports of each run
-EROSION_COLUMNS = ("K_e_over_gdot", "K_e_A", "K_e_B", "gdot", "gdot_nominal", "wall_seconds")
+EROSION_COLUMNS = ("K_e_over_gdot", "K_e_A", "K_e_B", "gdot", "gdot_measured", "wall_seconds")
 
 
 def run_outputs(folder: str | Path, tables: Sequence[str]) -> dict[str, str]:

@@ -17,7 +17,7 @@ times the default height, the same cell and agglomerates of 60 at 0.3 and
 0.7 of the height, at the same nominal shear rate v/h (v scaled with h),
 two seeds each.  Each row: the bed's packing fraction, the mean number of
 bridges per wet particle at the start (pairs of wet particles within
-d_rupt), K_e/gdot (the measured shear rate, as the scene), the two
+d_rupt), K_e/gdot (gdot = v/h, as the scene), the two
 agglomerates' K_e, the measured and nominal shear rates.
 
     .venv/bin/python benchmarks/erosion_bed.py --study compaction|height --jobs 2
@@ -122,7 +122,7 @@ def main() -> None:
     )
     print(
         "| bed height / d_min (loose) | preparation steps | seed | packing fraction | bridges per wet particle "
-        "| K_e/gdot | / first bed (mean) | K_e A, B [1/s] | C_e A, B at the end | gdot, v/h [1/s] | run time [s] |"
+        "| K_e/gdot | / first bed (mean) | K_e A, B [1/s] | C_e A, B at the end | measured gdot, v/h [1/s] | run time [s] |"
     )
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for _, r in table.iterrows():
@@ -130,7 +130,7 @@ def main() -> None:
             f"| {r['height']:.0f} | {r['prepare_steps']:.0f} | {r['seed']:.0f} | {r['packing_fraction']:.3f} "
             f"| {r['bridges']:.2f} | {r['K_e_over_gdot']:.4g} | {r['K_e_over_gdot'] / base:.2f} "
             f"| {r['K_e_A']:.3g}, {r['K_e_B']:.3g} | {r['C_e_A']:.3f}, {r['C_e_B']:.3f} "
-            f"| {r['gdot']:.3g}, {r['gdot_nominal']:.3g} "
+            f"| {r['gdot_measured']:.3g}, {r['gdot']:.3g} "
             f"| {r['wall_seconds']:.0f} |"
         )
     print()

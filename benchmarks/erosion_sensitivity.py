@@ -138,12 +138,14 @@ def main() -> None:
     print(
         "### Erosion: contact stiffness, liquid volume, confining stress, damping, cell width (xi = 2, v 0.3 m/s, 0.4 s)\n"
     )
-    print("| case | K_e/gdot | / scene | K_e A, B [1/s] | gdot, v/h [1/s] | I | I_m | run time [s] |")
+    print(
+        "| case | K_e/gdot | / scene | K_e A, B [1/s] | measured gdot, v/h [1/s] | I | I_m | run time [s] |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for _, r in table.iterrows():
         print(
             f"| {r['case']} | {r['K_e_over_gdot']:.4g} | {r['K_e_over_gdot'] / base['K_e_over_gdot']:.2f} | "
-            f"{r['K_e_A']:.3g}, {r['K_e_B']:.3g} | {r['gdot']:.3g}, {r['gdot_nominal']:.3g} | {r['I']:.3g} | {r['I_m']:.3g} | {r['wall_seconds']:.0f} |"
+            f"{r['K_e_A']:.3g}, {r['K_e_B']:.3g} | {r['gdot_measured']:.3g}, {r['gdot']:.3g} | {r['I']:.3g} | {r['I_m']:.3g} | {r['wall_seconds']:.0f} |"
         )
     print()
 

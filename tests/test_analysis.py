@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
@@ -218,6 +219,81 @@ def test_erosion_rate_readings_and_steadiness_of_a_synthetic_erosion() -> None:
     assert erosion_steadiness(t, slowing, 0.25) == pytest.approx(expected, rel=1e-2)
     with pytest.raises(ValueError, match="reading"):
         erosion_rate(t, c_e, t_start, reading="mean")
+
+
+def test_erosion_summary_uses_agglomerate_a_and_the_imposed_shear_rate() -> None:
+    """Seed 001's definitions on a constructed run: K_e is agglomerate A's slope of C_e(t)
+    (B's reported beside it), the shear rate is the imposed v/h ("gdot = v/h ... h the height
+    of the flow") in I = gdot d sqrt(rho/sigma_p), St = rho gdot d^2/eta and K_e/gdot; the
+    bed's measured profile (here 0.6 v/h) is only a diagnostic."""
+    from agglo.analysis.erosion import summarize
+
+    d_w, z_bottom, gap, v = 2e-3, 0.0, 20e-3, 0.3
+    z_top = z_bottom + 0.5 * d_w + gap + 0.855 * d_w  # the plate's centre of mass: its face is gap above
+    t = np.linspace(0.0, 1.0, 201)
+    n_a, n_b, k_a, k_b = 150, 150, 0.4, 0.1
+    series = pd.DataFrame(
+        {
+            "t": t,
+            "eroded_A": np.round(n_a * k_a * t),
+            "eroded_B": np.round(n_b * k_b * t),
+            "fx_bottom": 40.0 * 1e-4,
+            "fz_bottom": -100.0 * 1e-4,
+            "z_top": z_top,
+            "v_top": v,
+        }
+    )
+    gdot = v / gap
+    z = np.linspace(z_bottom + 0.5 * d_w, z_bottom + 0.5 * d_w + gap, 60)
+    snaps = pd.DataFrame({"step": 1, "type": 1, "z": z, "vx": 0.6 * gdot * (z - z[0])})
+    rho, sigma_p, d, eta = 2600.0, 100.0, 1.0e-3, 1.0e-3
+    row = summarize(
+        series,
+        snaps,
+        n_wet={"A": n_a, "B": n_b},
+        area=1e-4,
+        sigma_p=sigma_p,
+        d_mean=d,
+        rho=rho,
+        gamma=0.072,
+        eta=eta,
+        z_bottom=z_bottom,
+        wall_diameter=d_w,
+    ).iloc[0]
+    assert row["K_e"] == row["K_e_A"] == pytest.approx(k_a, rel=0.01)
+    assert row["K_e_B"] == pytest.approx(k_b, rel=0.02) and row["K_e_mean"] == pytest.approx(
+        (k_a + k_b) / 2, rel=0.02
+    )
+    assert row["gdot"] == pytest.approx(gdot, rel=1e-12)
+    assert row["gdot_measured"] == pytest.approx(0.6 * gdot, rel=1e-9)
+    assert row["I"] == pytest.approx(gdot * d * math.sqrt(rho / sigma_p), rel=1e-12)
+    assert row["St"] == pytest.approx(rho * gdot * d**2 / eta, rel=1e-12)
+    assert row["K_e_over_gdot"] == pytest.approx(row["K_e_A"] / gdot, rel=1e-12)
+    assert row["K_e_over_gdot_B"] == pytest.approx(row["K_e_B"] / gdot, rel=1e-12)
+    with pytest.raises(ValueError, match="primary"):
+        summarize(
+            series,
+            snaps,
+            n_wet={"B": n_b},
+            area=1e-4,
+            sigma_p=sigma_p,
+            d_mean=d,
+            rho=rho,
+            gamma=0.072,
+            eta=eta,
+            z_bottom=z_bottom,
+            wall_diameter=d_w,
+        )
+
+
+def test_confining_stress_from_the_cohesion_index() -> None:
+    """Seed 001's gamma_s range 0.057-0.458 N/m spans its xi = 1-8 (Eq. 8, theta = 0) at one
+    sigma_p: pi gamma / (xi <d>), 165 Pa for <d> = 1.085 mm; the round trip gives xi back."""
+    d = 1.085e-3
+    lo, hi = dl.confining_stress(1.0, 0.057, d), dl.confining_stress(8.0, 0.458, d)
+    assert lo == pytest.approx(math.pi * 0.057 / d, rel=1e-12) == pytest.approx(165.0, rel=0.01)
+    assert hi == pytest.approx(lo, rel=0.01)
+    assert dl.cohesion_index(0.2, 0.0, dl.confining_stress(3.0, 0.2, d), d) == pytest.approx(3.0, rel=1e-12)
 
 
 def test_im_collapse_with_fixed_beta() -> None:

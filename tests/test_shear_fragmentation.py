@@ -329,7 +329,9 @@ def test_scene_sweep_ends_in_master_curves(tmp_path: Path) -> None:
     assert len(table) == 6 and sorted(table["seed"].unique()) == [2, 3]
     # the seed axis: one CCA agglomerate per seed, each the generator's for that seed
     for s in (2, 3):
-        units = pd.read_csv(res / "shear_fragmentation" / "agglomerate" / f"seed~{float(s)}" / "cca_unit_radius.csv")
+        units = pd.read_csv(
+            res / "shear_fragmentation" / "agglomerate" / f"seed~{float(s)}" / "cca_unit_radius.csv"
+        )
         expected = cca.make_cca(48, 1.8, 1.3, 1.0, seed=s).positions
         assert np.allclose(units[["x", "y", "z"]].to_numpy(), expected, atol=1e-9)
     # Fa from each run's parameters, by its definition

@@ -27,6 +27,12 @@ def cohesion_index(gamma: ArrayLike, theta: ArrayLike, sigma_p: ArrayLike, d: Ar
     return np.pi * np.asarray(gamma) * np.cos(theta) / (np.asarray(sigma_p) * np.asarray(d))
 
 
+def confining_stress(xi: ArrayLike, gamma: ArrayLike, d: ArrayLike, theta: ArrayLike = 0.0) -> np.ndarray:
+    """The confining stress that gives cohesion index ``xi`` at surface tension ``gamma``: Eq. 8
+    of seed 001 solved for ``sigma_p = pi gamma cos(theta) / (xi <d>)``."""
+    return np.pi * np.asarray(gamma) * np.cos(theta) / (np.asarray(xi) * np.asarray(d))
+
+
 def capillary_number(eta: ArrayLike, gdot: ArrayLike, d: ArrayLike, gamma: ArrayLike) -> np.ndarray:
     """Capillary number ``Ca = eta gdot <d> / gamma`` (seed 003 Sect. 4)."""
     return np.asarray(eta) * np.asarray(gdot) * np.asarray(d) / np.asarray(gamma)

@@ -211,15 +211,20 @@ def summarize(
     z_bottom: float,
     wall_diameter: float,
     steady_fraction: float = 0.3,
+    primary: str = "A",
 ) -> pd.DataFrame:
     """One-row summary of an erosion run.
 
-    Columns: ``K_e`` (mean over the agglomerates) and ``K_e_<name>``;
+    Columns: ``K_e`` (the erosion rate of agglomerate ``primary``, seed 001's
+    "wet agglomerate A" of Eq. 17 and Figs. 7-13), ``K_e_<name>`` of each,
+    ``K_e_mean`` (their mean) and ``K_e_over_gdot_<name>``;
     ``K_e_secant`` (Eq. 15's Delta C_e / Delta t over the same window) and
     ``K_e_steadiness`` (slope of the window's second half over its first:
     1 in steady erosion), each also per agglomerate;
-    ``C_e_final``, ``gdot`` (measured), ``gdot_nominal`` (v/h), ``I``,
-    ``St``, ``xi``, ``sigma_zz``, ``sigma_xz`` (on the bottom wall, time
+    ``C_e_final``, ``gdot`` = ``gdot_nominal`` = v/h (the paper's imposed
+    shear rate, "gdot = v/h ... where h is the height of the flow", used in
+    ``I``, ``St`` and ``K_e_over_gdot``), ``gdot_measured`` (slope of the
+    bed's v_x(z) profile at the end, a diagnostic), ``I``, ``St``, ``xi``, ``sigma_zz``, ``sigma_xz`` (on the bottom wall, time
     averaged over the steady part), ``mu_eff``; ``sigma_zz_bed``,
     ``sigma_xz_bed``, ``mu_bed``: the bed's contact stress from the
     integrated forces (``W_*_bed`` of the series, stress/atom virial) over
@@ -251,7 +256,10 @@ def summarize(
         row[f"K_e_steadiness_{name}"] = erosion_steadiness(series["t"], c_e, start, c_max=0.6)
         rates.append(k)
         row[f"C_e_final_{name}"] = float(series[f"eroded_{name}"].iloc[-1] / n)
-    row["K_e"] = float(np.mean(rates))
+    if primary not in n_wet:
+        raise ValueError(f"primary = {primary!r} is not one of the agglomerates {sorted(n_wet)}")
+    row["K_e"] = row[f"K_e_{primary}"]
+    row["K_e_mean"] = float(np.mean(rates))
     row["K_e_secant"] = float(np.mean([row[f"K_e_secant_{name}"] for name in n_wet]))
     steady_ratios = [
         row[f"K_e_steadiness_{name}"] for name in n_wet if np.isfinite(row[f"K_e_steadiness_{name}"])
@@ -261,8 +269,9 @@ def summarize(
     # z_top is the centre of mass of the plate's two layers (0.71 d_w apart)
     z_top_face = float(series["z_top"].iloc[-1]) - 0.355 * wall_diameter - 0.5 * wall_diameter
     z_bot_face = z_bottom + 0.5 * wall_diameter
-    row["gdot"] = shear_rate(last, z_bot_face, z_top_face)
+    row["gdot_measured"] = shear_rate(last, z_bot_face, z_top_face)
     row["gdot_nominal"] = float(series["v_top"].iloc[-1]) / (z_top_face - z_bot_face)
+    row["gdot"] = row["gdot_nominal"]
     row["sigma_zz"] = float(-steady["fz_bottom"].mean() / area)
     row["sigma_xz"] = float(steady["fx_bottom"].mean() / area)
     row["mu_eff"] = row["sigma_xz"] / row["sigma_zz"] if row["sigma_zz"] else float("nan")
@@ -280,7 +289,7 @@ def summarize(
         row["ft_dry"] = float(steady["ft_dry"].mean())
         row["fn_dry_star"] = row["fn_dry"] / (d_mean**2 * sigma_p)
         row["ft_dry_star"] = row["ft_dry"] / (d_mean**2 * sigma_p)
-    gdot = row["gdot"] if np.isfinite(row["gdot"]) and row["gdot"] > 0 else row["gdot_nominal"]
+    gdot = row["gdot"]
     if not (np.isfinite(gdot) and gdot > 0):
         # a bed that did not shear (the plate never moved): report it, do not lose the run
         gdot = float("nan")
@@ -288,4 +297,6 @@ def summarize(
     row["St"] = float(stokes_number(rho, gdot, d_mean, eta)) if eta > 0 else float("inf")
     row["xi"] = float(cohesion_index(gamma, 0.0, sigma_p, d_mean))
     row["K_e_over_gdot"] = row["K_e"] / gdot
+    for name in n_wet:
+        row[f"K_e_over_gdot_{name}"] = row[f"K_e_{name}"] / gdot
     return pd.DataFrame([row])
