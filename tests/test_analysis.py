@@ -247,10 +247,7 @@ def test_erosion_summary_uses_agglomerate_a_and_the_imposed_shear_rate() -> None
     z = np.linspace(z_bottom + 0.5 * d_w, z_bottom + 0.5 * d_w + gap, 60)
     snaps = pd.DataFrame({"step": 1, "type": 1, "z": z, "vx": 0.6 * gdot * (z - z[0])})
     rho, sigma_p, d, eta = 2600.0, 100.0, 1.0e-3, 1.0e-3
-    row = summarize(
-        series,
-        snaps,
-        n_wet={"A": n_a, "B": n_b},
+    bed = dict(
         area=1e-4,
         sigma_p=sigma_p,
         d_mean=d,
@@ -259,7 +256,8 @@ def test_erosion_summary_uses_agglomerate_a_and_the_imposed_shear_rate() -> None
         eta=eta,
         z_bottom=z_bottom,
         wall_diameter=d_w,
-    ).iloc[0]
+    )
+    row = summarize(series, snaps, n_wet={"A": n_a, "B": n_b}, **bed).iloc[0]
     assert row["K_e"] == row["K_e_A"] == pytest.approx(k_a, rel=0.01)
     assert row["K_e_B"] == pytest.approx(k_b, rel=0.02) and row["K_e_mean"] == pytest.approx(
         (k_a + k_b) / 2, rel=0.02
@@ -271,19 +269,7 @@ def test_erosion_summary_uses_agglomerate_a_and_the_imposed_shear_rate() -> None
     assert row["K_e_over_gdot"] == pytest.approx(row["K_e_A"] / gdot, rel=1e-12)
     assert row["K_e_over_gdot_B"] == pytest.approx(row["K_e_B"] / gdot, rel=1e-12)
     with pytest.raises(ValueError, match="primary"):
-        summarize(
-            series,
-            snaps,
-            n_wet={"B": n_b},
-            area=1e-4,
-            sigma_p=sigma_p,
-            d_mean=d,
-            rho=rho,
-            gamma=0.072,
-            eta=eta,
-            z_bottom=z_bottom,
-            wall_diameter=d_w,
-        )
+        summarize(series, snaps, n_wet={"B": n_b}, **bed)
 
 
 def test_confining_stress_from_the_cohesion_index() -> None:

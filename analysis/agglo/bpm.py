@@ -35,8 +35,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components, minimum_spanning_tree
+from scipy.sparse.csgraph import minimum_spanning_tree
 from scipy.spatial import cKDTree
+
+from .analysis.neighbours import component_count
 
 # ---------------------------------------------------------------- containers
 
@@ -655,10 +657,7 @@ def _candidate_pairs(x: np.ndarray, r: np.ndarray, l_max: float) -> tuple[np.nda
     n = len(r)
     reach = 2.0 * float(r.max()) + l_max
     pairs, gap = _edges(x, r, reach)
-    while (
-        connected_components(coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)))[0]
-        > 1
-    ):
+    while component_count(n, pairs) > 1:
         reach *= 1.5
         pairs, gap = _edges(x, r, reach)
     return pairs, gap

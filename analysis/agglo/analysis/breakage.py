@@ -37,8 +37,8 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
+
+from .neighbours import component_labels
 
 
 def breakage_point(curve: pd.DataFrame, drop: float = 0.1, floor: float = 0.2) -> int:
@@ -166,9 +166,7 @@ def fragments(n_particles: int, intact_pairs: np.ndarray, weights: np.ndarray | 
     pandas.DataFrame
         ``fragment particles weight`` sorted by weight, descending.
     """
-    p = np.asarray(intact_pairs, dtype=int).reshape(-1, 2)
-    graph = coo_matrix((np.ones(len(p)), (p[:, 0], p[:, 1])), shape=(n_particles, n_particles))
-    _, labels = connected_components(graph, directed=False)
+    labels = component_labels(n_particles, intact_pairs)
     w = np.ones(n_particles) if weights is None else np.asarray(weights, dtype=float)
     count = np.bincount(labels, minlength=labels.max() + 1)
     mass = np.bincount(labels, weights=w, minlength=labels.max() + 1)

@@ -38,8 +38,10 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike
 from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import breadth_first_order, connected_components
+from scipy.sparse.csgraph import breadth_first_order
 from scipy.spatial import Delaunay, cKDTree
+
+from .neighbours import component_labels
 
 
 def minimum_image(d: np.ndarray, box: float, shift: float = 0.0) -> np.ndarray:
@@ -110,9 +112,7 @@ def contact_pairs(
 
 def label_clusters(n: int, bonds: ArrayLike) -> np.ndarray:
     """Connected components of the bond graph on n particles: labels 0 .. n_clusters - 1."""
-    b = np.asarray(bonds, dtype=int).reshape(-1, 2)
-    graph = coo_matrix((np.ones(len(b)), (b[:, 0], b[:, 1])), shape=(n, n))
-    return connected_components(graph, directed=False)[1]
+    return component_labels(n, bonds)
 
 
 def unwrap_clusters(

@@ -32,9 +32,8 @@ import math
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
+
+from .neighbours import component_labels, surface_gap_pairs
 
 
 def max_vdw_force(hamaker: ArrayLike, radius: ArrayLike, h0: ArrayLike) -> np.ndarray:
@@ -78,14 +77,7 @@ def fragmentation_number(
 
 
 def _pairs_within(pos: np.ndarray, rad: np.ndarray, gap: float) -> np.ndarray:
-    tree = cKDTree(pos)
-    reach = 2.0 * float(rad.max()) + gap
-    pairs = tree.query_pairs(reach, output_type="ndarray")
-    if len(pairs) == 0:
-        return pairs.reshape(0, 2)
-    d = np.linalg.norm(pos[pairs[:, 0]] - pos[pairs[:, 1]], axis=1)
-    keep = d - rad[pairs[:, 0]] - rad[pairs[:, 1]] <= gap
-    return pairs[keep]
+    return surface_gap_pairs(pos, rad, gap)[0]
 
 
 def label_fragments(particles: pd.DataFrame, threshold: float) -> np.ndarray:
@@ -105,11 +97,7 @@ def label_fragments(particles: pd.DataFrame, threshold: float) -> np.ndarray:
     """
     pos = particles[["x", "y", "z"]].to_numpy(dtype=float)
     rad = particles["radius"].to_numpy(dtype=float)
-    n = len(pos)
-    pairs = _pairs_within(pos, rad, threshold)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
-    _, labels = connected_components(graph, directed=False)
-    return labels
+    return component_labels(len(pos), _pairs_within(pos, rad, threshold))
 
 
 def fragment_table(particles: pd.DataFrame, threshold: float, contact_gap: float = 0.0) -> pd.DataFrame:

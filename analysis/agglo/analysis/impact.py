@@ -160,8 +160,7 @@ def largest_cluster(ids: np.ndarray, pairs: pd.DataFrame) -> np.ndarray:
     pairs : pandas.DataFrame
         Columns ``id_i id_j`` of the interacting pairs (contacts and bridges).
     """
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
+    from .neighbours import component_labels
 
     index = {int(a): k for k, a in enumerate(ids)}
     edges = [
@@ -169,10 +168,7 @@ def largest_cluster(ids: np.ndarray, pairs: pd.DataFrame) -> np.ndarray:
         for a, b in zip(pairs["id_i"], pairs["id_j"])
         if int(a) in index and int(b) in index
     ]
-    rows = np.array([e[0] for e in edges], dtype=int)
-    cols = np.array([e[1] for e in edges], dtype=int)
-    graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(ids), len(ids)))
-    _, labels = connected_components(graph, directed=False)
+    labels = component_labels(len(ids), np.array(edges, dtype=int).reshape(-1, 2))
     biggest = np.bincount(labels).argmax()
     return np.asarray(ids)[labels == biggest]
 
@@ -193,20 +189,16 @@ def proximity_pairs(snapshot: pd.DataFrame, reach: float) -> pd.DataFrame:
     pandas.DataFrame
         Columns ``id_i id_j``.
     """
-    from scipy.spatial import cKDTree
+    from .neighbours import surface_gap_pairs
 
     if not reach >= 0:
         raise ValueError(f"reach = {reach!r} m is not allowed: it must be >= 0")
-    x = snapshot[["x", "y", "z"]].to_numpy()
-    r = snapshot["radius"].to_numpy()
     ids = snapshot["id"].to_numpy()
-    if len(x) < 2:
+    keep, _ = surface_gap_pairs(
+        snapshot[["x", "y", "z"]].to_numpy(), snapshot["radius"].to_numpy(), reach, strict=True
+    )
+    if len(keep) == 0:
         return pd.DataFrame({"id_i": [], "id_j": []})
-    cand = cKDTree(x).query_pairs(2 * r.max() + reach, output_type="ndarray")
-    if len(cand) == 0:
-        return pd.DataFrame({"id_i": [], "id_j": []})
-    gap = np.linalg.norm(x[cand[:, 0]] - x[cand[:, 1]], axis=1) - r[cand[:, 0]] - r[cand[:, 1]]
-    keep = cand[gap < reach]
     return pd.DataFrame({"id_i": ids[keep[:, 0]], "id_j": ids[keep[:, 1]]})
 
 

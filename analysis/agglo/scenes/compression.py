@@ -400,17 +400,14 @@ def pictures(
     """``particles.png`` (side view before and after the compression, coloured by the broken bonds
     of each particle) and VTK files with them and the fragment labels (connected components of
     the intact bonds at the end)."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
     from .. import pictures as pic
+    from ..analysis.neighbours import component_labels
 
     n = len(parts)
     intact = bonds[bonds["broken_step"] < 0]
-    graph = coo_matrix(
-        (np.ones(len(intact)), (intact["id1"].to_numpy() - 1, intact["id2"].to_numpy() - 1)), shape=(n, n)
+    labels = component_labels(
+        n, np.column_stack([intact["id1"].to_numpy() - 1, intact["id2"].to_numpy() - 1])
     )
-    _, labels = connected_components(graph, directed=False)
     broken = bonds[bonds["broken_step"] >= 0]
     damage = np.bincount(broken["id1"].to_numpy() - 1, minlength=n) + np.bincount(
         broken["id2"].to_numpy() - 1, minlength=n
