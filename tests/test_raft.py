@@ -361,6 +361,20 @@ def test_yade_script_rejects_unsupported_sstar(tmp_path: Path) -> None:
     assert res.returncode != 0 and "sstar = 0.2 is not allowed" in res.output
 
 
+def test_yade_script_progress_for_a_person_and_for_the_runner(tmp_path: Path) -> None:
+    """By hand (no AGGLO_PROGRESS in the environment) the script prints no machine lines, only
+    a progress line with steps/s and the time left (to a pipe: one per tenth of the run); run
+    by agglo's runner (total_steps given) it prints the machine lines the runner reads."""
+    args = ["n=60", "gdot=1", "strain_skip=1", "strain_sample=1", "samples=2", "out=o"]
+    script = ROOT / "yade_scripts" / "raft2d.py"
+    by_hand = run_script(script, tmp_path / "hand", args, timeout=120)
+    assert "AGGLO_PROGRESS" not in by_hand.output
+    lines = [ln for ln in by_hand.output.splitlines() if "steps/s" in ln and "s left" in ln]
+    assert 5 <= len(lines) <= 11 and "(100 %)" in lines[-1], by_hand.output[-2000:]
+    runner = run_script(script, tmp_path / "runner", args, timeout=120, total_steps=2000)
+    assert runner.output.count("AGGLO_PROGRESS step=") >= 100
+
+
 def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
     """A tiny sweep through Snakemake: both engines, two shear rates, pooled fits and the figure."""
     config = {

@@ -44,6 +44,9 @@ import os
 import sys
 import time
 
+# under `yade -x` __file__ is /usr/bin/yade; the script is sys.argv[0]
+_SELF = __file__ if __file__.endswith(".py") else sys.argv[0]
+
 DEFAULTS = {
     "particles": "",
     "bonds": "",
@@ -223,9 +226,13 @@ def run(**kwargs) -> dict:
     rows = []
     start = time.time()
     t0 = O.time
+    sys.path.insert(0, os.path.dirname(os.path.abspath(_SELF)))  # yade_scripts/agglo_progress.py
+    from agglo_progress import Progress
+
+    progress = Progress(every * (nsteps // every), "compression", O.iter)
     for _ in range(nsteps // every):
         O.run(every, True)
-        print(f"AGGLO_PROGRESS step={O.iter}", flush=True)  # for the driver's progress lines
+        progress(O.iter)  # machine lines for the driver, else one line for a person
         intact = 0
         for i, j in listed:
             inter = _interaction(O, i, j)

@@ -264,19 +264,20 @@ def run(**kwargs) -> dict:
     O.cell.velGrad = Matrix3(0, gdot, 0, 0, 0, 0, 0, 0, 0)
     O.dt = dt
     start = time.time()
-    # progress lines for the driver (agglo.liggghts.Progress reads them)
+    # progress: machine lines for the driver (agglo.liggghts.Progress reads them), else one line
     total = nskip + nsample
-    O.engines = O.engines + [
-        PyRunner(
-            iterPeriod=max(1, total // 200), command="print('AGGLO_PROGRESS step=%d' % O.iter, flush=True)"
-        )
-    ]
-    O.run(nskip, True)
-    O.engines = O.engines + [PyRunner(iterPeriod=every, initRun=True, command="_agglo_sample()")]
     import builtins
 
+    sys.path.insert(0, os.path.dirname(os.path.abspath(_SELF)))  # yade_scripts/agglo_progress.py
+    from agglo_progress import Progress
+
+    builtins._agglo_progress = Progress(total, f"raft gdot={p['gdot']:g}/T0", O.iter)
+    O.engines = O.engines + [PyRunner(iterPeriod=max(1, total // 200), command="_agglo_progress(O.iter)")]
+    O.run(nskip, True)
+    O.engines = O.engines + [PyRunner(iterPeriod=every, initRun=True, command="_agglo_sample()")]
     builtins._agglo_sample = sample
     O.run(nsample, True)
+    builtins._agglo_progress(O.iter)
     sample()  # the end of the window, as LIGGGHTS' dumps
     wall = time.time() - start
     steps = nskip + nsample

@@ -309,7 +309,11 @@ def _die_with_parent() -> None:  # pragma: no cover - runs in the child before e
 
 
 def run_bounded(
-    cmd: Sequence[str], workdir: str | Path, timeout: float, progress: Progress | None = None
+    cmd: Sequence[str],
+    workdir: str | Path,
+    timeout: float,
+    progress: Progress | None = None,
+    extra_env: Mapping[str, str] | None = None,
 ) -> RunResult:
     """Run a command in ``workdir`` (created if missing), killed with SIGKILL after ``timeout`` s.
 
@@ -320,7 +324,8 @@ def run_bounded(
     process itself is killed, the kernel sends SIGKILL to the command
     (``PR_SET_PDEATHSIG``).  Nothing of a run outlives its driver.  stdout
     and stderr are captured together (and fed line by line to ``progress``);
-    a run past its limit returns code 137.
+    a run past its limit returns code 137. ``extra_env`` adds variables to the command's
+    environment.
     """
     import os
     import signal
@@ -334,6 +339,8 @@ def run_bounded(
         # Debian's Open MPI has no SLURM PMI, and sees a direct launch by srun in these
         # variables; without them a serial run is a singleton and mpirun launches on this node
         env = {k: v for k, v in os.environ.items() if not k.startswith(("SLURM_", "PMI_", "PMIX_"))}
+    if extra_env:
+        env = {**(os.environ if env is None else env), **extra_env}
     proc = subprocess.Popen(
         list(cmd),
         cwd=work,

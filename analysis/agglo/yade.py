@@ -54,7 +54,9 @@ def run_script(
         Raise :class:`YadeError` on failure.
     total_steps, label, progress_s
         With ``total_steps``: progress lines from the script's
-        ``AGGLO_PROGRESS step=N`` lines (:class:`agglo.liggghts.Progress`).
+        ``AGGLO_PROGRESS step=N`` lines (:class:`agglo.liggghts.Progress`), which the
+        script prints because this sets ``AGGLO_PROGRESS=1``
+        (``yade_scripts/agglo_progress.py``; without it a script shows one updating line).
 
     Returns
     -------
@@ -73,7 +75,8 @@ def run_script(
     from .liggghts import Progress
 
     progress = Progress(total_steps, label or Path(script).stem, progress_s) if total_steps else None
-    result = run_bounded(cmd, workdir, timeout, progress=progress)
+    extra = {"AGGLO_PROGRESS": "1"} if total_steps else None
+    result = run_bounded(cmd, workdir, timeout, progress=progress, extra_env=extra)
     if check and result.returncode != 0:
         raise YadeError(f"YADE run of {script} {result.failure(timeout)}", result.output[-4000:])
     return result
