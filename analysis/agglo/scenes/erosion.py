@@ -33,7 +33,7 @@ BED_DEFAULTS: dict[str, float] = {
     "sigma_p": 100.0,
     "kn": 1.0e3,
     "gn": 0.05,
-    "prepare_steps": 30000,
+    "prepare_steps": 80000,
     "heights": [0.33, 0.67],
     "n_wet": 80,
 }
