@@ -350,21 +350,35 @@ def run_point(
 
 
 def _pooled_estimates(part: pd.DataFrame) -> dict[tuple[str, float], tuple[float, float]]:
-    """N_c per gdot, delta and beta of one engine's bridge clusters, samples and realizations pooled.
+    """N_c and delta per gdot, delta of all rates, their mean and beta of one engine's bridge
+    clusters, samples and realizations pooled.
 
     Returns
     -------
     dict
-        ``(quantity, gdot) -> (value, stderr from the pooled samples)``; gdot NaN for delta, beta.
+        ``(quantity, gdot) -> (value, stderr from the pooled samples)``; gdot NaN for ``delta``
+        (one fit to every rate's clusters), ``delta_mean`` (the mean of the rates' deltas) and
+        ``beta``.
     """
     out: dict[tuple[str, float], tuple[float, float]] = {}
-    ncs = []
+    ncs, deltas = [], []
     for gdot, g in part.groupby("gdot"):
         t = c2.tail_fit(c2.cumulative_distribution(g["n"]))
         out[("N_c", float(gdot))] = (t["N_c"], t["N_c_stderr"])
         ncs.append((gdot, t["N_c"], t["N_c_stderr"]))
+        dg = c2.fractal_dimension(g)
+        out[("delta", float(gdot))] = (dg["delta"], dg["delta_stderr"])
+        deltas.append((dg["delta"], dg["delta_stderr"]))
     d = c2.fractal_dimension(part)
     out[("delta", math.nan)] = (d["delta"], d["delta_stderr"])
+    dv = np.array([x for x in deltas if np.isfinite(x[0])], dtype=float).reshape(-1, 2)
+    if len(dv):
+        # the mean over the shear rates of each rate's delta (the paper's Fig. 4 inset, "averaged over
+        # all shear rates"), beside the one fit to every rate's clusters at once
+        out[("delta_mean", math.nan)] = (
+            float(dv[:, 0].mean()),
+            float(np.sqrt(np.sum(dv[:, 1] ** 2)) / len(dv)),
+        )
     arr = np.array([x for x in ncs if np.isfinite(x[1]) and x[1] > 0], dtype=float).reshape(-1, 3)
     if len(arr) >= 2:
         x, y = np.log(arr[:, 0]), np.log(arr[:, 1])
@@ -418,7 +432,7 @@ def pooled_fits(clusters: pd.DataFrame) -> pd.DataFrame:
             [_pooled_estimates(part[part["realization"] != r]) for r in seeds] if len(seeds) >= 2 else []
         )
         for (quantity, gdot), (value, err_samples) in full.items():
-            if quantity == "N_c":
+            if np.isfinite(gdot):  # a rate's own quantity: the realizations run at that rate
                 present = part.loc[part["gdot"] == gdot, "realization"].unique()
                 used = [e for r, e in zip(seeds, left_out) if r in present]
             else:
@@ -445,7 +459,10 @@ def pooled_fits(clusters: pd.DataFrame) -> pd.DataFrame:
                 }
             )
     table = pd.DataFrame(rows)
-    table["published"] = table["quantity"].map({"beta": PUBLISHED["beta"], "delta": PUBLISHED["delta"]})
+    table["published"] = table["quantity"].map(
+        {"beta": PUBLISHED["beta"], "delta": PUBLISHED["delta"], "delta_mean": PUBLISHED["delta"]}
+    )
+    table.loc[(table["quantity"] == "delta") & table["gdot"].notna(), "published"] = math.nan
     return table
 
 
@@ -509,8 +526,11 @@ def reproduction_table(fits: pd.DataFrame, clusters: pd.DataFrame | None = None)
     """
     rows = []
     for r in fits.itertuples():
-        pub = PUBLISHED.get(r.quantity, math.nan)
-        pub_err = PUBLISHED.get(f"{r.quantity}_err", math.nan)
+        key = "delta" if r.quantity == "delta_mean" else r.quantity
+        pub = (
+            PUBLISHED.get(key, math.nan) if not (r.quantity == "delta" and np.isfinite(r.gdot)) else math.nan
+        )
+        pub_err = PUBLISHED.get(f"{key}_err", math.nan)
         row = {
             "engine": r.engine,
             "quantity": r.quantity,
@@ -521,7 +541,11 @@ def reproduction_table(fits: pd.DataFrame, clusters: pd.DataFrame | None = None)
             "realizations": getattr(r, "realizations", 1),
             "published": pub,
             "published_error": pub_err,
-            "source": PUBLISHED_SOURCES.get(r.quantity, "Fig. 5 only (no value in the text)"),
+            "source": (
+                PUBLISHED_SOURCES.get(key, "Fig. 5 only (no value in the text)")
+                if np.isfinite(pub) or r.quantity == "N_c"
+                else "Fig. 4(b) inset only"
+            ),
             "ratio": r.value / pub if np.isfinite(pub) else math.nan,
             "deviation_sigma": (
                 (r.value - pub) / math.hypot(r.stderr, pub_err) if np.isfinite(pub) else math.nan
@@ -613,7 +637,7 @@ def master_curves(
         axes[2].loglog(
             mean.values, mean.index, marker[eng], ms=3, mfc="none" if eng == "yade" else None, label=f"{eng}"
         )
-        d = fits[(fits["engine"] == eng) & (fits["quantity"] == "delta")]
+        d = fits[(fits["engine"] == eng) & (fits["quantity"] == "delta") & fits["gdot"].isna()]
         if len(d) and np.isfinite(d["value"].iloc[0]):
             rg = np.geomspace(max(0.5, mean.values.min()), mean.values.max(), 20)
             n5 = mean[mean.index >= 5]
@@ -624,7 +648,13 @@ def master_curves(
                     c * rg ** d["value"].iloc[0],
                     "-",
                     lw=1,
-                    label=f"{eng}: δ = {d['value'].iloc[0]:.2f} ± {d['stderr'].iloc[0]:.2f}",
+                    label=f"{eng}: δ = {d['value'].iloc[0]:.2f} ± {d['stderr'].iloc[0]:.2f}"
+                    + "".join(
+                        f", mean of the rates' {m:.2f} ± {e:.2f}"
+                        for m, e in fits.loc[
+                            (fits["engine"] == eng) & (fits["quantity"] == "delta_mean"), ["value", "stderr"]
+                        ].itertuples(index=False)
+                    ),
                 )
         nc = fits[(fits["engine"] == eng) & (fits["quantity"] == "N_c")]
         axes[3].errorbar(
