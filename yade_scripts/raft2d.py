@@ -58,7 +58,7 @@ DEFAULTS = {
     "sstar": 0.1,
     "sigma": 1.0,
     "mu": 1.0,
-    "rho": 0.2,
+    "rho": 1.0,
     "dt": 1.0e-3,
     "kn": 7000.0,
     "strain_skip": 100.0,

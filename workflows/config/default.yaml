@@ -103,13 +103,14 @@ scenes:
   raft:
     # Shortened from seed 002 (see docs/scenes/raft.md): strain 20 + 20
     # sampled instead of 100 + 100, one realization instead of 20, three
-    # shear rates; both engines from the same initial state.
+    # shear rates; both engines from the same initial state; rho_p = 1 and
+    # dt = 2e-3 T0 as the validation sweep (docs/validation/raft.md).
     engines: [liggghts, yade]
     fixed:
       n: 1304
       area_fraction: 0.16
-      rho: 0.2
-      dt: 1.0e-3
+      rho: 1.0
+      dt: 2.0e-3
       strain_skip: 20.0
       strain_sample: 20.0
       samples: 10

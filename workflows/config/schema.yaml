@@ -268,7 +268,7 @@ definitions:
           A: {type: number, exclusiveMinimum: 0, default: 100.0, description: "soft-core prefactor [sigma D^1/2]"}
           sigma: {type: number, exclusiveMinimum: 0, default: 1.0, description: "surface tension unit"}
           mu: {type: number, exclusiveMinimum: 0, default: 1.0, description: "viscosity unit"}
-          rho: {type: number, exclusiveMinimum: 0, default: 0.2, description: "sphere density [mu^2/(sigma D)]"}
+          rho: {type: number, exclusiveMinimum: 0, default: 1.0, description: "sphere density [mu^2/(sigma D)]; 1 from seed 002's inertia estimate (inertia prominent from gdot ~ mu/(rho_p D^2) ~ 1/T0)"}
           dt: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "[T0]"}
           gdot: {type: number, exclusiveMinimum: 0, description: "[1/T0]"}
           realization: {type: integer, minimum: 1, default: 1, description: "random realization"}

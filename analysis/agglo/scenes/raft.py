@@ -40,7 +40,7 @@ FIXED_DEFAULTS: dict[str, float] = {
     "A": 100.0,
     "sigma": 1.0,
     "mu": 1.0,
-    "rho": 0.2,
+    "rho": 1.0,
     "dt": 1.0e-3,
     "strain_skip": 100.0,
     "strain_sample": 100.0,
