@@ -14,7 +14,7 @@ scenes:
     fixed:
       n: 1304
       area_fraction: 0.16
-      rho: 0.2
+      rho: 1.0
       dt: 1.0e-3
       strain_skip: 100.0
       strain_sample: 100.0
