@@ -462,17 +462,67 @@ def test_log_to_removes_the_outputs_of_a_job_that_fails(tmp_path: Path) -> None:
     assert a.exists()
 
 
-@pytest.mark.parametrize("scene", ["impact", "erosion", "shear_fragmentation", "raft", "compression"])
-def test_every_scene_parameter_can_be_set_in_a_config(scene: str) -> None:
-    """Each parameter a scene's run reads with a default (FIXED_DEFAULTS) is a ``fixed`` key of
-    the config schema with the same default: a parameter missing there is refused in every
-    config (``additionalProperties: false``), as the skins of three scenes were."""
+SCENE_DECKS = {
+    "impact": "impact.in",
+    "erosion": "erosion.in",
+    "shear_fragmentation": "shear_fragmentation.in",
+    "raft": "raft2d.in",
+    "compression": "compression.in",
+}
+# deck or YADE-script names for a schema parameter, and names that mean something else there
+ALIASES = {("raft", "kn"): "kn_yade", ("raft", "seed"): "realization", ("compression", "Ep"): "Ep1"}
+OTHER_MEANING = {
+    ("compression", "bonds")
+}  # a bond file in the deck and the script, a bond rule in the schema
+
+
+def _schema_defaults(scene: str) -> dict[str, object]:
+    from agglo.workflow import scene_defaults
+
+    out: dict[str, object] = {}
+    for section in ("fixed", "agglomerate", "bed"):
+        try:
+            out.update(scene_defaults(scene, section))
+        except KeyError:
+            pass
+    return out
+
+
+def _same(a: object, b: object) -> bool:
+    try:
+        return float(a) == pytest.approx(float(b), rel=1e-12)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return str(a) == str(b)
+
+
+@pytest.mark.parametrize("scene", list(SCENE_DECKS))
+def test_defaults_are_written_once(scene: str) -> None:
+    """The schema is the one source of defaults: the scene's Python defaults are the schema's,
+    and every ``variable NAME index VALUE`` of the scene's deck and every entry of its YADE
+    script's ``DEFAULTS`` that names a schema parameter holds the schema's default (the
+    compression scene's strain was 0.15 in Python and 0.12 in the config and the YADE script)."""
+    import ast
     import importlib
 
-    schema = yaml.safe_load((ROOT / "workflows" / "config" / "schema.yaml").read_text())
-    props = schema["definitions"][scene]["properties"]["fixed"]["properties"]
-    defaults = importlib.import_module(f"agglo.scenes.{scene}").FIXED_DEFAULTS
-    assert sorted(set(defaults) - set(props)) == []
-    for key, value in defaults.items():
-        if "default" in props[key]:
-            assert props[key]["default"] == pytest.approx(value), key
+    module = importlib.import_module(f"agglo.scenes.{scene}")
+    schema = _schema_defaults(scene)
+    for name in ("FIXED_DEFAULTS", "AGGLOMERATE_DEFAULTS", "BED_DEFAULTS"):
+        for key, value in getattr(module, name, {}).items():
+            assert _same(value, schema[key]), (name, key)
+    compared = []
+    deck = (ROOT / "workflows" / "decks" / SCENE_DECKS[scene]).read_text()
+    for name, value in re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", deck, re.M):
+        key = ALIASES.get((scene, name), name)
+        if key in schema and (scene, name) not in OTHER_MEANING:
+            assert _same(value, schema[key]), (SCENE_DECKS[scene], name, value, schema[key])
+            compared.append(name)
+    script = ROOT / "yade_scripts" / SCENE_DECKS[scene].replace("2d.in", "2d.py").replace(".in", ".py")
+    if script.exists():
+        found = re.search(r"^DEFAULTS = (\{.*?\n\})", script.read_text(), re.M | re.S)
+        assert found, script
+        for name, value in ast.literal_eval(found.group(1)).items():
+            key = ALIASES.get((scene, name), name)
+            if key in schema and (scene, name) not in OTHER_MEANING:
+                assert _same(value, schema[key]), (script.name, name, value, schema[key])
+                compared.append(f"yade:{name}")
+    assert len(compared) >= 4, compared  # the deck (and script) share parameters with the schema

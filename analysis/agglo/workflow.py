@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import functools
 import itertools
 import json
 import os
@@ -79,6 +80,32 @@ def axis_parameter_schema(scene_schema: Mapping[str, Any], axis: str) -> tuple[s
         if axis in props:
             return section, dict(props[axis])
     return None
+
+
+@functools.lru_cache(maxsize=None)
+def _schema_text() -> str:
+    from .paths import repo_root
+
+    return (repo_root() / "workflows" / "config" / "schema.yaml").read_text()
+
+
+def scene_defaults(scene: str, section: str) -> dict[str, Any]:
+    """The defaults of one section (``fixed``, ``agglomerate``, ``bed``) of a scene, from
+    ``workflows/config/schema.yaml``: the one place a default is written (a fresh dict each call).
+
+    Raises
+    ------
+    KeyError
+        For a scene or section the schema does not have.
+    """
+    import yaml
+
+    schema = yaml.safe_load(_schema_text())
+    found = scene_schema_of(schema, scene)
+    if found is None or section not in found["properties"]:
+        raise KeyError(f"the config schema has no section {section!r} for scene {scene!r}")
+    props = found["properties"][section].get("properties", {})
+    return {name: spec["default"] for name, spec in props.items() if "default" in spec}
 
 
 def scene_schema_of(schema: Mapping[str, Any], scene: str) -> Mapping[str, Any] | None:

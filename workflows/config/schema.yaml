@@ -104,7 +104,7 @@ definitions:
           eta: {type: number, minimum: 0, description: "viscosity [Pa s]"}
           v0: {type: number, minimum: 0, description: "initial speed toward the plane [m/s]"}
           drupt_over_dmin: {type: number, exclusiveMinimum: 0, description: "liquid content as d_rupt/d_min"}
-          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.0005, description: "lubrication roughness delta0 / d_min"}
+          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 5.0e-4, description: "lubrication roughness delta0 / d_min"}
           kn: {type: number, exclusiveMinimum: 0, default: 1.0e+6, description: "normal contact stiffness [N/m]"}
           kt: {type: number, exclusiveMinimum: 0, default: 8.0e+5, description: "tangential contact stiffness [N/m]"}
           gn: {type: number, minimum: 0, default: 0.5, description: "normal damping coefficient [kg/s]"}
@@ -157,6 +157,7 @@ definitions:
             minItems: 2
             maxItems: 2
             items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+            default: [0.33, 0.67]
             description: heights of agglomerates A and B as fractions of the gap
           n_wet: {type: integer, minimum: 2, default: 80, description: particles per agglomerate}
           seed: {type: integer, minimum: 1, default: 1, description: "random seed of the bed"}
@@ -169,7 +170,7 @@ definitions:
           shear_velocity: {type: number, exclusiveMinimum: 0, description: "top wall velocity [m/s]"}
           drupt_over_dmin: {type: number, exclusiveMinimum: 0, description: "liquid content as d_rupt/d_min"}
           density_ratio: {type: number, exclusiveMinimum: 0, default: 1.0, description: "alpha_r = rho_dry / rho_wet"}
-          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 0.0005, description: "lubrication roughness delta0 / d_min"}
+          delta0_over_dmin: {type: number, exclusiveMinimum: 0, default: 5.0e-4, description: "lubrication roughness delta0 / d_min"}
           kn: {type: number, exclusiveMinimum: 0, description: "normal contact stiffness [N/m]"}
           kt_over_kn: {type: number, exclusiveMinimum: 0, default: 0.8, description: "tangential / normal stiffness"}
           gn: {type: number, minimum: 0, description: "normal damping coefficient [kg/s]"}
@@ -307,17 +308,17 @@ definitions:
         properties:
           shape: {enum: [sphere, cylinder], default: sphere, description: "sphere or cylinder"}
           packing: {enum: [walls, cut], default: walls, description: "walls: packed inside the container; cut: cut from a periodic packing (bulk density, rough surface)"}
-          radius: {type: number, exclusiveMinimum: 0, description: "[m]"}
-          height: {type: number, exclusiveMinimum: 0, description: "cylinder height [m]"}
-          eta: {type: number, exclusiveMinimum: 0, maximum: 0.66, description: packing density}
-          r1: {type: number, exclusiveMinimum: 0, description: "radius of the large spheres [m]"}
-          r2: {type: number, exclusiveMinimum: 0, description: "radius of the small spheres [m]"}
-          mixing: {type: number, minimum: 0, maximum: 1, description: "volume fraction a of r1 (Eq. 7)"}
-          binder_fraction: {type: number, exclusiveMinimum: 0, description: "binder volume / particle volume, b (Eq. 2)"}
-          kb: {type: number, exclusiveMinimum: 0, maximum: 1, description: "bond radius factor, r_b = kb min(r, r')"}
-          material_fraction: {type: number, minimum: 0, maximum: 1, description: "fraction of bonds of material 2"}
-          density: {type: number, exclusiveMinimum: 0, description: "particle density [kg/m^3]"}
-          seed: {type: integer, minimum: 1, description: "random seed of the packing and the bond materials"}
+          radius: {type: number, exclusiveMinimum: 0, default: 2.0e-3, description: "[m]"}
+          height: {type: number, exclusiveMinimum: 0, default: 4.0e-3, description: "cylinder height [m]"}
+          eta: {type: number, exclusiveMinimum: 0, maximum: 0.66, default: 0.58, description: packing density}
+          r1: {type: number, exclusiveMinimum: 0, default: 5.0e-4, description: "radius of the large spheres [m]"}
+          r2: {type: number, exclusiveMinimum: 0, default: 2.5e-4, description: "radius of the small spheres [m]"}
+          mixing: {type: number, minimum: 0, maximum: 1, default: 0.5, description: "volume fraction a of r1 (Eq. 7)"}
+          binder_fraction: {type: number, exclusiveMinimum: 0, default: 0.05, description: "binder volume / particle volume, b (Eq. 2)"}
+          kb: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.4, description: "bond radius factor, r_b = kb min(r, r')"}
+          material_fraction: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "fraction of bonds of material 2"}
+          density: {type: number, exclusiveMinimum: 0, default: 2500.0, description: "particle density [kg/m^3]"}
+          seed: {type: integer, minimum: 1, default: 1, description: "random seed of the packing and the bond materials"}
           overlap: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "residual overlap (relative to the smaller radius) at which the packing ends, spheres in contact (seed 004 §1.1); absent: spheres apart"}
           bonds: {enum: [binder, threshold], default: binder, description: "binder: the binder-volume rule (Eq. 2, spheres); threshold: the distance rule of the seed's cylinders"}
           bonds_per_particle: {type: number, exclusiveMinimum: 0, default: 4.02, description: "bonds / particles the distance threshold is chosen for (bonds: threshold; seed §3.3: 4.02)"}
@@ -325,27 +326,27 @@ definitions:
         type: object
         additionalProperties: false
         properties:
-          Ep1: {type: number, exclusiveMinimum: 0, description: "Young's modulus of particle material 1 [Pa]"}
-          Ep2: {type: number, exclusiveMinimum: 0, description: "Young's modulus of particle material 2 [Pa]"}
-          nup: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio of the particles"}
-          e: {type: number, exclusiveMinimum: 0, maximum: 1, description: "coefficient of restitution"}
-          mu: {type: number, minimum: 0, description: "friction coefficient"}
-          Eb1: {type: number, exclusiveMinimum: 0, description: "Young's modulus of bond material 1 [Pa]"}
-          Eb2: {type: number, exclusiveMinimum: 0, description: "Young's modulus of bond material 2 [Pa]"}
-          nub1: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio of bond material 1"}
-          nub2: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio of bond material 2"}
-          smax1: {type: number, minimum: 0, description: "tensile strength of bond material 1 [Pa]"}
-          smax2: {type: number, minimum: 0, description: "tensile strength of bond material 2 [Pa]"}
-          tmax1: {type: number, minimum: 0, description: "shear strength of bond material 1 [Pa]"}
-          tmax2: {type: number, minimum: 0, description: "shear strength of bond material 2 [Pa]"}
-          beta: {type: number, minimum: 0, description: "bond damping ratio (default 0: ideally elastic bonds, seed 004 §1.2)"}
+          Ep1: {type: number, exclusiveMinimum: 0, default: 2.5e+8, description: "Young's modulus of particle material 1 [Pa]"}
+          Ep2: {type: number, exclusiveMinimum: 0, default: 2.5e+8, description: "Young's modulus of particle material 2 [Pa]"}
+          nup: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, default: 0.25, description: "Poisson's ratio of the particles"}
+          e: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, description: "coefficient of restitution"}
+          mu: {type: number, minimum: 0, default: 0.3, description: "friction coefficient"}
+          Eb1: {type: number, exclusiveMinimum: 0, default: 4.0e+7, description: "Young's modulus of bond material 1 [Pa]"}
+          Eb2: {type: number, exclusiveMinimum: 0, default: 1.0e+7, description: "Young's modulus of bond material 2 [Pa]"}
+          nub1: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, default: 0.3, description: "Poisson's ratio of bond material 1"}
+          nub2: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, default: 0.3, description: "Poisson's ratio of bond material 2"}
+          smax1: {type: number, minimum: 0, default: 1.0e+6, description: "tensile strength of bond material 1 [Pa]"}
+          smax2: {type: number, minimum: 0, default: 1.0e+6, description: "tensile strength of bond material 2 [Pa]"}
+          tmax1: {type: number, minimum: 0, default: 1.0e+6, description: "shear strength of bond material 1 [Pa]"}
+          tmax2: {type: number, minimum: 0, default: 1.0e+6, description: "shear strength of bond material 2 [Pa]"}
+          beta: {type: number, minimum: 0, default: 0.0, description: "bond damping ratio (default 0: ideally elastic bonds, seed 004 §1.2)"}
           Eb_ratio: {type: number, exclusiveMinimum: 0, description: "E_D/E_C: sets Eb2 = Eb_ratio Eb1"}
-          speed: {type: number, exclusiveMinimum: 0, description: "plate speed [m/s]"}
-          strain: {type: number, exclusiveMinimum: 0, description: "plate travel / height"}
-          stop_drop: {type: number, minimum: 0, exclusiveMaximum: 1, description: "end the run once the force fell below (1 - stop_drop) of its peak after breakage; 0: run the whole strain"}
-          stop_broken: {type: number, minimum: 0, exclusiveMaximum: 1, description: "fraction of the bonds that must have broken before a drop ends the run"}
-          dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1, description: "dt / the bond and Rayleigh limit"}
-          samples: {type: integer, minimum: 10, description: "force-displacement samples"}
+          speed: {type: number, exclusiveMinimum: 0, default: 0.02, description: "plate speed [m/s]"}
+          strain: {type: number, exclusiveMinimum: 0, default: 0.12, description: "plate travel / height"}
+          stop_drop: {type: number, minimum: 0, exclusiveMaximum: 1, default: 0.0, description: "end the run once the force fell below (1 - stop_drop) of its peak after breakage; 0: run the whole strain"}
+          stop_broken: {type: number, minimum: 0, exclusiveMaximum: 1, default: 1.0e-3, description: "fraction of the bonds that must have broken before a drop ends the run"}
+          dt_safety: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "dt / the bond and Rayleigh limit"}
+          samples: {type: integer, minimum: 10, default: 300, description: "force-displacement samples"}
           skin_over_rmax: {type: number, exclusiveMinimum: 0, default: 0.2, description: "LIGGGHTS neighbour skin / r_max"}
       sweep:
         type: object

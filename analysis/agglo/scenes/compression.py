@@ -26,52 +26,15 @@ from ..analysis import breakage
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
-from ..workflow import atomic_write_csv, atomic_write_json, point_label
+from ..workflow import atomic_write_csv, atomic_write_json, point_label, scene_defaults
 
 DECK = "workflows/decks/compression.in"
 
-AGGLOMERATE_DEFAULTS: dict[str, Any] = {
-    "shape": "sphere",  # or "cylinder"
-    "radius": 2.0e-3,
-    "height": 4.0e-3,  # cylinder only
-    "eta": 0.58,
-    "r1": 0.5e-3,
-    "r2": 0.25e-3,
-    "mixing": 0.5,
-    "binder_fraction": 0.05,
-    "kb": 0.4,
-    "material_fraction": 0.0,
-    "density": 2500.0,
-    "seed": 1,
-    "packing": "walls",
-    "overlap": None,  # residual overlap at which the packing ends (relative to r); None: apart, as before
-    "bonds": "binder",  # or "threshold": the distance rule of the seed's cylinders
-    "bonds_per_particle": 4.02,  # bonds: threshold (seed 004 §3.3)
-}
+# defaults: workflows/config/schema.yaml (scenes.compression.agglomerate), the one place they are written
+AGGLOMERATE_DEFAULTS: dict[str, Any] = scene_defaults("compression", "agglomerate")
 
-FIXED_DEFAULTS: dict[str, float] = {
-    "Ep1": 2.5e8,
-    "Ep2": 2.5e8,
-    "nup": 0.25,
-    "e": 0.5,
-    "mu": 0.3,
-    "Eb1": 4.0e7,
-    "Eb2": 1.0e7,
-    "nub1": 0.3,
-    "nub2": 0.3,
-    "smax1": 1.0e6,
-    "smax2": 1.0e6,
-    "tmax1": 1.0e6,
-    "tmax2": 1.0e6,
-    "beta": 0.0,  # ideally elastic bonds (seed 004 §1.2); damping is an option
-    "speed": 0.02,
-    "strain": 0.15,
-    "dt_safety": 0.2,
-    "samples": 300,
-    "skin_over_rmax": 0.2,
-    "stop_drop": 0.0,  # > 0: end the run once the force fell by this fraction of its peak (bonds broken)
-    "stop_broken": 0.001,  # ... and more than this fraction of the bonds broke
-}
+# defaults: workflows/config/schema.yaml (scenes.compression.fixed), the one place they are written
+FIXED_DEFAULTS: dict[str, Any] = scene_defaults("compression", "fixed")
 
 
 def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str, float]:
@@ -81,7 +44,7 @@ def generate_agglomerate(cfg: Mapping[str, Any], prefix: str | Path) -> dict[str
     rng = np.random.default_rng(int(c["seed"]))
     cont = bpm.Container(float(c["radius"]), float(c["height"]) if c["shape"] == "cylinder" else None)
     sizes = (float(c["eta"]), float(c["r1"]), float(c["r2"]), float(c["mixing"]))
-    overlap = None if c["overlap"] is None else float(c["overlap"])
+    overlap = None if c.get("overlap") is None else float(c["overlap"])
     if c["packing"] == "cut":
         packing = bpm.cut_packing(cont, *sizes, seed=int(c["seed"]), overlap=overlap)
     elif c["packing"] == "walls":

@@ -21,33 +21,14 @@ from ..io import read_dump
 from ..liggghts import run_deck, run_with_engine
 from ..paths import repo_root
 from . import require_positive
-from ..workflow import atomic_write_csv, atomic_write_json, point_label
+from ..workflow import atomic_write_csv, atomic_write_json, point_label, scene_defaults
 
 WALL_RATIO = 2.23  # wall sphere diameter / d_min (seed 001)
 TYPE_DRY, TYPE_A, TYPE_B, TYPE_WALL = 1, 2, 3, 4
-BED_DEFAULTS: dict[str, float] = {
-    "density": 2600.0,
-    "cell_over_dmin": 10.0,
-    "height_over_dmin": 20.0,
-    "seed": 1,
-    "sigma_p": 100.0,
-    "kn": 1.0e3,
-    "gn": 0.05,
-    "prepare_steps": 80000,
-    "heights": [0.33, 0.67],
-    "n_wet": 80,
-}
-FIXED_DEFAULTS: dict[str, float] = {
-    "delta0_over_dmin": 5e-4,
-    "kt_over_kn": 0.8,
-    "gt_over_gn": 1.0,
-    "mu": 0.3,
-    "relax_steps": 5000,
-    "every": 200,
-    "snap_every": 5000,
-    "density_ratio": 1.0,
-    "skin_over_dmin": 0.3,
-}
+# defaults: workflows/config/schema.yaml (scenes.erosion.bed), the one place they are written
+BED_DEFAULTS: dict[str, Any] = scene_defaults("erosion", "bed")
+# defaults: workflows/config/schema.yaml (scenes.erosion.fixed), the one place they are written
+FIXED_DEFAULTS: dict[str, Any] = scene_defaults("erosion", "fixed")
 
 
 def _slab_packing(d: np.ndarray, lx: float, zlo: float, zhi: float, seed: int) -> np.ndarray:

@@ -19,39 +19,17 @@ from ..analysis import impact as obs
 from ..io import read_dump
 from ..liggghts import run_with_engine
 from ..paths import repo_root
-from ..workflow import atomic_write_csv, atomic_write_json, point_label
+from ..workflow import atomic_write_csv, atomic_write_json, point_label, scene_defaults
 
 DECK = "workflows/decks/impact.in"
-FIXED_DEFAULTS: dict[str, float] = {
-    "delta0_over_dmin": 5e-4,
-    "kn": 1e6,
-    "kt": 8e5,
-    "gn": 0.5,
-    "gt": 0.5,
-    "mu": 0.5,
-    "g": 9.81,
-    "dt": 5e-8,
-    "relax_steps": 20000,
-    "every": 80,
-    "pair_every": 0,
-    "rest_check_steps": 0,
-    "rest_window": 5,
-    "rest_ke_tol": 1e-4,
-    "rest_z_tol": 1e-3,
-    "rest_vn_tol": 1e-4,
-    "skin_over_dmin": 0.2,
-}
+# defaults: workflows/config/schema.yaml (scenes.impact.fixed), the one place they are written
+FIXED_DEFAULTS: dict[str, Any] = scene_defaults("impact", "fixed")
 # at-rest criteria of the impact deck (rest_criterion): kinetic energy, or shape
 REST_CRITERIA = ("energy", "shape")
 # lubrication schemes of richefeu/capillary/viscous (lubrication): the first is the default
 LUBRICATION_SCHEMES = ("stable", "explicit")
-AGGLOMERATE_DEFAULTS: dict[str, float] = {
-    "density": 2600.0,
-    "phi": 0.62,
-    "seed": 1,
-    "compaction_steps": 20000,
-    "compaction_relax_steps": 5000,
-}
+# defaults: workflows/config/schema.yaml (scenes.impact.agglomerate), the one place they are written
+AGGLOMERATE_DEFAULTS: dict[str, Any] = scene_defaults("impact", "agglomerate")
 
 
 def generate_agglomerate(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dict[str, float]:

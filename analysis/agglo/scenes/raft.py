@@ -25,32 +25,15 @@ from ..analysis import clusters2d as c2
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
-from ..workflow import atomic_write_csv, atomic_write_json
+from ..workflow import atomic_write_csv, atomic_write_json, scene_defaults
 
 DECK = "workflows/decks/raft2d.in"
 YADE_SCRIPT = "yade_scripts/raft2d.py"
 ENGINES = ("liggghts", "yade")
 PUBLISHED = {"beta": 0.68, "beta_err": 0.02, "delta": 1.56, "delta_err": 0.03}
 
-FIXED_DEFAULTS: dict[str, float] = {
-    "n": 1304,
-    "area_fraction": 0.16,
-    "ratio": 1.05,
-    "sstar": 0.1,
-    "A": 100.0,
-    "sigma": 1.0,
-    "mu": 1.0,
-    "rho": 1.0,
-    "dt": 1.0e-3,
-    "strain_skip": 100.0,
-    "strain_sample": 100.0,
-    "samples": 20,
-    "kn_yade": 7000.0,
-    "time_scale": 100.0,
-    "disk_eps": math.sqrt(3.0),
-    "n_min_delta": 5,
-    "skin": 0.1,  # LIGGGHTS' neighbour skin, in units of the mean diameter D
-}
+# defaults: workflows/config/schema.yaml (scenes.raft.fixed), the one place they are written
+FIXED_DEFAULTS: dict[str, Any] = scene_defaults("raft", "fixed")
 
 
 def resolved_parameters(point: Mapping[str, float], fixed: Mapping[str, float]) -> dict[str, float]:

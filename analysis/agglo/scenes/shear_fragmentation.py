@@ -26,36 +26,15 @@ from ..io import read_dump
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
-from ..workflow import atomic_write_csv, atomic_write_json, point_label
+from ..workflow import atomic_write_csv, atomic_write_json, point_label, scene_defaults
 
 DECK = "workflows/decks/shear_fragmentation.in"
 
-AGGLOMERATE_DEFAULTS: dict[str, float] = {"n": 256, "df": 1.8, "kf": 1.3, "seed": 1}
+# defaults: workflows/config/schema.yaml (scenes.shear_fragmentation.agglomerate), the one place they are written
+AGGLOMERATE_DEFAULTS: dict[str, Any] = scene_defaults("shear_fragmentation", "agglomerate")
 
-FIXED_DEFAULTS: dict[str, float] = {
-    "radius": 1.0e-6,
-    "density": 2650.0,
-    "hamaker": 1.0e-20,
-    "h0": 4.0e-8,
-    "hc_over_h0": 12.0,
-    "eta": 1.0e-3,
-    "poisson": 0.3,
-    "restitution": 0.5,
-    "friction": 0.3,
-    # scale-down of the contact stiffness: Young's modulus chosen so that two
-    # spheres pressed together by F_max overlap by this fraction of a
-    "overlap_at_fmax": 0.02,
-    "dt_safety": 0.2,
-    "check_strain": 1.0,
-    "min_strain": 10.0,
-    "window": 5,
-    "max_strain": 40.0,
-    "ztol": 0.02,
-    "skin_over_a": 0.5,
-    # fragments: spheres whose surface gap is at most this fraction of a (independent of h0/a);
-    # the run also reports the observables under the alternatives of ALTERNATIVE_CRITERIA
-    "fragment_gap_over_a": 0.1,
-}
+# defaults: workflows/config/schema.yaml (scenes.shear_fragmentation.fixed), the one place they are written
+FIXED_DEFAULTS: dict[str, Any] = scene_defaults("shear_fragmentation", "fixed")
 
 # other fragment criteria whose steady observables every run reports beside the scene's:
 # suffix -> gap as a function of (a, hc)
