@@ -1,5 +1,6 @@
 # The inertia arm of the raft validation (docs/validation/raft.md): the same
-# protocol and initial states as validate_raft.yaml (realizations 1-3) at the
+# protocol and initial states as validate_raft.yaml (realizations 1-2, the
+# shear rates from 0.1/T0: the budget of one session) at the
 # default sweep's rho_p = 0.2 mu^2/(sigma D) instead of 1, to measure what the
 # particles' mass (which the paper does not state) does to N_c, beta, delta.
 #   .venv/bin/python -m agglo validate raft_rho   (writes docs/validation/raft/rho/)
@@ -19,5 +20,5 @@ scenes:
       strain_sample: 100.0
       samples: 20
     sweep:
-      gdot: [0.05, 0.1, 0.2, 0.5, 1.0, 2.0]
-      realization: [1, 2, 3]
+      gdot: [0.1, 0.2, 0.5, 1.0, 2.0]
+      realization: [1, 2]

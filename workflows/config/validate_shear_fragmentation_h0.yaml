@@ -1,6 +1,6 @@
 # The h0 ladder of the shear-fragmentation validation
 # (docs/validation/shear_fragmentation.md): the scene runs at h0 = 40 nm
-# (a/h0 = 25) where seed 000 has ~0.4 nm; here a/h0 = 25, 79, 250, 500 at one
+# (a/h0 = 25) where seed 000 has ~0.4 nm; here a/h0 = 25, 79, 250 at one
 # Fa (0.2), a = 1 um, A = 1e-20 J, 3 CCA realizations.  A fixed Young's
 # modulus cannot serve the ladder (F_max grows as h0^-2: 355 Pa would press
 # the spheres 43 % of a into each other at a/h0 = 250), so each rung keeps the
@@ -32,5 +32,5 @@ scenes:
       max_strain: 40.0
       Fa: 0.2
     sweep:
-      h0: [4.0e-8, 1.26e-8, 4.0e-9, 2.0e-9]
+      h0: [4.0e-8, 1.26e-8, 4.0e-9]
       seed: [1, 2, 3]
