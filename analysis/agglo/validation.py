@@ -232,13 +232,13 @@ def raft_tables(results: Path, dest: Path, figure: str) -> list[Path]:
         pub = "–" if pd.isna(r.published) else f"{r.published:g} ± {r.published_error:g}"
         ratio = "–" if pd.isna(r.ratio) else f"{r.ratio:.3g}"
         dev = "–" if pd.isna(r.deviation_sigma) else f"{r.deviation_sigma:+.1f}"
-        tail = f"{r.tail_rms:.2f}, {r.largest}" if r.quantity == "N_c" and "tail_rms" in table else ""
+        tail = f"{r.tail_rms:.2f}, {int(r.largest)}" if r.quantity == "N_c" and "tail_rms" in table else ""
         rows.append(
             f"| {r.engine} | {r.quantity} | {gdot} | {r.measured:.3g} ± {r.error:.2g} ({r.realizations} "
             f"{r.errors_from}) | {pub} | {ratio} | {dev} | {tail} |"
         )
     atomic_write_text(dest / "reproduction.md", "\n".join([head, *rows]) + "\n")
-    return [dest / n for n in ("fit.csv", "realizations.csv", "reproduction.csv", "reproduction.md")]
+    return [dest / n for n in ("realizations.csv", "reproduction.csv", "reproduction.md")]  # fit.csv: rewritten
 
 
 def shear_fragmentation_tables(results: Path, dest: Path, figure: str) -> list[Path]:
