@@ -395,9 +395,16 @@ def test_raft_sweep_in_both_engines_draws_the_figures(tmp_path: Path) -> None:
     # pictures of the particles of both engines' runs, and the report's figure of them
     from agglo.pictures import is_blank
 
+    box = float(raft.initial_state(300, 0.16, 1.05, 1).attrs["box"])  # the tiny raft's cell
     for eng in ("liggghts", "yade"):
         run = res / "raft" / eng / "runs" / "gdot~1.0_realization~1.0"
         assert not is_blank(run / "particles.png") and (run / "particles_last.vtk").stat().st_size > 1000
+        # every engine's frames are drawn inside the sheared cell, every particle once
+        text = (run / "particles_last.vtk").read_text().splitlines()
+        n = int(next(line for line in text if line.startswith("POINTS")).split()[1])
+        start = next(k for k, line in enumerate(text) if line.startswith("POINTS")) + 1
+        xy = np.array([[float(v) for v in line.split()[:2]] for line in text[start : start + n]])
+        assert n == 300 and xy.min() >= 0.0 and xy.max() < box * (1 + 1e-9), (eng, xy.min(), xy.max(), box)
     assert not is_blank(res / "figures" / "raft_particles.png")
     # both engines' runs report their progress in the log, with the closing line
     for eng, name in (("liggghts", "raft run gdot=1"), ("yade", "raft run (yade) gdot=1")):

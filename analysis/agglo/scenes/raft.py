@@ -146,16 +146,25 @@ def _yade(p: Mapping[str, float], state: pd.DataFrame, work: Path, engine: Mappi
 
 
 def pictures(
-    out_dir: Path, frames: pd.DataFrame, pairs: pd.DataFrame, which: str, p: Mapping[str, float]
+    out_dir: Path,
+    frames: pd.DataFrame,
+    pairs: pd.DataFrame,
+    which: str,
+    p: Mapping[str, float],
+    boxes: pd.DataFrame | None = None,
 ) -> Path:
     """``particles.png`` (the raft at the first and the last sample, coloured by bridge cluster,
-    positions in the periodic cell) and VTK files with the cluster labels."""
+    positions wrapped into the sheared periodic cell of ``boxes``: ``step L shift``; YADE
+    reports unwrapped positions) and VTK files with the cluster labels."""
     from .. import pictures as pic
 
     steps = sorted(frames["step"].unique())
     shown = []
     for step in (steps[0], steps[-1]):
         f = frames[frames["step"] == step].sort_values("id").reset_index(drop=True).copy()
+        if boxes is not None and (boxes["step"] == step).any():
+            b = boxes[boxes["step"] == step].iloc[0]
+            f[["x", "y"]] = c2.wrap_into_box(f[["x", "y"]].to_numpy(), float(b["L"]), float(b["shift"]))
         index = {int(a): k for k, a in enumerate(f["id"])}
         bonds = pairs[pairs["step"] == step]
         edges = np.array(
@@ -292,7 +301,7 @@ def run_point(
     start = time.time()
     frames, pairs, boxes, sps = (_liggghts if which == "liggghts" else _yade)(p, state, work, engine)
     wall = time.time() - start
-    pictures(out_dir, frames, pairs, which, p)
+    pictures(out_dir, frames, pairs, which, p, boxes)
     clusters, euler = analyse_samples(frames, pairs, boxes, p["disk_eps"])
     bridges = clusters[clusters["method"] == "bridges"]
     dist = c2.cumulative_distribution(bridges["n"])
