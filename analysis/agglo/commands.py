@@ -128,25 +128,25 @@ MAKERS: dict[str, Maker] = {
     "impact-agglomerate": Maker(
         "impact",
         "agglomerate",
-        "wet agglomerate of seed 003 (LIGGGHTS data file OUT and OUT's .json report)",
+        "wet agglomerate of the impact paper (LIGGGHTS data file OUT and OUT's .json report)",
         _make_impact,
     ),
     "erosion-bed": Maker(
         "erosion",
         "bed",
-        "sheared bed with two wet agglomerates of seed 001 (data file OUT and .json)",
+        "sheared bed with two wet agglomerates of the erosion paper (data file OUT and .json)",
         _make_bed,
     ),
     "cca-agglomerate": Maker(
         "shear_fragmentation",
         "agglomerate",
-        "CCA fractal agglomerate of seed 000 (OUT.csv: unit radius; OUT.data: also the data file for the default radius)",
+        "CCA fractal agglomerate of the shear-fragmentation paper (OUT.csv: unit radius; OUT.data: also the data file for the default radius)",
         _make_cca,
     ),
     "bonded-agglomerate": Maker(
         "compression",
         "agglomerate",
-        "bonded agglomerate of seed 004 (OUT as prefix: .data, _bonds.txt, _particles.csv, _bonds.csv, .json)",
+        "bonded agglomerate of the BPM paper (OUT as prefix: .data, _bonds.txt, _particles.csv, _bonds.csv, .json)",
         _make_bonded,
     ),
 }

@@ -110,7 +110,7 @@ def write_raft_data(path: str | Path, positions: np.ndarray, radii: np.ndarray, 
     r = np.asarray(radii, dtype=float)
     types = np.where(r > r.min() * (1 + 1e-9), 2, 1)
     lines = [
-        "LIGGGHTS data file written by agglo.raft (2D raft, seed 002)",
+        "LIGGGHTS data file written by agglo.raft (2D raft, rafts paper)",
         "",
         f"{len(r)} atoms",
         "2 atom types",

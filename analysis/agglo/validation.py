@@ -238,7 +238,9 @@ def raft_tables(results: Path, dest: Path, figure: str) -> list[Path]:
             f"{r.errors_from}) | {pub} | {ratio} | {dev} | {tail} |"
         )
     atomic_write_text(dest / "reproduction.md", "\n".join([head, *rows]) + "\n")
-    return [dest / n for n in ("realizations.csv", "reproduction.csv", "reproduction.md")]  # fit.csv: rewritten
+    return [
+        dest / n for n in ("realizations.csv", "reproduction.csv", "reproduction.md")
+    ]  # fit.csv: rewritten
 
 
 def shear_fragmentation_tables(results: Path, dest: Path, figure: str) -> list[Path]:
@@ -492,7 +494,7 @@ def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float
     axes[0].legend(fontsize=7)
     fig.suptitle(
         "impact size ladder: runs (●), carried to 31,470 (dotted: σ_p ~ N^b, others y_inf + b N^-1/3), "
-        "seed 003 Eqs. 14–15 (□ at each run's I_CS, ★ at 31,470)",
+        "impact paper, Eqs. 14–15 (□ at each run's I_CS, ★ at 31,470)",
         fontsize=9,
     )
     fig.tight_layout()

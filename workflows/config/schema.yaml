@@ -269,7 +269,7 @@ definitions:
           A: {type: number, exclusiveMinimum: 0, default: 100.0, description: "soft-core prefactor [sigma D^1/2]"}
           sigma: {type: number, exclusiveMinimum: 0, default: 1.0, description: "surface tension unit"}
           mu: {type: number, exclusiveMinimum: 0, default: 1.0, description: "viscosity unit"}
-          rho: {type: number, exclusiveMinimum: 0, default: 1.0, description: "sphere density [mu^2/(sigma D)]; 1 from seed 002's inertia estimate (inertia prominent from gdot ~ mu/(rho_p D^2) ~ 1/T0)"}
+          rho: {type: number, exclusiveMinimum: 0, default: 1.0, description: "sphere density [mu^2/(sigma D)]; 1 from the rafts paper's inertia estimate (inertia prominent from gdot ~ mu/(rho_p D^2) ~ 1/T0)"}
           dt: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "[T0]"}
           gdot: {type: number, exclusiveMinimum: 0, description: "[1/T0]"}
           realization: {type: integer, minimum: 1, default: 1, description: "random realization"}
@@ -319,7 +319,7 @@ definitions:
           material_fraction: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "fraction of bonds of material 2"}
           density: {type: number, exclusiveMinimum: 0, default: 2500.0, description: "particle density [kg/m^3]"}
           seed: {type: integer, minimum: 1, default: 1, description: "random seed of the packing and the bond materials"}
-          overlap: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "residual overlap (relative to the smaller radius) at which the packing ends, spheres in contact (seed 004 §1.1); absent: spheres apart"}
+          overlap: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "residual overlap (relative to the smaller radius) at which the packing ends, spheres in contact (the BPM paper's §1.1); absent: spheres apart"}
           bonds: {enum: [binder, threshold], default: binder, description: "binder: the binder-volume rule (Eq. 2, spheres); threshold: the distance rule of the seed's cylinders"}
           bonds_per_particle: {type: number, exclusiveMinimum: 0, default: 4.02, description: "bonds / particles the distance threshold is chosen for (bonds: threshold; seed §3.3: 4.02)"}
       fixed:
@@ -339,7 +339,7 @@ definitions:
           smax2: {type: number, minimum: 0, default: 1.0e+6, description: "tensile strength of bond material 2 [Pa]"}
           tmax1: {type: number, minimum: 0, default: 1.0e+6, description: "shear strength of bond material 1 [Pa]"}
           tmax2: {type: number, minimum: 0, default: 1.0e+6, description: "shear strength of bond material 2 [Pa]"}
-          beta: {type: number, minimum: 0, default: 0.0, description: "bond damping ratio (default 0: ideally elastic bonds, seed 004 §1.2)"}
+          beta: {type: number, minimum: 0, default: 0.0, description: "bond damping ratio (default 0: ideally elastic bonds, the BPM paper's §1.2)"}
           Eb_ratio: {type: number, exclusiveMinimum: 0, description: "E_D/E_C: sets Eb2 = Eb_ratio Eb1"}
           speed: {type: number, exclusiveMinimum: 0, default: 0.02, description: "plate speed [m/s]"}
           strain: {type: number, exclusiveMinimum: 0, default: 0.12, description: "plate travel / height"}

@@ -54,7 +54,7 @@ if scene_enabled("compression"):
                 params=COMPRESSION_SPACE.instance_patterns,
             ),
         output:
-            figure=report(f"{RESULTS}/figures/compression_breakage.png", category="compression (seed 004)"),
+            figure=report(f"{RESULTS}/figures/compression_breakage.png", category="compression (bonded agglomerates)"),
         log:
             f"{RESULTS}/logs/compression_figures.log",
         conda:

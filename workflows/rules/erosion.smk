@@ -57,7 +57,7 @@ if scene_enabled("erosion"):
         input:
             rules.erosion_collect.output,
         output:
-            figure=report(f"{RESULTS}/figures/erosion_master_curve.png", category="erosion (seed 001)"),
+            figure=report(f"{RESULTS}/figures/erosion_master_curve.png", category="erosion of wet agglomerates"),
             fit=f"{RESULTS}/erosion/fit.csv",
         log:
             f"{RESULTS}/logs/erosion_master_curve.log",

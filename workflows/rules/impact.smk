@@ -58,7 +58,7 @@ if scene_enabled("impact"):
         input:
             rules.impact_collect.output,
         output:
-            figure=report(f"{RESULTS}/figures/impact_master_curves.png", category="impact (seed 003)"),
+            figure=report(f"{RESULTS}/figures/impact_master_curves.png", category="impact of wet agglomerates"),
             fit=f"{RESULTS}/impact/fit.csv",
         log:
             f"{RESULTS}/logs/impact_master_curve.log",

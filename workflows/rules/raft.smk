@@ -55,7 +55,7 @@ if scene_enabled("raft"):
                 params=RAFT_SPACE.instance_patterns,
             ),
         output:
-            figure=report(f"{RESULTS}/figures/raft_cluster_statistics.png", category="rafts (seed 002)"),
+            figure=report(f"{RESULTS}/figures/raft_cluster_statistics.png", category="2D wet rafts"),
             fit=f"{RESULTS}/raft/fit.csv",
         log:
             f"{RESULTS}/logs/raft_master_curve.log",

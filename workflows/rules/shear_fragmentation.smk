@@ -72,7 +72,7 @@ if scene_enabled("shear_fragmentation"):
         output:
             figure=report(
                 f"{RESULTS}/figures/shear_fragmentation_master_curves.png",
-                category="shear fragmentation (seed 000)",
+                category="shear fragmentation",
             ),
             fit=f"{RESULTS}/shear_fragmentation/fit.csv",
         log:

@@ -717,7 +717,7 @@ def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
             ax.set_ylabel(qlabel)
             ax.legend(fontsize=5)
     fig.suptitle(
-        f"compression of bonded agglomerates (seed 004): {len(table)} runs, "
+        f"compression of bonded agglomerates (BPM paper): {len(table)} runs, "
         f"{int(table['particles'].iloc[0]) if 'particles' in table else '?'} particles"
     )
     fig.tight_layout()

@@ -432,7 +432,7 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
             else "fit"
         ),
         published=lambda x: fitting.cutoff_power_law(x, pub["a"], pub["x0"], pub["alpha"]),
-        published_label="seed 001: 0.045 (I_m^1.45 - 0.05^1.45)",
+        published_label="erosion paper: 0.045 (I_m^1.45 - 0.05^1.45)",
         xlabel=r"$I_m = I^{1/4}/((1+\beta/St)\,\xi)$",
         ylabel=r"$K_e/\dot\gamma$",
     )
@@ -454,7 +454,7 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
             (axes[3], "ft_dry_star", r"$\langle f_t\rangle/(\langle d\rangle^2\sigma_p)$"),
         ):
             master_curve_panel(ax, table, "I", col, group="ξ", xlabel=r"$I$", ylabel=label)
-            ax.set_title("dry bed contacts (seed 001 Fig. 3)", fontsize="small")
+            ax.set_title("dry bed contacts (erosion paper, Fig. 3)", fontsize="small")
     fig.suptitle(f"erosion of wet agglomerates: {len(table)} runs")
     fig.tight_layout()
     Path(figure).parent.mkdir(parents=True, exist_ok=True)

@@ -339,7 +339,7 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
         fit=(lambda x: fitting.quadratic(x, ps["a"], ps["b"], ps["c"])) if ok_s else None,
         fit_label=(f"fit {ps['a']:.3g} I² + {ps['b']:.3g} I + {ps['c']:.3g}" if ok_s else "fit"),
         published=lambda x: fitting.quadratic(x, pub_s["a"], pub_s["b"], pub_s["c"]),
-        published_label="seed 003: 95.0 I² + 8.10 I + 0.17",
+        published_label="impact paper: 95.0 I² + 8.10 I + 0.17",
         xlabel=r"$I_{CS} = (Ca\,St)^{1/2}$",
         ylabel=r"$\sigma_p/\sigma_c$",
         logy=True,
@@ -355,7 +355,7 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
         fit=(lambda x: fitting.inverse_power(x, pdp["d"], pdp["n"])) if ok_d else None,
         fit_label=(f"fit 1/(1 + {pdp['d']:.3g} I^{pdp['n']:.3g})" if ok_d else "fit"),
         published=lambda x: fitting.inverse_power(x, pub_d["d"], pub_d["n"]),
-        published_label="seed 003: 1/(1 + 67.2 I^1.55)",
+        published_label="impact paper: 1/(1 + 67.2 I^1.55)",
         xlabel=r"$I_{CS}$",
         ylabel=r"$D_{stop}/D_0$",
     )

@@ -663,7 +663,7 @@ def master_curves(
     if len(ok_all):
         rg = np.geomspace(ok_all["rg"].min(), ok_all["rg"].max(), 20)
         c = float(np.exp(np.mean(np.log(ok_all["n"]) - PUBLISHED["delta"] * np.log(ok_all["rg"]))))
-        axes[2].loglog(rg, c * rg ** PUBLISHED["delta"], "k--", lw=1, label="seed 002: δ = 1.56 ± 0.03")
+        axes[2].loglog(rg, c * rg ** PUBLISHED["delta"], "k--", lw=1, label="rafts paper: δ = 1.56 ± 0.03")
     gg = np.geomspace(min(gdots) / 1.3, max(gdots) * 1.3, 20)
     ref = fits[fits["quantity"] == "N_c"]["value"].dropna()
     if len(ref):
@@ -676,7 +676,7 @@ def master_curves(
                 )
             )
         )
-        axes[3].plot(gg, c0 * gg ** -PUBLISHED["beta"], "k--", lw=1, label="seed 002: β = 0.68 ± 0.02")
+        axes[3].plot(gg, c0 * gg ** -PUBLISHED["beta"], "k--", lw=1, label="rafts paper: β = 0.68 ± 0.02")
     axes[0].set_xlabel("N")
     axes[0].set_ylabel("P(N)")
     axes[1].set_xlabel(r"$N\,\dot\gamma^{\beta}$")
@@ -693,7 +693,7 @@ def master_curves(
         ax.xaxis.set_minor_formatter(NullFormatter())
         ax.yaxis.set_minor_formatter(NullFormatter())
         ax.legend(fontsize=6)
-    fig.suptitle(f"2D wet rafts in shear (seed 002): {len(runs)} runs; δ published 1.56 ± 0.03")
+    fig.suptitle(f"2D wet rafts in shear (rafts paper): {len(runs)} runs; δ published 1.56 ± 0.03")
     fig.tight_layout()
     Path(figure).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(figure)

@@ -388,7 +388,7 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
         ax.legend(fontsize=6)
     steady = int(table["steady"].sum())
     fig.suptitle(
-        f"fragmentation in simple shear (seed 000): {len(table)} runs, {steady} quasi-stationary, "
+        f"fragmentation in simple shear (shear-fragmentation paper): {len(table)} runs, {steady} quasi-stationary, "
         f"{int(table['n_particles'].iloc[0])} spheres"
     )
     fig.tight_layout()
