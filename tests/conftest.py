@@ -19,6 +19,34 @@ ROOT = repo_root()
 DECKS = Path(__file__).resolve().parent / "decks"
 STOCK_LIGGGHTS = Path("/usr/bin/liggghts")
 
+# test tiers: tests/durations.txt holds each test's measured time (setup + call + teardown, a
+# 2-core machine; tests/update_durations.py writes it from a `pytest --durations=0` log). A test
+# measured at most FAST_SECONDS is marked `fast`, every other one (a new test too, until it is
+# measured) `slow`: `pytest -m fast` is the quick tier, `pytest -m slow` the rest.
+DURATIONS = Path(__file__).resolve().parent / "durations.txt"
+FAST_SECONDS = 2.0
+
+
+def measured_durations(path: Path = DURATIONS) -> dict[str, float]:
+    """``node id -> seconds`` from ``tests/durations.txt`` (empty if missing)."""
+    if not path.exists():
+        return {}
+    out: dict[str, float] = {}
+    for line in path.read_text().splitlines():
+        if line.strip() and not line.startswith("#"):
+            seconds, node = line.split(maxsplit=1)
+            out[node.strip()] = float(seconds)
+    return out
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    measured = measured_durations()
+    for item in items:
+        seconds = measured.get(item.nodeid)
+        item.add_marker(
+            pytest.mark.fast if seconds is not None and seconds <= FAST_SECONDS else pytest.mark.slow
+        )
+
 
 @pytest.fixture(scope="session")
 def agglo_launcher() -> Path:

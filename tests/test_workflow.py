@@ -526,3 +526,35 @@ def test_defaults_are_written_once(scene: str) -> None:
                 assert _same(value, schema[key]), (script.name, name, value, schema[key])
                 compared.append(f"yade:{name}")
     assert len(compared) >= 4, compared  # the deck (and script) share parameters with the schema
+
+
+def test_test_tiers_from_measured_durations(tmp_path: Path) -> None:
+    """The tiers of conftest.py: a pytest --durations log summed per test (setup + call +
+    teardown), a test at most 2 s marked fast, a slower or an unmeasured one slow."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("update_durations", ROOT / "tests" / "update_durations.py")
+    module = importlib.util.module_from_spec(spec)
+    assert spec.loader is not None
+    spec.loader.exec_module(module)
+    log = (
+        "============ slowest durations ============\n"
+        "12.50s call     tests/test_a.py::test_slow[x-1]\n"
+        "0.50s setup    tests/test_a.py::test_slow[x-1]\n"
+        "1.20s call     tests/test_b.py::test_quick\n"
+        "0.70s teardown tests/test_b.py::test_quick\n"
+        "0.00s setup    tests/test_b.py::test_instant\n"
+    )
+    d = module.durations(log)
+    assert d == pytest.approx({"tests/test_a.py::test_slow[x-1]": 13.0, "tests/test_b.py::test_quick": 1.9,
+                               "tests/test_b.py::test_instant": 0.0})  # fmt: skip
+    from conftest import FAST_SECONDS, measured_durations
+
+    path = tmp_path / "durations.txt"
+    path.write_text("# header\n" + "".join(f"{s} {n}\n" for n, s in d.items()))
+    back = measured_durations(path)
+    assert back == pytest.approx(d)
+    assert [n for n, s in back.items() if s <= FAST_SECONDS] == [
+        "tests/test_b.py::test_quick",
+        "tests/test_b.py::test_instant",
+    ]
