@@ -292,7 +292,7 @@ def shear_fragmentation_tables(results: Path, dest: Path, figure: str) -> list[P
     means["runs"] = g.size().to_numpy()
     means["steady_runs"] = table.groupby(keys)["steady"].sum().to_numpy()
     atomic_write_csv(dest / "means.csv", means)
-    return [dest / n for n in ("fit.csv", "agreement.csv", "agreement.md", "means.csv")]
+    return [dest / n for n in ("agreement.csv", "agreement.md", "means.csv")]  # fit.csv: rewritten
 
 
 def compression_tables(name: str, summary: pd.DataFrame, dest: Path) -> list[Path]:
