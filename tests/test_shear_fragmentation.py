@@ -301,6 +301,17 @@ def test_time_step_rule_marks_the_stability_limit(tmp_path: Path) -> None:
     assert counts[2.0] >= 40
 
 
+def test_deck_fragment_check_stays_within_the_pair_cutoff() -> None:
+    """The deck's on-line fragment count joins spheres within 0.1 a; where h_c = 12 h0 is shorter
+    (h0 = 4 nm at a = 1 um: h_c = 0.048 a) it joins within h_c, since LIGGGHTS' cluster/atom
+    stops a run whose cutoff exceeds the pair cutoff 2a + h_c."""
+    for h0, gap in ((4e-8, 0.1e-6), (4e-9, 48e-9)):
+        p = scene.resolved_parameters({"Fa": 0.2, "h0": h0}, {})
+        v = scene.deck_variables(p, scene.time_step(p), "agglomerate.data")
+        assert v["clcut"] == pytest.approx(2 * p["radius"] + gap, rel=1e-12)
+        assert v["clcut"] <= 2 * p["radius"] + v["hc"] * (1 + 1e-12)
+
+
 def test_fa_axis_sets_the_shear_rate() -> None:
     p = scene.resolved_parameters({"Fa": 0.1}, {"radius": 2e-6})
     fa = frag.fragmentation_number(p["eta"], p["gdot"], p["radius"], p["hamaker"], p["h0"])

@@ -177,7 +177,10 @@ def deck_variables(params: Mapping[str, float], limits: Mapping[str, float], dat
         "window": int(params["window"]),
         "maxchecks": max(1, int(math.ceil(params["max_strain"] / per_check))),
         "ztol": params["ztol"],
-        "clcut": 2.0 * a + params["fragment_gap_over_a"] * a,
+        # the deck's on-line fragment count (its steady-state check) joins spheres within the
+        # fragment gap, but LIGGGHTS' cluster/atom cannot reach past the pair cutoff 2a + h_c:
+        # where the gap exceeds h_c (h0 < a/120 at hc = 12 h0) the check joins within h_c
+        "clcut": 2.0 * a + min(params["fragment_gap_over_a"] * a, hc),
         "skin": params["skin_over_a"] * a,
     }
 
