@@ -68,3 +68,16 @@ def scene_targets():
 
 
 report: "../report/workflow.rst"
+
+
+def realization_path(folder, seeded, name):
+    """A generated input's path: ``folder/name``, or ``folder/seed~S/name`` when the sweep has a
+    ``seed`` axis (one agglomerate per realization); ``S`` stays a wildcard."""
+    return os.path.join(folder, "seed~{seed}", name) if seeded else os.path.join(folder, name)
+
+
+def realization_input(folder, seeded, name):
+    """Input function of a run rule: its realization's generated file (see realization_path)."""
+    return lambda wildcards: realization_path(folder, seeded, name).format(
+        seed=getattr(wildcards, "seed", "")
+    )

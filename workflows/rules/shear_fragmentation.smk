@@ -6,18 +6,14 @@ if scene_enabled("shear_fragmentation"):
 
     # CCA realizations: a sweep axis `seed` gives every seed its own agglomerate
     SHEARFRAG_SEEDED = "seed" in SHEARFRAG["sweep"]
-    SHEARFRAG_AGG = f"{RESULTS}/shear_fragmentation/agglomerate" + ("/seed~{seed}" if SHEARFRAG_SEEDED else "")
-
-    def shearfrag_agglomerate(wildcards, name):
-        path = f"{SHEARFRAG_AGG}/{name}"
-        return path.format(seed=wildcards.seed) if SHEARFRAG_SEEDED else path
+    SHEARFRAG_AGG = os.path.join(RESULTS, "shear_fragmentation", "agglomerate")
 
     rule shear_fragmentation_agglomerate:
         output:
-            table=f"{SHEARFRAG_AGG}/cca_unit_radius.csv",
-            info=f"{SHEARFRAG_AGG}/cca.json",
+            table=realization_path(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca_unit_radius.csv"),
+            info=realization_path(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca.json"),
         log:
-            f"{RESULTS}/logs/shear_fragmentation_agglomerate" + ("_seed~{seed}" if SHEARFRAG_SEEDED else "") + ".log",
+            realization_path(os.path.join(RESULTS, "logs"), SHEARFRAG_SEEDED, "shear_fragmentation_agglomerate.log"),
         params:
             agglomerate=lambda wildcards: {
                 **SHEARFRAG["agglomerate"],
@@ -31,8 +27,8 @@ if scene_enabled("shear_fragmentation"):
     rule shear_fragmentation_run:
         input:
             code=SCENE_CODE["shear_fragmentation"],
-            table=lambda wildcards: shearfrag_agglomerate(wildcards, "cca_unit_radius.csv"),
-            info=lambda wildcards: shearfrag_agglomerate(wildcards, "cca.json"),
+            table=realization_input(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca_unit_radius.csv"),
+            info=realization_input(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca.json"),
         output:
             summary=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/summary.csv",
             series=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/timeseries.csv",
