@@ -24,7 +24,7 @@ STOCK_LIGGGHTS = Path("/usr/bin/liggghts")
 # measured at most FAST_SECONDS is marked `fast`, every other one (a new test too, until it is
 # measured) `slow`: `pytest -m fast` is the quick tier, `pytest -m slow` the rest.
 DURATIONS = Path(__file__).resolve().parent / "durations.txt"
-FAST_SECONDS = 2.0
+FAST_SECONDS = 1.0
 
 
 def measured_durations(path: Path = DURATIONS) -> dict[str, float]:

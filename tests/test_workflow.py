@@ -530,7 +530,7 @@ def test_defaults_are_written_once(scene: str) -> None:
 
 def test_test_tiers_from_measured_durations(tmp_path: Path) -> None:
     """The tiers of conftest.py: a pytest --durations log summed per test (setup + call +
-    teardown), a test at most 2 s marked fast, a slower or an unmeasured one slow."""
+    teardown), a test at most FAST_SECONDS (1 s) marked fast, a slower or an unmeasured one slow."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location("update_durations", ROOT / "tests" / "update_durations.py")
@@ -541,12 +541,12 @@ def test_test_tiers_from_measured_durations(tmp_path: Path) -> None:
         "============ slowest durations ============\n"
         "12.50s call     tests/test_a.py::test_slow[x-1]\n"
         "0.50s setup    tests/test_a.py::test_slow[x-1]\n"
-        "1.20s call     tests/test_b.py::test_quick\n"
-        "0.70s teardown tests/test_b.py::test_quick\n"
+        "0.60s call     tests/test_b.py::test_quick\n"
+        "0.30s teardown tests/test_b.py::test_quick\n"
         "0.00s setup    tests/test_b.py::test_instant\n"
     )
     d = module.durations(log)
-    assert d == pytest.approx({"tests/test_a.py::test_slow[x-1]": 13.0, "tests/test_b.py::test_quick": 1.9,
+    assert d == pytest.approx({"tests/test_a.py::test_slow[x-1]": 13.0, "tests/test_b.py::test_quick": 0.9,
                                "tests/test_b.py::test_instant": 0.0})  # fmt: skip
     from conftest import FAST_SECONDS, measured_durations
 

@@ -36,9 +36,12 @@ def main() -> None:
     lines = ["# seconds node-id (setup + call + teardown), written by tests/update_durations.py"]
     lines += [f"{s:.3f} {node}" for node, s in sorted(measured.items())]
     target.write_text("\n".join(lines) + "\n")
-    fast = sum(1 for s in measured.values() if s <= 2.0)
+    sys.path.insert(0, str(target.parent))
+    from conftest import FAST_SECONDS
+
+    fast = [s for s in measured.values() if s <= FAST_SECONDS]
     print(
-        f"{target}: {len(measured)} tests, {fast} fast (<= 2 s, {sum(s for s in measured.values() if s <= 2.0):.0f} s)"
+        f"{target}: {len(measured)} tests, {len(fast)} fast (<= {FAST_SECONDS:g} s, {sum(fast):.0f} s in all)"
     )
 
 
