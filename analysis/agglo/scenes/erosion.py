@@ -163,7 +163,9 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
         chosen.update(pick)
         wet_counts[name] = len(pick)
     tmp = data.with_name(data.name + ".tmp")
-    top = float(table["z"].max()) + 2 * d_wall
+    # headroom above the top plate: a compacted bed dilates when the shear starts (Reynolds) and
+    # lifts the pressure-controlled plate; a fixed z boundary would lose it
+    top = float(table["z"].max()) + 2 * d_wall + 0.5 * height
     gen.write_data(tmp, table, (0.0, lx, 0.0, lx, -1.5 * d_wall, top), float(c["density"]), ntypes=4)
     tmp.replace(data)
     beds = table[table["type"] != TYPE_WALL]
