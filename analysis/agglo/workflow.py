@@ -83,10 +83,13 @@ def axis_parameter_schema(scene_schema: Mapping[str, Any], axis: str) -> tuple[s
 
 
 @functools.lru_cache(maxsize=None)
-def _schema_text() -> str:
+def _schema() -> dict[str, Any]:
+    """The config schema, read and parsed once per process (every scene module asks at import)."""
+    import yaml
+
     from .paths import repo_root
 
-    return (repo_root() / "workflows" / "config" / "schema.yaml").read_text()
+    return yaml.safe_load((repo_root() / "workflows" / "config" / "schema.yaml").read_text())
 
 
 def scene_defaults(scene: str, section: str) -> dict[str, Any]:
@@ -98,14 +101,13 @@ def scene_defaults(scene: str, section: str) -> dict[str, Any]:
     KeyError
         For a scene or section the schema does not have.
     """
-    import yaml
+    import copy
 
-    schema = yaml.safe_load(_schema_text())
-    found = scene_schema_of(schema, scene)
+    found = scene_schema_of(_schema(), scene)
     if found is None or section not in found["properties"]:
         raise KeyError(f"the config schema has no section {section!r} for scene {scene!r}")
     props = found["properties"][section].get("properties", {})
-    return {name: spec["default"] for name, spec in props.items() if "default" in spec}
+    return {name: copy.deepcopy(spec["default"]) for name, spec in props.items() if "default" in spec}
 
 
 def scene_schema_of(schema: Mapping[str, Any], scene: str) -> Mapping[str, Any] | None:

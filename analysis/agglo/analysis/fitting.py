@@ -20,6 +20,14 @@ from scipy.optimize import curve_fit
 # ---- model functions ------------------------------------------------------
 
 
+def jackknife_stderr(leave_one_out: ArrayLike) -> float:
+    """The jackknife standard error of an estimate from its values with each of ``R`` independent
+    groups (realizations) left out in turn: ``sqrt((R - 1)/R sum (theta_r - mean theta_r)^2)``."""
+    values = np.asarray(leave_one_out, dtype=float)
+    r = len(values)
+    return float(np.sqrt((r - 1) / r * np.sum((values - values.mean()) ** 2)))
+
+
 def power_law(x: ArrayLike, a: float, alpha: float) -> np.ndarray:
     """``A x^alpha``."""
     return a * np.asarray(x, dtype=float) ** alpha

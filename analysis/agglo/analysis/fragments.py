@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike
 
+from .fitting import jackknife_stderr
 from .neighbours import component_labels, surface_gap_pairs
 
 
@@ -265,11 +266,7 @@ def exponent_table(
                     ]
                 )
                 if np.all(np.isfinite(jack)):
-                    r = len(jack)
-                    used, source = (
-                        float(math.sqrt((r - 1) / r * np.sum((jack - jack.mean()) ** 2))),
-                        "realizations",
-                    )
+                    used, source = jackknife_stderr(jack), "realizations"
             rows.append(
                 {
                     "quantity": q,

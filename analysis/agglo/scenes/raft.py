@@ -22,6 +22,7 @@ import pandas as pd
 
 from .. import raft
 from ..analysis import clusters2d as c2
+from ..analysis.fitting import jackknife_stderr
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
@@ -431,11 +432,7 @@ def pooled_fits(clusters: pd.DataFrame) -> pd.DataFrame:
                 present, used = seeds, left_out
             jack = np.array([e.get(_key(quantity, gdot), (math.nan, math.nan))[0] for e in used], dtype=float)
             if len(present) >= 2 and len(jack) == len(present) and np.all(np.isfinite(jack)):
-                n = len(jack)
-                err, source = (
-                    float(math.sqrt((n - 1) / n * np.sum((jack - jack.mean()) ** 2))),
-                    "realizations",
-                )
+                err, source = jackknife_stderr(jack), "realizations"
             else:
                 err, source = err_samples, "samples"
             rows.append(
