@@ -53,7 +53,7 @@ scenes:
       sigma_p: 100.0
       kn: 1000.0
       gn: 0.05
-      prepare_steps: 80000
+      prepare_steps: 20000
       heights: [0.3, 0.7]
       n_wet: 60
     fixed:

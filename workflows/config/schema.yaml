@@ -151,7 +151,7 @@ definitions:
           sigma_p: {type: number, exclusiveMinimum: 0, default: 100.0, description: "normal stress on the top wall [Pa]"}
           kn: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "normal contact stiffness of the preparation [N/m]"}
           gn: {type: number, minimum: 0, default: 0.05, description: "normal damping of the preparation [kg/s]"}
-          prepare_steps: {type: integer, minimum: 100, default: 80000, description: "steps of the bed preparation (80,000 compact the default bed: its gap shrinks by 0.4 % over the last half)"}
+          prepare_steps: {type: integer, minimum: 100, default: 20000, description: "steps of the bed preparation (20,000 compact the default bed: its gap shrinks by 0.6 % over the last half; a bed k times as tall needs about k times the steps)"}
           heights:
             type: array
             minItems: 2

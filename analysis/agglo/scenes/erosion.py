@@ -136,7 +136,7 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
             "gn": gn,
             "dt": dt,
             "nsteps": int(c["prepare_steps"]),
-            "damp": mass / (200 * dt),
+            "damp": mass / (PREPARE_DRAG_STEPS * dt),
             "skin": 0.3 * d_min,
             "out": "dense.dump",
         },
@@ -202,9 +202,14 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     return report
 
 
+# the preparation's global drag: a d_min sphere's velocity relaxes over this many steps.  The
+# frictionless bed then compacts at the speed its plate's travel allows (steps ~ height), not
+# at a drag-limited speed (steps ~ height^2): the default bed reaches a packing fraction of 0.669
+# in 20,000 steps (200 steps of drag needed 80,000), a bed twice as tall 0.660 in 40,000 (320,000)
+PREPARE_DRAG_STEPS = 2000
+
 # a bed whose gap shrinks by less than this over the last half of its preparation counts as
-# compacted (the default bed: 0.4-0.6 % after 80,000 steps at a packing fraction of 0.669,
-# which 160,000 steps raise by 0.001 only)
+# compacted (the default bed: 0.6 % after 20,000 steps at a packing fraction of 0.669)
 COMPACTED_DRIFT = 0.01
 
 

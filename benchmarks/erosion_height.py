@@ -1,0 +1,165 @@
+"""The erosion rate against the bed's height, on the erosion paper's definitions (its 300-sphere
+agglomerates, sigma_p from its gamma_s range, its damping ratio, gdot = v/h).
+
+A ladder of compacted beds (gaps of about 30, 45 and 60 d_min; the paper's bed of 20,000
+particles in a cell as wide as this one would be about 90 d_min tall, its dimensions are not
+given), two packing seeds each, in a periodic cell of 22.3 d_min (a 300-sphere agglomerate is
+about 11 d_min across).  Every run is at one point of the paper's Figs. 7-8 family: cohesion
+index xi = 2 at sigma_p = 165 Pa (the paper's gamma_s = 0.057-0.458 N/m for xi = 1-8 fixes
+sigma_p; gamma_s here 0.114 N/m), inertial number I = 0.15 with gdot = v/h (v scaled with the
+gap), eta = 1 mPa s, d_rupt/d_min = 0.125.  Contacts: the scene's k_n = 1e3 N/m with the damping
+at the paper's ratio (Table 1: gamma_n = 0.8 N s/m at k_n = 1e6 N/m, 0.68 of critical for two
+d_min spheres: gamma_n = 0.0253 N s/m here), Delta t = 2.5e-6 s.  The agglomerates are carved at
+0.3 (A) and 0.7 (B) of the gap: the paper does not say where; it says A erodes more.
+
+Each run is kept under ``--out`` (default ``results-validate-erosion-height``) and skipped when
+its summary exists, so a killed ladder resumes.  Writes ``runs.csv`` (one row per run: the bed,
+K_e of A and B over the fitted window, C_e at the end) and ``erosion.csv`` (C_e(t) of every
+run) into ``--dest`` (default ``docs/validation/erosion/height``).
+
+    .venv/bin/python benchmarks/erosion_height.py --jobs 2
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import pandas as pd
+
+import convergence as cv
+from agglo.analysis import fitting
+from agglo.analysis.dimensionless import modified_inertial_number
+from agglo.scenes import erosion as sc
+
+ROOT = Path(__file__).resolve().parents[1]
+D_MIN = 8.0e-4
+SIGMA_P = 165.0  # Pa: pi gamma_s / (xi <d>) with the paper's gamma_s = 0.057 N/m at xi = 1
+XI, INERTIAL = 2.0, 0.15
+KN = 1000.0
+# the paper's damping ratio (0.8 N s/m at 1e6 N/m on two d_min spheres of 2600 kg/m^3)
+M_STAR = 0.5 * 2600.0 * math.pi / 6 * D_MIN**3
+ZETA_PAPER = 0.8 / (2 * math.sqrt(1.0e6 * M_STAR))
+GN = ZETA_PAPER * 2 * math.sqrt(KN * M_STAR)
+DT = 2.5e-6
+GAP_OVER_LOOSE = 0.485  # a compacted bed's gap over its loose height (measured: 0.48-0.49)
+GAPS = (30.0, 45.0, 60.0)
+SEEDS = (1, 2)
+
+
+def bed_config(gap: float, seed: int) -> dict[str, float]:
+    """The bed of one rung: a loose height that compacts to about ``gap`` d_min."""
+    loose = gap / GAP_OVER_LOOSE
+    return {
+        "d_min": D_MIN,
+        "cell_over_dmin": 22.0,
+        "height_over_dmin": loose,
+        "sigma_p": SIGMA_P,
+        "kn": KN,
+        "gn": 0.05,
+        # steps ~ height^2 beyond twice the default height (a bed 4x as tall still compacted by
+        # 7 % over the last half of 80,000 steps)
+        "prepare_steps": int(10000 * (loose / 26.0) ** 2),
+        "heights": [0.3, 0.7],
+        "n_wet": 300,
+        "seed": seed,
+    }
+
+
+def run_one(args: tuple[float, int, str, float]) -> dict[str, float]:
+    """One bed (gap, seed) and its run, or the stored result of a finished one."""
+    gap, seed, out_root, shear_time = args
+    folder = Path(out_root) / f"gap{gap:.0f}_s{seed}"
+    bed_data, bed_info = folder / "bed" / "bed.data", folder / "bed" / "bed.json"
+    if not bed_info.exists():
+        sc.build_bed(bed_config(gap, seed), bed_data, bed_info)
+    info = json.loads(bed_info.read_text())
+    outputs = cv.run_outputs(folder, ("summary", "series", "erosion"))
+    if not Path(outputs["summary"]).exists():
+        gdot = INERTIAL * math.sqrt(SIGMA_P / info["density"]) / info["d_mean"]
+        point = {
+            "gamma": XI * SIGMA_P * info["d_mean"] / math.pi,
+            "shear_velocity": gdot * info["gap"],
+        }
+        fixed = {
+            "eta": 0.001,
+            "drupt_over_dmin": 0.125,
+            "kn": KN,
+            "gn": GN,
+            "shear_time": shear_time,
+            "dt": DT,
+            "relax_steps": int(round(0.025 / DT)),
+            "every": int(round(1e-3 / DT)),
+            "snap_every": int(round(2e-2 / DT)),
+        }
+        sc.run_point(point, fixed, {"timeout_s": 14400}, bed_data, bed_info, outputs)
+    s = pd.read_csv(outputs["summary"]).iloc[0]
+    keep = [c for c in s.index if c.startswith(("K_e", "C_e", "t_start", "t_end", "steady"))]
+    return {
+        "gap_over_dmin": info["gap"] / D_MIN,
+        "seed": seed,
+        "n_bed": info["n_bed"],
+        "packing_fraction": info["packing_fraction"],
+        "compaction_drift": info["compaction_drift"],
+        **{k: float(s[k]) for k in ("gamma", "shear_velocity", "gdot", "gdot_measured", "I", "xi", "St")},
+        **{k: s[k] for k in keep},
+        "wall_seconds": float(s["wall_seconds"]),
+        "folder": str(folder),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--gaps", default=",".join(f"{g:g}" for g in GAPS), help="gaps / d_min")
+    parser.add_argument("--seeds", default=",".join(str(s) for s in SEEDS))
+    parser.add_argument("--shear-time", type=float, default=1.2, help="seconds of shear")
+    parser.add_argument("--out", default=str(ROOT / "results-validate-erosion-height"))
+    parser.add_argument("--dest", default=str(ROOT / "docs" / "validation" / "erosion" / "height"))
+    args = parser.parse_args()
+    gaps = [float(g) for g in args.gaps.split(",")]
+    seeds = [int(s) for s in args.seeds.split(",")]
+    # the tallest beds first: they take longest
+    tasks = [(g, s, args.out, args.shear_time) for g in sorted(gaps, reverse=True) for s in seeds]
+    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        table = pd.DataFrame(list(pool.map(run_one, tasks)))
+    table = table.sort_values(["gap_over_dmin", "seed"]).reset_index(drop=True)
+    pub = fitting.PUBLISHED["erosion"]
+    im = modified_inertial_number(table["I"], table["St"], table["xi"], pub["beta"])
+    table["I_m"] = im
+    table["published_K_e_over_gdot"] = pub["a"] * (im ** pub["alpha"] - pub["x0"] ** pub["alpha"])
+    table["ratio_to_published"] = table["K_e_over_gdot"] / table["published_K_e_over_gdot"]
+    dest = Path(args.dest)
+    dest.mkdir(parents=True, exist_ok=True)
+    series = []
+    for _, r in table.iterrows():
+        e = pd.read_csv(Path(r["folder"]) / "erosion.csv")
+        e.insert(0, "seed", r["seed"])
+        e.insert(0, "gap_over_dmin", r["gap_over_dmin"])
+        series.append(e)
+    table.drop(columns="folder").to_csv(dest / "runs.csv", index=False)
+    pd.concat(series, ignore_index=True).to_csv(dest / "erosion.csv", index=False)
+    cols = [
+        "gap_over_dmin",
+        "seed",
+        "n_bed",
+        "packing_fraction",
+        "gdot",
+        "gdot_measured",
+        "I",
+        "K_e_A",
+        "K_e_B",
+        "K_e_over_gdot",
+        "ratio_to_published",
+        "C_e_final_A",
+        "C_e_final_B",
+        "wall_seconds",
+    ]
+    print(table[[c for c in cols if c in table]].to_string(index=False, float_format="%.4g"))
+
+
+if __name__ == "__main__":
+    main()
