@@ -32,21 +32,39 @@ FIXED_DEFAULTS: dict[str, Any] = scene_defaults("erosion", "fixed")
 
 
 def _slab_packing(d: np.ndarray, lx: float, zlo: float, zhi: float, seed: int) -> np.ndarray:
-    """Random sequential placement, periodic in x and y, between zlo and zhi."""
+    """Random sequential placement, periodic in x and y, between zlo and zhi.
+
+    A trial is tested against the particles of the cells around it (cells at least d_max wide:
+    any particle that overlaps it lies in one of the 27), which accepts the same trials in the
+    same order as a test against every placed particle, in time ~ N instead of N^2."""
     rng = np.random.default_rng(seed)
     pos = np.zeros((len(d), 3))
-    placed: list[int] = []
+    m = max(1, int(lx // d.max())) if len(d) else 1
+    mz = max(1, int((zhi - zlo) // d.max())) if len(d) else 1
+    cells: dict[tuple[int, int, int], list[int]] = {}
+
+    def cell_of(p: np.ndarray) -> tuple[int, int, int]:
+        return (
+            min(int(p[0] * m / lx), m - 1),
+            min(int(p[1] * m / lx), m - 1),
+            min(max(int((p[2] - zlo) * mz / (zhi - zlo)), 0), mz - 1),
+        )
+
+    shifts = [(a, b, e) for a in (-1, 0, 1) for b in (-1, 0, 1) for e in (-1, 0, 1)]
     for idx in np.argsort(-d):
         r = 0.5 * d[idx]
         for _ in range(5000):
             trial = np.array([rng.uniform(0, lx), rng.uniform(0, lx), rng.uniform(zlo + r, zhi - r)])
-            if placed:
-                delta = pos[placed] - trial
+            c = cell_of(trial)
+            keys = {((c[0] + a) % m, (c[1] + b) % m, c[2] + e) for a, b, e in shifts}
+            near = [j for key in keys for j in cells.get(key, ())]
+            if near:
+                delta = pos[near] - trial
                 delta[:, :2] -= lx * np.rint(delta[:, :2] / lx)
-                if np.any(np.sqrt((delta**2).sum(axis=1)) < 0.5 * (d[placed] + d[idx])):
+                if np.any(np.sqrt((delta**2).sum(axis=1)) < 0.5 * (d[near] + d[idx])):
                     continue
             pos[idx] = trial
-            placed.append(idx)
+            cells.setdefault(c, []).append(idx)
             break
         else:
             raise RuntimeError("could not place the loose bed: increase height_over_dmin")
@@ -354,8 +372,9 @@ def run_point(
 
 
 def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> Path | None:
-    """``particles.png`` (side view of the bed at the start and the end of the shear, coloured by
-    type: bed, agglomerates A and B, walls; eroded wet particles marked) and VTK files."""
+    """``particles.png`` (a slab cut through the bed's middle, where the agglomerates sit, at the
+    start and the end of the shear: each wet particle coloured by the bridges it still holds, the
+    dry bed and the walls grey) and VTK files of the whole bed (type, bridges, eroded)."""
     from .. import pictures as pic
 
     if "radius" not in snaps:
@@ -365,23 +384,21 @@ def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> 
     for step in (steps[0], steps[-1]):
         f = snaps[snaps["step"] == step].copy()
         f["eroded"] = obs.eroded(f["c_br[1]"], f["c_br[2]"]).astype(float)
-        palette = {1: 0, 2: 2, 3: 4, 4: 14}  # tab20 entries: bed, A, B, walls; 6: eroded
-        f["colour"] = np.where(f["eroded"] > 0, 6, f["type"].astype(int).map(palette).fillna(15))
-        f["wet"] = f["type"].isin([2, 3])
+        wet = f["type"].isin([TYPE_A, TYPE_B])
+        f["bridges"] = np.where(wet, f["c_br[1]"].to_numpy(float), np.nan)
         frames.append(f)
     for name, f in zip(("start", "end"), frames):
-        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("type", "eroded"))
+        pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("type", "bridges", "eroded"))
     label = point_label(point)
+    eroded = [int(f["eroded"].sum()) for f in frames]
     return pic.before_after(
         frames,
-        ["start of the shear", "end of the shear"],
+        ["start of the shear", f"end of the shear ({eroded[1]} wet particles eroded)"],
         out_dir / "particles.png",
-        color="colour",
-        plane=("x", "z"),
-        categorical=True,
-        labels={0: "bed", 2: "agglomerate A", 4: "agglomerate B", 6: "eroded", 14: "walls"},
-        on_top="wet",
-        suptitle=f"erosion {label}: side view, the wet particles drawn in front",
+        color="bridges",
+        view=pic.View(cut=("y", 1.5)),
+        suptitle=f"erosion {label}: cut through the bed (1.5 d each side of the middle); "
+        "wet particles by their bridges, dry grey",
     )
 
 
