@@ -17,6 +17,8 @@ APT_PACKAGES=(liggghts libliggghts-dev liggghts-doc libopenmpi-dev openmpi-bin y
               # Debian's Snakemake 7.21 and the libraries the workflow needs with it
               # (the .venv has Snakemake 9 from PyPI; both are supported and tested)
               snakemake python3-pandas python3-scipy python3-matplotlib python3-tqdm python3-yaml
+              # OVITO's off-screen renderer (the pictures) needs a Vulkan driver: Mesa's software one
+              libvulkan1 mesa-vulkan-drivers
               # a one-node SLURM for the test of the cluster profiles (tests/test_slurm.py)
               slurm-wlm munge)
 
@@ -56,7 +58,7 @@ stamp=.venv/.agglo-installed
 if [[ ! -f $stamp || pyproject.toml -nt $stamp ]]; then
   say "installing the agglo Python package and its PyPI dependencies"
   .venv/bin/python -m pip install -q --upgrade pip
-  .venv/bin/python -m pip install -q -e ".[test,workflow]"
+  .venv/bin/python -m pip install -q -e ".[test,workflow,render]"
   touch "$stamp"
 fi
 ln -sf "$ROOT/build/liggghts-agglo" .venv/bin/liggghts-agglo

@@ -227,6 +227,13 @@ def test_erosion_bed_is_pressure_controlled(tmp_path: Path, agglo_launcher: Path
     # LIGGGHTS' own VTK dumps (engine.vtk_every) next to the run's tables
     dumps = sorted((tmp_path / "run" / "vtk").glob("particles_[0-9]*.vtk"))
     assert len(dumps) >= 2 and "POINTS" in dumps[-1].read_text()[:300]
+    # a movie of them (agglo movie RUN), every particle of every frame drawn
+    from agglo.pictures import movie, read_vtk
+    from PIL import Image
+
+    gif = movie(tmp_path / "run", color="type")
+    assert Image.open(gif).n_frames == len(dumps)
+    assert len(read_vtk(dumps[-1])) == info["n_bed"] + 2 * info["n_top"]  # bed and both walls
     assert 0 <= row["C_e_final_A"] <= 1 and 0 <= row["C_e_final_B"] <= 1
     assert row["gdot"] > 0 and row["I"] > 0
 

@@ -260,6 +260,14 @@ def _main(argv: list[str]) -> int:
     sub.add_parser("make", help="make an agglomerate or bed (`agglo make --help`)", add_help=False)
     sub.add_parser("run", help="run one scene point (`agglo run --help`)", add_help=False)
     sub.add_parser("dt", help="time-step limits of a LIGGGHTS deck (`agglo dt --help`)", add_help=False)
+    mov = sub.add_parser("movie", help="an animated GIF of a run's frames (its vtk/ dumps, engine.vtk_every)")
+    mov.add_argument("run", type=Path, help="the run's folder")
+    mov.add_argument(
+        "--color", default="type", help="frame column that colours the particles (default: %(default)s)"
+    )
+    mov.add_argument("--view", default="side", choices=["side", "top", "cut"], help="default: %(default)s")
+    mov.add_argument("--out", type=Path, default=None, help="GIF to write (default: RUN/movie.gif)")
+    mov.add_argument("--fps", type=float, default=8.0, help="frames per second (default: %(default)s)")
     for name, what in (
         ("analyse", "collect a scene's finished runs into its summary table and redraw its figure"),
         ("figure", "redraw a scene's figure from its summary table"),
@@ -286,6 +294,11 @@ def _main(argv: list[str]) -> int:
         from .validation import validate
 
         return validate(args.scene, cores=args.cores)
+    if args.command == "movie":
+        from .pictures import movie
+
+        movie(args.run, color=args.color, view=args.view, out=args.out, fps=args.fps)
+        return 0
     if args.command == "analyse":
         from .commands import analyse
 

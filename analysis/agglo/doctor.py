@@ -80,13 +80,35 @@ def _yade_check() -> Check:
     return Check("YADE headless run", True, "yade -n -x works")
 
 
+def _renderer_check() -> Check:
+    """OVITO renders a sphere off-screen (the pictures; flat discs without it)."""
+    import pandas as pd
+
+    from . import pictures
+
+    fix = "./setup.sh --no-run  (installs OVITO and Mesa's Vulkan driver: libvulkan1 mesa-vulkan-drivers)"
+    try:
+        from ovito import version_string
+    except ImportError:
+        return Check("OVITO renderer (pictures)", False, "ovito not installed", fix)
+    frame = pd.DataFrame({"x": [0.0], "y": [0.0], "z": [0.0], "radius": [1.0]})
+    try:
+        to_rgb, _ = pictures.colour_scale([frame], None, False)
+        pictures.render_image(pictures.prepare(frame, to_rgb, None, pictures.SIDE), pictures.SIDE, (32, 32))
+    except RuntimeError as exc:
+        return Check(
+            "OVITO renderer (pictures)", False, f"ovito {version_string}: {str(exc).splitlines()[0]}", fix
+        )
+    return Check("OVITO renderer (pictures)", True, f"ovito {version_string} renders off-screen")
+
+
 def checks() -> list[Check]:
     """Run every check.
 
     Returns
     -------
     list of Check
-        LIGGGHTS, its headers, MPI, YADE, Snakemake, the plugin and launcher.
+        LIGGGHTS, its headers, MPI, YADE, Snakemake, the renderer, the plugin and launcher.
     """
     out: list[Check] = []
     for package, what in [
@@ -129,6 +151,7 @@ def checks() -> list[Check]:
         )
     except FileNotFoundError as exc:
         out.append(Check("agglo repository", False, str(exc), "cd <your agglo checkout>"))
+    out.append(_renderer_check())
     exe = launcher()
     if exe.exists():
         code, text = _run([str(exe), "-h"], timeout=60)

@@ -1,17 +1,23 @@
-"""Pictures of the particles: rendered images (headless matplotlib) and legacy VTK files.
+"""Pictures of the particles: shaded renders (OVITO, headless) and legacy VTK files.
 
 Engine-independent: a frame is a DataFrame with ``x y z`` (or ``x y`` in 2D),
 ``radius`` and any scalar columns.  ``write_vtk`` writes a legacy ASCII VTK
 POLYDATA file (points with their radius and scalars) that ParaView opens
-directly (Glyph filter, scale by ``radius``); ``render`` draws the spheres as
-discs of their true radius projected on a plane, far ones first, coloured
-by one column.
+directly (Glyph filter, scale by ``radius``).  ``before_after`` renders a row
+of frames as shaded spheres with OVITO's Python module (its OpenGL renderer
+off-screen, Tachyon where OpenGL is not available), seen along a
+:class:`View` (optionally a slab cut through the middle), coloured by one
+column on one scale; matplotlib adds the titles and one legend (categories)
+or one colour bar (only where the field varies).  ``render`` is the flat
+matplotlib drawing of earlier versions, kept for machines without OVITO.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -53,6 +59,56 @@ def write_vtk(frame: pd.DataFrame, path: str | Path, scalars: Sequence[str] = ()
         lines += [repr(float(v)) for v in frame[name].to_numpy(float)]
     atomic_write_text(path, "\n".join(lines) + "\n")
     return Path(path)
+
+
+def read_vtk(path: str | Path) -> pd.DataFrame:
+    """The particles of a legacy VTK POLYDATA file: those :func:`write_vtk` writes and LIGGGHTS'
+    ``dump custom/vtk`` (``engine.vtk_every``): ``x y z``, every one-component array (SCALARS or
+    FIELD arrays: ``radius``, ``type``, ...) and vector arrays as ``<name>x <name>y <name>z``.
+
+    Raises
+    ------
+    ValueError
+        The file is not such a file, or has no radius.
+    """
+    tokens = Path(path).read_text().split()
+    try:
+        k = tokens.index("POINTS")
+        n = int(tokens[k + 1])
+        pts = np.array(tokens[k + 3 : k + 3 + 3 * n], dtype=float).reshape(n, 3)
+        frame = pd.DataFrame(pts, columns=["x", "y", "z"])
+        if "POINT_DATA" in tokens:
+            i = tokens.index("POINT_DATA") + 2
+            while i < len(tokens):
+                word = tokens[i]
+                if word == "SCALARS":
+                    name, comps = tokens[i + 1], 1
+                    i += 3
+                    if tokens[i] != "LOOKUP_TABLE":  # the optional component count
+                        comps = int(tokens[i])
+                        i += 1
+                    i += 2  # LOOKUP_TABLE default
+                elif word == "VECTORS":
+                    name, comps = tokens[i + 1], 3
+                    i += 3
+                elif word == "FIELD":
+                    i += 3
+                    continue
+                else:  # an array of a FIELD: name components tuples type
+                    name, comps = word, int(tokens[i + 1])
+                    i += 4
+                values = np.array(tokens[i : i + comps * n], dtype=float).reshape(n, comps)
+                i += comps * n
+                if comps == 1:
+                    frame[name] = values[:, 0]
+                else:
+                    for c, axis in zip(range(comps), "xyz"):
+                        frame[f"{name}{axis}"] = values[:, c]
+    except (ValueError, IndexError) as exc:
+        raise ValueError(f"{path}: not a legacy VTK file of particles ({exc})") from exc
+    if "radius" not in frame:
+        raise ValueError(f"{path}: no radius array")
+    return frame
 
 
 def render(
@@ -122,6 +178,143 @@ def render(
         ax.figure.colorbar(coll, ax=ax, shrink=0.8, label=color)
 
 
+@dataclass(frozen=True)
+class View:
+    """Where the camera looks from and what it keeps.
+
+    Attributes
+    ----------
+    direction : tuple of float
+        Viewing direction (the camera looks along it), orthographic.
+    up : tuple of float
+        The picture's up direction.
+    cut : tuple of (str, float) or None
+        ``(axis, half-width)``: only the particles whose centre lies within
+        ``half-width`` (in mean particle diameters) of the frame's middle
+        along ``axis``: a slab cut through the sample.
+    """
+
+    direction: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    up: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    cut: tuple[str, float] | None = None
+
+
+NO_VALUE = (0.78, 0.78, 0.78)  # the grey of particles without a value of the colour field
+SIDE = View()  # looking along +y, z up: the x-z plane
+TOP = View(direction=(0.0, 0.0, -1.0), up=(0.0, 1.0, 0.0))  # looking down, y up: the x-y plane
+PLANES: dict[tuple[str, str], View] = {("x", "z"): SIDE, ("x", "y"): TOP}
+
+
+@dataclass
+class Panel:
+    """One frame made ready to draw: what :func:`render_image` draws and what it stands for."""
+
+    positions: np.ndarray
+    radii: np.ndarray
+    rgb: np.ndarray
+    values: np.ndarray
+
+
+def colour_scale(
+    frames: Sequence[pd.DataFrame],
+    color: str | None,
+    categorical: bool,
+    cmap: str = "viridis",
+    clim: tuple[float, float] | None = None,
+) -> tuple[Any, tuple[float, float] | None]:
+    """The function from values to RGB shared by all frames, and the value range it spans
+    (``None`` for categories or a field without a colour)."""
+    import matplotlib
+
+    if color is None:
+        return (lambda v: np.tile([0.35, 0.55, 0.8], (len(v), 1))), None
+    if categorical:
+        palette = matplotlib.colormaps["tab20"]
+        return (lambda v: np.array([palette(int(k) % 20)[:3] for k in v]).reshape(-1, 3)), None
+    values = np.concatenate([f[color].to_numpy(float) for f in frames]) if frames else np.zeros(0)
+    if not np.isfinite(values).any():
+        values = np.zeros(1)
+    lo, hi = clim if clim is not None else (float(np.nanmin(values)), float(np.nanmax(values)))
+    norm = matplotlib.colors.Normalize(lo, hi if hi > lo else lo + 1.0)
+    cm = matplotlib.colormaps[cmap]
+
+    def to_rgb(v: np.ndarray) -> np.ndarray:
+        v = np.asarray(v, float)
+        rgb = np.asarray(cm(norm(v)))[..., :3].reshape(-1, 3)
+        rgb[np.isnan(v)] = NO_VALUE  # particles the field does not apply to
+        return rgb
+
+    return to_rgb, (lo, hi)
+
+
+def prepare(frame: pd.DataFrame, to_rgb: Any, color: str | None, view: View) -> Panel:
+    """The particles of ``frame`` that ``view`` keeps, with their colours."""
+    keep = np.ones(len(frame), dtype=bool)
+    if view.cut is not None:
+        axis, half = view.cut
+        along = frame[axis].to_numpy(float)
+        middle = 0.5 * (float(along.min()) + float(along.max()))
+        keep = np.abs(along - middle) <= half * 2.0 * float(frame["radius"].mean())
+    f = frame[keep]
+    z = f["z"].to_numpy(float) if "z" in f else np.zeros(len(f))
+    values = np.zeros(len(f)) if color is None else f[color].to_numpy(float)
+    return Panel(
+        positions=np.column_stack([f["x"].to_numpy(float), f["y"].to_numpy(float), z]),
+        radii=f["radius"].to_numpy(float),
+        rgb=to_rgb(values),
+        values=values,
+    )
+
+
+def render_image(panel: Panel, view: View, size: tuple[int, int] = (640, 480)) -> np.ndarray:
+    """Render one panel's spheres with OVITO off-screen; the image as an RGBA array.
+
+    Raises
+    ------
+    ImportError
+        OVITO's Python module is missing (``./setup.sh`` installs it).
+    """
+    import tempfile
+
+    import matplotlib.pyplot as plt
+    from ovito.data import DataCollection, Particles
+    from ovito.pipeline import Pipeline, StaticSource
+    from ovito.vis import OpenGLRenderer, TachyonRenderer, Viewport
+
+    data = DataCollection()
+    particles = Particles(count=len(panel.radii))
+    particles.create_property("Position", data=panel.positions)
+    particles.create_property("Radius", data=panel.radii)
+    particles.create_property("Color", data=panel.rgb)
+    data.objects.append(particles)
+    pipeline = Pipeline(source=StaticSource(data=data))
+    pipeline.add_to_scene()
+    try:
+        vp = Viewport(type=Viewport.Type.Ortho, camera_dir=view.direction, camera_up=view.up)
+        vp.zoom_all(size=size)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = Path(tmp) / "panel.png"
+            try:
+                vp.render_image(size=size, filename=str(out), background=(1, 1, 1), renderer=OpenGLRenderer())
+            except Exception:  # no OpenGL/Vulkan device: OVITO's software ray tracer
+                vp.render_image(
+                    size=size, filename=str(out), background=(1, 1, 1), renderer=TachyonRenderer()
+                )
+            return plt.imread(out)
+    finally:
+        pipeline.remove_from_scene()
+
+
+def key_kind(
+    span: tuple[float, float] | None, categorical: bool, labels: dict[int, str] | None
+) -> str | None:
+    """What explains the colours: ``"legend"`` (named categories), ``"colorbar"`` (a field that
+    varies over the frames) or ``None`` (one colour, or a field without a spread)."""
+    if categorical:
+        return "legend" if labels else None
+    return "colorbar" if span is not None and span[1] > span[0] else None
+
+
 def before_after(
     frames: Sequence[pd.DataFrame],
     titles: Sequence[str],
@@ -132,9 +325,88 @@ def before_after(
     suptitle: str = "",
     labels: dict[int, str] | None = None,
     on_top: str | None = None,
+    view: View | None = None,
+    views: Sequence[View] | None = None,
+    clim: tuple[float, float] | None = None,
 ) -> Path:
-    """A row of rendered frames (e.g. before and after) saved as one PNG (see :func:`render`),
-    on one colour scale."""
+    """A row of rendered frames (e.g. before and after) saved as one PNG, on one colour scale.
+
+    Parameters
+    ----------
+    frames, titles : sequences
+        The frames (``x y z radius`` and the colour column) and a title each.
+    path : str or pathlib.Path
+        The PNG to write.
+    color : str, optional
+        Column that colours the particles: a colour map (one bar, drawn only where the values
+        vary) or, ``categorical``, one colour per integer value named by ``labels``.
+    plane : tuple of str
+        ``("x", "z")`` side view or ``("x", "y")`` top view, when neither ``view`` nor ``views``
+        is given.
+    view, views : View, optional
+        One view for every frame, or one view per frame.
+    on_top : str, optional
+        Only for the flat fallback renderer (:func:`render`): rows drawn last.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if views is None:
+        views = [view or PLANES.get(tuple(plane), SIDE)] * len(frames)
+    to_rgb, span = colour_scale(frames, color, categorical, clim=clim)
+    panels = [prepare(f, to_rgb, color, v) for f, v in zip(frames, views)]
+    try:
+        images = [render_image(panel, v) for panel, v in zip(panels, views)]
+    except (ImportError, RuntimeError) as exc:  # no OVITO, or no Vulkan driver for it
+        why = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(
+            f"pictures: OVITO cannot render here ({why}; ./setup.sh installs it and the Vulkan "
+            "driver it needs); drawing flat discs instead"
+        )
+        return _flat_before_after(frames, titles, path, color, plane, categorical, suptitle, labels, on_top)
+    fig, axes = plt.subplots(1, len(frames), figsize=(4.2 * len(frames), 3.6), squeeze=False)
+    for ax, image, title in zip(axes[0], images, titles):
+        ax.imshow(image)
+        ax.set_axis_off()
+        ax.set_title(title, fontsize=9)
+    key = key_kind(span, categorical, labels)
+    if key == "legend":
+        from matplotlib.patches import Patch
+
+        palette = matplotlib.colormaps["tab20"]
+        present = sorted({int(k) for p in panels for k in p.values})
+        fig.legend(
+            handles=[Patch(color=palette(k % 20), label=labels.get(k, str(k))) for k in present],
+            fontsize=7,
+            loc="lower center",
+            ncol=min(6, max(1, len(present))),
+            frameon=False,
+        )
+    elif key == "colorbar":
+        mappable = matplotlib.cm.ScalarMappable(norm=matplotlib.colors.Normalize(*span), cmap="viridis")
+        fig.colorbar(mappable, ax=list(axes[0]), shrink=0.8, label=color)
+    if suptitle:
+        fig.suptitle(suptitle, fontsize=10)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return Path(path)
+
+
+def _flat_before_after(
+    frames: Sequence[pd.DataFrame],
+    titles: Sequence[str],
+    path: str | Path,
+    color: str | None,
+    plane: tuple[str, str],
+    categorical: bool,
+    suptitle: str,
+    labels: dict[int, str] | None,
+    on_top: str | None,
+) -> Path:
+    """:func:`before_after` with the flat matplotlib discs of :func:`render`."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -205,3 +477,86 @@ def scene_montage(scene: str, summary: str | Path, out: str | Path, at_most: int
     path = montage(chosen, out, titles)
     print(f"{scene}: pictures of {len(chosen)} of {len(images)} runs in {out}")
     return path
+
+
+def frame_series(run: str | Path) -> list[Path]:
+    """A run's frame series: LIGGGHTS' VTK dumps ``vtk/particles_<step>.vtk`` (``engine.vtk_every``)
+    in the order of their steps.
+
+    Raises
+    ------
+    FileNotFoundError
+        ``run`` is not a folder, or holds no frame series (the message says how to get one).
+    """
+    run = Path(run)
+    if not run.is_dir():
+        raise FileNotFoundError(f"{run}: no such run folder")
+    series = []
+    for p in (run / "vtk").glob("particles_*.vtk"):
+        step = p.stem[len("particles_") :]
+        if step.isdigit():  # not LIGGGHTS' particles_boundingBox_<step>.vtk
+            series.append((int(step), p))
+    if not series:
+        have = sorted(p.name for p in run.glob("particles_*.vtk"))
+        raise FileNotFoundError(
+            f"{run} holds no frame series (vtk/particles_<step>.vtk"
+            + (f"; only the pictures' frames {', '.join(have)}" if have else "")
+            + "): run the point again with `agglo run ... --vtk-every N` or engine.vtk_every: N in the config"
+        )
+    return [p for _, p in sorted(series)]
+
+
+MOVIE_VIEWS: dict[str, View] = {"side": SIDE, "top": TOP, "cut": View(cut=("y", 1.5))}
+
+
+def movie(
+    run: str | Path,
+    color: str = "type",
+    view: str = "side",
+    out: str | Path | None = None,
+    fps: float = 8.0,
+    size: tuple[int, int] = (480, 360),
+) -> Path:
+    """An animated GIF of a run's frame series (:func:`frame_series`), every frame rendered as
+    :func:`before_after` renders one, on one colour scale.
+
+    Parameters
+    ----------
+    run : str or pathlib.Path
+        The run's folder.
+    color : str
+        Column of the frames that colours the particles (``type`` by default).
+    view : str
+        One of :data:`MOVIE_VIEWS`.
+    out : str or pathlib.Path, optional
+        The GIF (default ``<run>/movie.gif``).
+    fps : float
+        Frames per second.
+
+    Raises
+    ------
+    FileNotFoundError, ValueError
+        No frame series; an unknown view or colour field (the message lists what exists).
+    """
+    from PIL import Image
+
+    if view not in MOVIE_VIEWS:
+        raise ValueError(f"view {view!r} is not one of {', '.join(MOVIE_VIEWS)}")
+    paths = frame_series(run)
+    frames = [read_vtk(p) for p in paths]
+    if color not in frames[0]:
+        fields = ", ".join(c for c in frames[0].columns if c not in ("x", "y", "z"))
+        raise ValueError(f"colour field {color!r} is not in the frames of {run}; they have: {fields}")
+    categorical = color in ("type", "fragment", "cluster")
+    to_rgb, _ = colour_scale(frames, color, categorical)
+    images = []
+    for f in frames:
+        img = render_image(prepare(f, to_rgb, color, MOVIE_VIEWS[view]), MOVIE_VIEWS[view], size)
+        images.append(Image.fromarray((np.clip(img[..., :3], 0, 1) * 255).astype(np.uint8)))
+    target = Path(out) if out is not None else Path(run) / "movie.gif"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = target.with_name(target.name + ".tmp.gif")
+    images[0].save(tmp, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
+    tmp.replace(target)
+    print(f"movie: {len(images)} frames of {run} in {target}")
+    return target

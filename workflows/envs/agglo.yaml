@@ -10,3 +10,6 @@ dependencies:
   - matplotlib
   - pyyaml
   - tqdm
+  - pip
+  - pip:
+      - ovito>=3.10

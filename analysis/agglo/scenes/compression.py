@@ -360,7 +360,7 @@ def resummarize(run_dir: str | Path) -> pd.DataFrame:
 def pictures(
     out_dir: Path, parts: pd.DataFrame, final: pd.DataFrame, bonds: pd.DataFrame, point: Mapping[str, float]
 ) -> Path:
-    """``particles.png`` (side view before and after the compression, coloured by the broken bonds
+    """``particles.png`` (a slab cut through the axis before and after the compression, coloured by the broken bonds
     of each particle) and VTK files with them and the fragment labels (connected components of
     the intact bonds at the end)."""
     from .. import pictures as pic
@@ -388,8 +388,8 @@ def pictures(
         ["before", f"after: {len(broken)} bonds broken, {nfrag} fragment(s) of intact bonds"],
         out_dir / "particles.png",
         color="broken_bonds",
-        plane=("x", "z"),
-        suptitle=f"compression {label}: colour = broken bonds per particle",
+        view=pic.View(cut=("y", 1.0)),
+        suptitle=f"compression {label}: cut through the axis (1 d each side), colour = broken bonds per particle",
     )
 
 

@@ -256,7 +256,7 @@ def run_point(
 
 
 def pictures(out_dir: Path, release: pd.DataFrame, final: pd.DataFrame, point: Mapping[str, float]) -> Path:
-    """``particles.png`` (side view at release and at the end, coloured by bridges per particle)
+    """``particles.png`` (side and top views at release and at rest, coloured by bridges per particle)
     and ``particles_release.vtk``, ``particles_final.vtk`` (ParaView) in the run's folder."""
     from .. import pictures as pic
 
@@ -265,12 +265,12 @@ def pictures(out_dir: Path, release: pd.DataFrame, final: pd.DataFrame, point: M
         pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("bridges", "lost"))
     label = point_label(point)
     return pic.before_after(
-        frames,
-        ["at release", "at the end"],
+        [frames[0], frames[1], frames[0], frames[1]],
+        ["at release, side", "at rest, side", "at release, from above", "at rest, from above"],
         out_dir / "particles.png",
         color="bridges",
-        plane=("x", "z"),
-        suptitle=f"impact {label}: side view, colour = bridges per particle",
+        views=[pic.SIDE, pic.SIDE, pic.TOP, pic.TOP],
+        suptitle=f"impact {label}: colour = bridges per particle",
     )
 
 
