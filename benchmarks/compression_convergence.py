@@ -1,4 +1,4 @@
-"""Run time against error of the compression scene (seed 004): time step, plate speed, skin.
+"""Run time against error of the compression scene (the BPM paper): time step, plate speed, skin.
 
 The default sweep's bonded agglomerate (a 1.6 mm sphere of 144 spheres,
 half of the bonds of material 2), two points of the default sweep (E_D/E_C

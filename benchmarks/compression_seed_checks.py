@@ -1,4 +1,4 @@
-"""Seed 004 at its scale: one change at a time from the stiffness sweep's point E_D = 20 MPa.
+"""The BPM paper at its scale: one change at a time from the stiffness sweep's point E_D = 20 MPa.
 
 The point of ``workflows/config/validate_compression_stiffness.yaml`` (the
 seed's cylinder, 7200 spheres in contact, 4.02 bonds per particle, 25 GPa,

@@ -1,4 +1,4 @@
-"""Effect of the plate speed on the compression of the default bonded agglomerate (seed 004).
+"""Effect of the plate speed on the compression of the default bonded agglomerate (the BPM paper).
 
 LIGGGHTS, the default sweep's agglomerate (144 spheres, Eb_ratio 1), plate
 speeds from 0.005 to 0.04 m/s: breakage force, stiffness, strain and energy,

@@ -1,4 +1,4 @@
-"""The erosion rate against the bed's preparation: its compaction and its height (seed 001).
+"""The erosion rate against the bed's preparation: its compaction and its height (the erosion paper).
 
 The scene compacts a loose bed under sigma_p (frictionless, damped,
 ``prepare_steps`` steps) and carves the two wet agglomerates out of it.  A
@@ -7,7 +7,7 @@ fraction of 0.47 where the default bed had 0.56; and the default bed itself
 is not compacted: 20,000 steps leave it at 0.564, 80,000 and 160,000 give
 0.669 and 0.670 (the validation bed: 0.605 after its 30,000 steps, 0.666 and
 0.668 after 4x and 8x).  The agglomerates of a loose bed have fewer bridges
-per particle.  Seed 001 compacts its bed isotropically before carving.
+per particle.  The erosion paper compacts its bed isotropically before carving.
 
 ``--study compaction``: the default sweep's point (xi = 2: gamma_s = 0.072
 N/m, sigma_p = 100 Pa; v = 0.3 m/s, 0.4 s) on the default bed prepared with

@@ -1,4 +1,4 @@
-"""Run time against error of the erosion scene (seed 001): the time step and the neighbour skin.
+"""Run time against error of the erosion scene (the erosion paper): the time step and the neighbour skin.
 
 The default sweep's bed (made here with its generator settings), two points
 of the default sweep (low and high inertial number); every variant runs both

@@ -1,4 +1,4 @@
-"""The committed erosion validation sweep read on seed 001's own definitions (issue 25, item 1).
+"""The committed erosion validation sweep read on the erosion paper's own definitions (issue 25, item 1).
 
 The sweep in docs/validation/erosion/ was summarised before the scene took the
 paper's definitions: K_e was the mean of agglomerates A and B, and the shear

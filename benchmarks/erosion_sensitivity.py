@@ -1,4 +1,4 @@
-"""What sets the erosion rate's amplitude (seed 001, docs/validation/erosion.md): contact
+"""What sets the erosion rate's amplitude (the erosion paper, docs/validation/erosion.md): contact
 stiffness, liquid volume and confining stress, one change at a time.
 
 The validation sweep's fit has A = 0.285 against the published 0.045.  This
@@ -84,7 +84,7 @@ CASES: dict[str, tuple[dict[str, float], dict[str, float], dict[str, float]]] = 
     "d_rupt 0.075 d_min": ({}, {**variant_settings(DT), "drupt_over_dmin": 0.075}, POINT),
     "d_rupt 0.175 d_min": ({}, {**variant_settings(DT), "drupt_over_dmin": 0.175}, POINT),
     "sigma_p 1000 Pa (same xi, I, k_n/(sigma_p d))": confined(10.0),
-    # seed 001 Table 1: gamma_n = 0.8 N s/m on k_n = 1e6 N/m, a damping ratio of 0.68 for two
+    # the erosion paper Table 1: gamma_n = 0.8 N s/m on k_n = 1e6 N/m, a damping ratio of 0.68 for two
     # d_min spheres; the scene's 0.05 N s/m on 1e3 N/m is 1.34 (overdamped)
     "gamma_n, gamma_t for the paper's damping ratio": (
         {},

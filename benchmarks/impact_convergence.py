@@ -1,4 +1,4 @@
-"""Run time against error of the impact scene (seed 003): time step, run length, sampling.
+"""Run time against error of the impact scene (the impact paper): time step, run length, sampling.
 
 One 600-particle agglomerate (the default sweep's generator settings), two
 points of the default sweep at the ends of its I_CS range; every variant

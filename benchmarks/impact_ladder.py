@@ -1,4 +1,4 @@
-"""Size ladder of the impact scene (seed 003): the same points with agglomerates of growing N.
+"""Size ladder of the impact scene (the impact paper): the same points with agglomerates of growing N.
 
 Reads ``benchmarks/impact_ladder.yaml`` (sizes, points, the agglomerate's and
 the runs' settings), makes one agglomerate per size with the scene's

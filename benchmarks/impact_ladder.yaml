@@ -1,4 +1,4 @@
-# Size ladder of the impact scene (seed 003), docs/validation/impact.md:
+# Size ladder of the impact scene (the impact paper), docs/validation/impact.md:
 # the same four points (gamma_s, eta, v0) with agglomerates of 1000 to 8000
 # spheres (the seed's: 31,470), every run to rest in shape, at the
 # validation sweep's settings.  The points span the seed's I_CS range at the

@@ -1,4 +1,4 @@
-"""What sets the impact strength sigma_p/sigma_c (seed 003): one change at a time.
+"""What sets the impact strength sigma_p/sigma_c (the impact paper): one change at a time.
 
 The size ladder's four points (``benchmarks/impact_ladder.yaml``) on its
 1000-sphere agglomerate, each run 6 ms after the release (the peak is over

@@ -1,4 +1,4 @@
-"""Run time against error of the raft scene (seed 002): time step, sampled strain, skin.
+"""Run time against error of the raft scene (the rafts paper): time step, sampled strain, skin.
 
 Two points of the default sweep (gdot = 1 and 2 / T0, realization 1, the
 same initial state for every variant), each variant run with the scene's

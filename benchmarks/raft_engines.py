@@ -1,4 +1,4 @@
-"""Raft scene (seed 002): both engines on the same run, inertia, YADE's time rescale.
+"""Raft scene (the rafts paper): both engines on the same run, inertia, YADE's time rescale.
 
 One point (gdot = 1/T0, the same initial state, strain 20 + 20 sampled) run
 

@@ -1,6 +1,6 @@
 """Scene decks on 1 and 2 MPI ranks: which processor grid splits the work, and what 2 ranks give.
 
-The impact deck (seed 003) at 8000 spheres and the erosion bed (seed 001) at
+The impact deck (the impact paper) at 8000 spheres and the erosion bed (the erosion paper) at
 the validation sweep's size run a short window of their main phase: the
 impact from contact with the plane (the agglomerate released just above it,
 where the deck spends its run time), the erosion from the start of the

@@ -1,4 +1,4 @@
-"""Run time against error of the shear-fragmentation scene (seed 000): time step, run length, skin.
+"""Run time against error of the shear-fragmentation scene (the shear-fragmentation paper): time step, run length, skin.
 
 The default sweep's CCA agglomerate (256 spheres), two points of the default
 sweep at the ends of its Fa range (a = 1 um, A = 1e-20 J, gdot = 2/s and

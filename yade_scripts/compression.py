@@ -1,4 +1,4 @@
-"""Compression of a bonded agglomerate between two plates (seed 004) on YADE's built-in engines.
+"""Compression of a bonded agglomerate between two plates (the BPM paper) on YADE's built-in engines.
 
 Headless::
 
@@ -22,7 +22,7 @@ docs/scenes/compression.md):
   ``unp = penetrationDepth`` (no initial force), ``cohesionDisablesFriction``;
   law ``Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True)``.
   YADE breaks a bond on its normal or shear force alone: moments never break
-  it (seed 004 adds |M| r_b / I to the stresses);
+  it (the BPM paper adds |M| r_b / I to the stresses);
 - contacts: YADE's linear CohFrict contact with
   ``kn = 2 E R1 R2/(R1 + R2)``, friction mu (LIGGGHTS: Hertz-Mindlin);
 - plates: two fixed boxes moving towards each other at speed/2 each

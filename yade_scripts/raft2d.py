@@ -1,4 +1,4 @@
-"""2D wet granular raft in a linear shear flow (seed 002) on YADE's built-in engines.
+"""2D wet granular raft in a linear shear flow (the rafts paper) on YADE's built-in engines.
 
 Headless::
 

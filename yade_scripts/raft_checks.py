@@ -1,4 +1,4 @@
-"""Checks of the raft mapping to YADE (seed 002), used by the test suite.
+"""Checks of the raft mapping to YADE (the rafts paper), used by the test suite.
 
     yade -n -x yade_scripts/raft_checks.py pair      # bridge force vs gap, rupture, re-forming
     yade -n -x yade_scripts/raft_checks.py relax     # one sphere relaxing to the shear flow

@@ -1,4 +1,4 @@
-"""Virtual microstructures of bonded agglomerates (seed 004 §1.1 and §2.1).
+"""Virtual microstructures of bonded agglomerates (the BPM paper §1.1 and §2.1).
 
 Two stages, as in the seed:
 
@@ -126,7 +126,7 @@ def bidisperse_radii(
 
 
 def mean_radius_eq10(mixing: float, r2: float) -> float:
-    """Seed 004 Eq. 10 for r1 = 2 r2: ``(8 - 6a)/(8 - 7a) r2``."""
+    """The BPM paper Eq. 10 for r1 = 2 r2: ``(8 - 6a)/(8 - 7a) r2``."""
     return (8.0 - 6.0 * mixing) / (8.0 - 7.0 * mixing) * r2
 
 
@@ -393,7 +393,7 @@ def force_biased_packing(
         iteration (< 1 damps the oscillation of jammed neighbours).
     overlap : float, optional
         Residual overlap (relative to the smaller radius) at which the
-        packing ends, as MUSEN's generator (seed 004 §1.1): the outer scale
+        packing ends, as MUSEN's generator (the BPM paper §1.1): the outer scale
         contracts over :data:`CONTACT_CONTRACTION_STEPS` iterations, so that
         the spheres jam, and the iteration stops as soon as the largest
         overlap is below ``overlap`` (``tol`` and ``contraction_steps`` are
@@ -513,7 +513,7 @@ def bond_network(
     seed: int = 1,
     l_max_over_r: float = 1.0,
 ) -> BondNetwork:
-    """Bonds after seed 004 §2.1 with the threshold l* of Eq. 2.
+    """Bonds after the BPM paper §2.1 with the threshold l* of Eq. 2.
 
     Parameters
     ----------
@@ -574,7 +574,7 @@ def threshold_bond_network(
     seed: int = 1,
     l_max_over_r: float = 1.0,
 ) -> BondNetwork:
-    """Bonds by a distance threshold, the rule of the seed's cylinders (seed 004 §1.1, §3).
+    """Bonds by a distance threshold, the rule of the seed's cylinders (the BPM paper §1.1, §3).
 
     A bond joins every pair whose surfaces are at most ``l`` apart ("a bond
     between two primary particles is generated if the distance between those

@@ -1,7 +1,7 @@
 """Closed forms of the liquid-bridge law ``richefeu/capillary/viscous``.
 
-An independent numpy implementation of the pair law of seed 001 (Eqs. 4-11)
-and seed 003 (Eqs. 4-10), used by the tests and by the analysis (e.g. to
+An independent numpy implementation of the pair law of the erosion paper (Eqs. 4-11)
+and the impact paper (Eqs. 4-10), used by the tests and by the analysis (e.g. to
 convert the seeds' ``d_rupt/d_min`` into the bridge volume the LIGGGHTS model
 takes).  SI units throughout; gaps are surface separations, negative when the
 spheres overlap.
@@ -23,7 +23,7 @@ def _check_theta(theta: float) -> None:
 
 
 def rupture_distance(vb: float, theta: float) -> float:
-    """Rupture distance ``d_rupt = (1 + theta/2) V_b^(1/3)`` (seed 001 Eq. 6).
+    """Rupture distance ``d_rupt = (1 + theta/2) V_b^(1/3)`` (the erosion paper Eq. 6).
 
     Parameters
     ----------
@@ -46,7 +46,7 @@ def rupture_distance(vb: float, theta: float) -> float:
 def bridge_volume_from_rupture(d_rupt: float, theta: float) -> float:
     """Invert Eq. 6: the bridge volume that gives the rupture distance ``d_rupt``.
 
-    The seeds quote the liquid content as ``d_rupt/d_min`` (seed 001: 0.075 to
+    The seeds quote the liquid content as ``d_rupt/d_min`` (the erosion paper: 0.075 to
     0.175); ``bridgeVolume = bridge_volume_from_rupture(ratio * d_min, theta)``.
 
     Parameters
@@ -68,7 +68,7 @@ def bridge_volume_from_rupture(d_rupt: float, theta: float) -> float:
 
 
 def decay_length(ri: ArrayLike, rj: ArrayLike, vb: float, c: float = DEFAULT_DECAY_PREFACTOR) -> np.ndarray:
-    """Decay length ``lambda = c r^(-1/2) (V_b/R')^(1/2)`` (seed 001 Eq. 7).
+    """Decay length ``lambda = c r^(-1/2) (V_b/R')^(1/2)`` (the erosion paper Eq. 7).
 
     ``R' = 2 Ri Rj/(Ri+Rj)`` is the harmonic mean radius and
     ``r = max(Ri/Rj, Rj/Ri)`` the size ratio.
@@ -103,14 +103,14 @@ def capillary_force(
 
 
 def lubrication_prefactor(ri: float, rj: float, eta: float) -> float:
-    """``c' = (3/2) pi R^2 eta`` with ``R^2 = Ri Rj`` (seed 001 Eq. 9)."""
+    """``c' = (3/2) pi R^2 eta`` with ``R^2 = Ri Rj`` (the erosion paper Eq. 9)."""
     return 1.5 * np.pi * ri * rj * eta
 
 
 def lubrication_force(
     gap: ArrayLike, vclose: ArrayLike, ri: float, rj: float, eta: float, delta0: float
 ) -> np.ndarray:
-    """Regularised lubrication force (seed 001 Eqs. 10-11), > 0 repulsive.
+    """Regularised lubrication force (the erosion paper Eqs. 10-11), > 0 repulsive.
 
     ``c' v_n / (gap + delta0)`` for gap > 0 and ``c' v_n / delta0`` otherwise;
     ``v_n > 0`` when the gap closes.

@@ -1,4 +1,4 @@
-"""Tunable cluster-cluster aggregation (CCA) of mono-sized spheres (seed 000).
+"""Tunable cluster-cluster aggregation (CCA) of mono-sized spheres (the shear-fragmentation paper).
 
 After the tunable algorithm of Filippov, Zurita and Rosner (J. Colloid
 Interface Sci. 229, 2000): an agglomerate of N spheres of radius ``a`` is

@@ -1,4 +1,4 @@
-"""Initial state of the 2D raft scene (seed 002): bidisperse disks placed at random.
+"""Initial state of the 2D raft scene (the rafts paper): bidisperse disks placed at random.
 
 Units of the seed: lengths in D (mean diameter, ``D = R_< + R_>``), forces
 in sigma D, times in T0 = mu D / sigma; the particles are spheres of mass

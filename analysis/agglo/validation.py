@@ -19,14 +19,14 @@ from .paths import repo_root
 OUTPUTS: dict[str, tuple[str, str | None, str]] = {
     "impact": ("impact", "impact/fit.csv", "figures/impact_master_curves.png"),
     "erosion": ("erosion", "erosion/fit.csv", "figures/erosion_master_curve.png"),
-    # seed 004 §3.3 (Fig. 11) and §3.2 (Fig. 10): tables written by collect() from the runs
+    # the BPM paper §3.3 (Fig. 11) and §3.2 (Fig. 10): tables written by collect() from the runs
     "compression_stiffness": ("compression", None, "figures/compression_breakage.png"),
     "compression_bonds": ("compression", None, "figures/compression_breakage.png"),
-    # seed 002: the paper's protocol (LIGGGHTS), its inertia arm and YADE beside LIGGGHTS
+    # the rafts paper: the paper's protocol (LIGGGHTS), its inertia arm and YADE beside LIGGGHTS
     "raft": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
     "raft_rho": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
     "raft_engines": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
-    # seed 000: contexts (a, A) at one Young's modulus, and the h0 ladder
+    # the shear-fragmentation paper: contexts (a, A) at one Young's modulus, and the h0 ladder
     "shear_fragmentation": (
         "shear_fragmentation",
         "shear_fragmentation/fit.csv",
@@ -65,7 +65,7 @@ def fit_markdown(fit: pd.DataFrame) -> str:
     return "\n".join([head, *rows])
 
 
-# readings of seed 003's sigma_p: column -> what it is
+# readings of the impact paper's sigma_p: column -> what it is
 IMPACT_READINGS: dict[str, str] = {
     "sigma_p": "Eq. 11 over the capillary bonds, five largest samples (the scene's sigma_p)",
     "sigma_p_all_pairs": "Eq. 11 over every interacting pair, five largest samples",
@@ -78,7 +78,7 @@ IMPACT_READINGS: dict[str, str] = {
 
 
 def impact_readings(runs: list[tuple[pd.Series, pd.DataFrame]], g: float = 9.81) -> pd.DataFrame:
-    """sigma_p/sigma_c of every impact run under each reading of seed 003 (``IMPACT_READINGS``).
+    """sigma_p/sigma_c of every impact run under each reading of the impact paper (``IMPACT_READINGS``).
 
     Parameters
     ----------
@@ -118,7 +118,7 @@ def impact_readings(runs: list[tuple[pd.Series, pd.DataFrame]], g: float = 9.81)
 
 
 def readings_fits(readings: pd.DataFrame) -> pd.DataFrame:
-    """The quadratic master curve of seed 003 (Eq. 14) fitted to each reading of sigma_p."""
+    """The quadratic master curve of the impact paper (Eq. 14) fitted to each reading of sigma_p."""
     from .analysis import fitting
 
     out = []
@@ -296,7 +296,7 @@ def shear_fragmentation_tables(results: Path, dest: Path, figure: str) -> list[P
 
 
 def compression_tables(name: str, summary: pd.DataFrame, dest: Path) -> list[Path]:
-    """The compression sweeps' tables: ``reproduction.csv``/``.md`` (seed 004 §3.3 against the runs,
+    """The compression sweeps' tables: ``reproduction.csv``/``.md`` (the BPM paper §3.3 against the runs,
     :func:`agglo.scenes.compression.reproduction_table`) for the stiffness sweep; ``means.csv`` (mean
     and SD over realizations per point) for both."""
     from .scenes import compression
@@ -354,13 +354,13 @@ def validate(scene: str, cores: int | None = None, dest: str | Path | None = Non
     return 0
 
 
-SEED_IMPACT_N = 31470  # spheres of seed 003's agglomerate
+SEED_IMPACT_N = 31470  # spheres of the impact paper's agglomerate
 # the ladder's observables as the tables and the figure name them
 LADDER_NAMES = {"sigma_p_over_sigma_c": "σ_p/σ_c", "D_stop_over_D0": "D_stop/D_0", "Z_lost": "Z_lost"}
 
 
 def impact_published(observable: str, i_cs: float) -> float:
-    """Seed 003's fitted curve of an observable at ``i_cs``: Eq. 14 for sigma_p/sigma_c, Eq. 15
+    """The impact paper's fitted curve of an observable at ``i_cs``: Eq. 14 for sigma_p/sigma_c, Eq. 15
     for D_stop/D_0; NaN for Z_lost (the seed shows it in Figs. 10 and 15 only)."""
     from .analysis import fitting
 
@@ -374,7 +374,7 @@ def impact_published(observable: str, i_cs: float) -> float:
 
 
 def impact_ladder_reproduction(ladder: pd.DataFrame, target_n: float = SEED_IMPACT_N) -> pd.DataFrame:
-    """The size ladder against seed 003: per point and observable, the largest run at its own
+    """The size ladder against the impact paper: per point and observable, the largest run at its own
     I_CS and the value carried to the seed's size (:func:`agglo.analysis.impact.size_ladder_extrapolation`)
     at the I_CS it has there, each with the published curve and the ratio."""
     from .analysis.impact import size_ladder_extrapolation
@@ -441,7 +441,7 @@ def impact_ladder_markdown(table: pd.DataFrame) -> str:
 
 def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float = SEED_IMPACT_N) -> Path:
     """Each observable of the size ladder against N (one colour per point), its fit carried to
-    ``target_n`` (the law of :data:`agglo.analysis.impact.LADDER_LAWS`), and seed 003's curves
+    ``target_n`` (the law of :data:`agglo.analysis.impact.LADDER_LAWS`), and the impact paper's curves
     at each run's I_CS (open markers, dashed) and at the seed's size (star)."""
     import matplotlib
 

@@ -24,7 +24,7 @@ void pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx
  * (x_i - x_j)/|x_i - x_j|); the tally of that same pair (which the pair
  * style makes right after the models, before the next pair) reads and
  * clears the mark: `compute contact/forces ... contacts bridged` counts the
- * pairs that carry a capillary bridge (seed 003 Eq. 11, the capillary
+ * pairs that carry a capillary bridge (the impact paper Eq. 11, the capillary
  * bonds), `force liquid` sums the bridge's force alone.  Three stores per
  * bridged pair. */
 extern int bridged_i, bridged_j;

@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    agglo: cohesion model constant/capillary for LIGGGHTS 3.8
 
-   The minimal capillary model of seed 002 (Herminghaus): a bridge forms
+   The minimal capillary model of the rafts paper (Herminghaus): a bridge forms
    when two wet particles touch and pulls them together with the constant
    force
      F = -2 pi sigma sqrt(Ri Rj)

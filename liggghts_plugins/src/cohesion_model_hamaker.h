@@ -2,7 +2,7 @@
    agglo: cohesion model hamaker for LIGGGHTS 3.8
 
    Van der Waals attraction of two spheres (Hamaker, sphere-sphere limit for
-   gaps small against the radii), seed 000; see docs/models/hamaker.md.
+   gaps small against the radii), the shear-fragmentation paper; see docs/models/hamaker.md.
 
    Pair i, j with radii Ri, Rj and surface gap d (negative when overlapping):
      h = max(d, h0)

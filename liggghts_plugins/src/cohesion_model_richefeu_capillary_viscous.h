@@ -111,7 +111,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
                               "model gets the plain contact only");
       return;
     }
-    // no liquid-vapour surface tension exceeds about 2.5 N/m (molten metals); seed 003 goes to 14.4
+    // no liquid-vapour surface tension exceeds about 2.5 N/m (molten metals); the impact paper goes to 14.4
     gamma_ = scalarProperty("surfaceTension", "gamma_s, liquid-vapour surface tension [N/m]", 0., 1e3, true, true,
                             "in [0, 1e3] N/m (no liquid exceeds about 2.5 N/m)");
     theta_ = scalarProperty("bridgeContactAngle", "theta, contact angle [rad]", 0., 0.5 * M_PI, true, false,

@@ -10,7 +10,7 @@
  * default), the spheres overlap (|x_i - x_j| < R_i + R_j; liquid bridges at
  * a distance are left out); `contacts all` counts every pair with a force;
  * `contacts bridged` the pairs that carry a capillary bridge of
- * richefeu/capillary/viscous (touching or not: seed 003 Eq. 11's capillary
+ * richefeu/capillary/viscous (touching or not: the impact paper Eq. 11's capillary
  * bonds).  `force liquid` takes, in place of the pair's whole force, the
  * normal force of its capillary bridge alone (capillary + lubrication of
  * richefeu/capillary/viscous; pairs without a bridge are left out);

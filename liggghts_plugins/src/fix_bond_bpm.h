@@ -1,6 +1,6 @@
 /* fix ID group bond/bpm file <bonds.txt> [out <file>] [every <N>]
  *
- * Bonded-particle model of seed 004 (Eqs. 3-6; see docs/models/bond_bpm.md):
+ * Bonded-particle model of the BPM paper (Eqs. 3-6; see docs/models/bond_bpm.md):
  * elastic cylindrical bonds between listed pairs of particles, with
  * breakage.  Per bond of radius r_b (A = pi r_b^2, I = pi r_b^4/4,
  * J = pi r_b^4/2), material m (E, nu, sigma_max, tau_max; G = E/(2(1+nu)))

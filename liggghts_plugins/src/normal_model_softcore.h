@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    agglo: normal model softcore for LIGGGHTS 3.8
 
-   Soft-core repulsion of seed 002 (Eq. 1), after Herminghaus' minimal
+   Soft-core repulsion of the rafts paper (Eq. 1), after Herminghaus' minimal
    model of wet rafts: for overlap delta = Ri + Rj - r > 0
      F_n = (3 A / 2) sqrt(delta)
    along the line of centres, no damping, no tangential stiffness (the
@@ -11,7 +11,7 @@
 
    Property (fix property/global):
      softcorePrefactor  A [N m^-1/2]  peratomtypepair, > 0
-   (seed 002: A = 100 sigma D^(1/2)).  See docs/models/softcore.md.
+   (the rafts paper: A = 100 sigma D^(1/2)).  See docs/models/softcore.md.
 ------------------------------------------------------------------------- */
 
 #ifdef NORMAL_MODEL

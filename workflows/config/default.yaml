@@ -1,5 +1,5 @@
 # Default sweep: the README's main job (a few minutes on 2 cores).
-# Scaled down from seed 003: 400 particles instead of 31,470, a 2.5x larger
+# Scaled down from the impact paper: 400 particles instead of 31,470, a 2.5x larger
 # time step (5e-8 s, a third of the tangential contact limit of the smallest
 # spheres: docs/scenes/impact.md "Time step"), until at rest (at most 20 ms),
 # v0 chosen so that the points lie in the seed's I_CS range.
@@ -38,12 +38,12 @@ scenes:
       eta: [0.01, 1.0]
       # I_CS = (v_i/D_0) <d> (rho <d>/gamma_s)^(1/2) falls as the agglomerate
       # grows: on these 400 spheres (D_0 = 7.6 mm) v0 0.4 and 1 m/s put the
-      # points at I_CS 0.018-0.15, inside the range seed 003's parameters span
+      # points at I_CS 0.018-0.15, inside the range the impact paper's parameters span
       # on its 31,470 spheres (0.010-0.18; docs/validation/impact.md); its own
       # v0 of 1-5 m/s would give 0.04-0.8 here
       v0: [0.4, 1.0]
   erosion:
-    # Scaled down from seed 001: ~600 bed particles instead of 20,000,
+    # Scaled down from the erosion paper: ~600 bed particles instead of 20,000,
     # agglomerates of 60 instead of 300, soft contacts (k_n = 1e3 N/m, still
     # k_n/(sigma_p d) = 1e4) and a 0.4 s shear; see docs/scenes/erosion.md.
     bed:
@@ -74,7 +74,7 @@ scenes:
       gamma: [0.036, 0.072, 0.288]
       shear_velocity: [0.1, 0.3, 0.6]
   shear_fragmentation:
-    # Scaled down from seed 000 (see docs/scenes/shear_fragmentation.md):
+    # Scaled down from the shear-fragmentation paper (see docs/scenes/shear_fragmentation.md):
     # 256 spheres, h0 = 40 nm instead of ~0.4 nm (a/h0 = 25-50) and soft
     # contacts of one Young's modulus for every run (355.47 Pa: overlap 2 %
     # of a under F_max at a = 1 um, A = 1e-20 J), so that a run to the
@@ -101,7 +101,7 @@ scenes:
       hamaker: [1.0e-20, 4.0e-20]
       Fa: [0.07, 0.2, 0.6]
   raft:
-    # Shortened from seed 002 (see docs/scenes/raft.md): strain 20 + 20
+    # Shortened from the rafts paper (see docs/scenes/raft.md): strain 20 + 20
     # sampled instead of 100 + 100, one realization instead of 20, three
     # shear rates; both engines from the same initial state; rho_p = 1 and
     # dt = 2e-3 T0 as the validation sweep (docs/validation/raft.md).
@@ -118,7 +118,7 @@ scenes:
       gdot: [0.5, 1.0, 2.0]
       realization: [1]
   compression:
-    # Scaled down from seed 004 (see docs/scenes/compression.md): a sphere of
+    # Scaled down from the BPM paper (see docs/scenes/compression.md): a sphere of
     # 1.6 mm with 144 equal particles (r = 0.25 mm) instead of the
     # 7200-particle cylinder, generated as the seed's (spheres in contact,
     # the distance-threshold bonds at its 4.02 bonds per particle, elastic

@@ -1,4 +1,4 @@
-# Seed 004 §3.2 at its scale: cylinders of radius 10 mm and height 20 mm of
+# The BPM paper §3.2 at its scale: cylinders of radius 10 mm and height 20 mm of
 # spheres with r = 0.5 mm at the seed's packing density 0.63, cut from a
 # periodic force-biased packing (a walled packing tops out near 0.62, see
 # docs/models/bond_bpm.md): about 7570 spheres and 26 800 bonds of

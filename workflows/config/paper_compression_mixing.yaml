@@ -1,4 +1,4 @@
-# Seed 004 §2 at its scale: spherical agglomerates of radius 4 mm from
+# The BPM paper §2 at its scale: spherical agglomerates of radius 4 mm from
 # particles of r1 = 0.5 mm and r2 = 0.25 mm, binder fraction 0.1, k_b = 0.4,
 # the mixing ratio a (volume fraction of r1) swept over [0, 1], several
 # realizations; both engines.  Hundreds to ~2500 particles per agglomerate.

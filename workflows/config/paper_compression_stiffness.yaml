@@ -1,4 +1,4 @@
-# Seed 004 §3.3 at its scale: the cylinder of paper_compression_cylinder.yaml
+# The BPM paper §3.3 at its scale: the cylinder of paper_compression_cylinder.yaml
 # (radius 10 mm, height 20 mm, r = 0.5 mm, packing density 0.63, cut from a
 # periodic packing) with one bond material M_D and particles M_A of 25 GPa;
 # the bond modulus E_D swept from 0.2 to 80 MPa (K_DA,E = E_D/E_A from 8e-6

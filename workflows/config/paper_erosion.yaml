@@ -1,4 +1,4 @@
-# Seed 001 at full scale, for a cluster (see docs/workflow.md and
+# The erosion paper at full scale, for a cluster (see docs/workflow.md and
 # docs/scenes/erosion.md): Table 1 of the paper (d_min = 800 um, rho = 2600,
 # ~20,000 particles, mu = 0.3, k_n = 1e6 N/m, k_t = 8e5 N/m, gamma_n =
 # gamma_t = 0.8 N s/m, dt = 7e-7 s, theta = 0), two agglomerates of 300,

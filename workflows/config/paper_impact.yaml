@@ -1,7 +1,7 @@
-# Seed 003 at full scale, for a cluster (see docs/workflow.md): 31,470
+# The impact paper at full scale, for a cluster (see docs/workflow.md): 31,470
 # particles, dt = 2e-8 s, gamma_s in [1, 14.4] N/m, eta in [1, 3000] mPa s,
 # v0 in [1, 5] m/s (the paper ran 234 combinations).  The paper gives no
-# liquid volume; d_rupt/d_min = 0.1 is an assumption (middle of seed 001).
+# liquid volume; d_rupt/d_min = 0.1 is an assumption (middle of the erosion paper).
 results: results-paper
 engine:
   mpi_ranks: 16

@@ -1,4 +1,4 @@
-# Seed 002 at the paper's protocol, for a cluster (SLURM profile, see
+# The rafts paper at the paper's protocol, for a cluster (SLURM profile, see
 # docs/workflow.md): 1304 particles at area fraction 0.16 in L = 80 D, strain
 # 100 + 100 sampled (20 samples), 20 realizations per shear rate, both
 # engines.  Cost per run on one core: LIGGGHTS ~2900 steps/s, YADE ~1250

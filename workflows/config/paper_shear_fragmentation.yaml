@@ -1,4 +1,4 @@
-# Seed 000 at (nearly) its own scale, for a cluster (SLURM profile, see
+# The shear-fragmentation paper at (nearly) its own scale, for a cluster (SLURM profile, see
 # docs/workflow.md): 1000-sphere CCA agglomerates, h0 = 0.4 nm, stiffer
 # contacts (overlap 0.2 % of a under F_max), the hydrodynamic context
 # (gdot, eta), the chemical context (A) and the particle size a swept.

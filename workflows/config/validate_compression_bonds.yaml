@@ -1,4 +1,4 @@
-# Validation sweep of the compression scene against seed 004 §3.2 (Fig. 10),
+# Validation sweep of the compression scene against the BPM paper §3.2 (Fig. 10),
 # docs/validation/compression.md: the cylinder of validate_compression_
 # stiffness.yaml with particles M_A of 2.5 GPa (Table 1, the modulus it lists)
 # and two bond materials at random: M_C (E_C = 20 MPa) and M_D, the fraction

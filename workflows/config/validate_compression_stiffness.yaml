@@ -1,4 +1,4 @@
-# Validation sweep of the compression scene against seed 004 §3.3 (Fig. 11,
+# Validation sweep of the compression scene against the BPM paper §3.3 (Fig. 11,
 # Eqs. 13-14), docs/validation/compression.md: the seed's cylinder at its own
 # scale.  Radius 10 mm, height 20 mm, particles of r = 0.5 mm (M_A: 25 GPa as
 # §3.3 states, nu 0.2, 2500 kg/m^3, friction 0.3), packed inside the cylinder

@@ -1,4 +1,4 @@
-# Validation sweep of the erosion scene (seed 001), docs/validation/erosion.md:
+# Validation sweep of the erosion scene (the erosion paper), docs/validation/erosion.md:
 # as close to the paper as about half an hour on 2 cores allows.  A bed of
 # ~1700 particles (the paper: 20,000), agglomerates of 150 (300), 1.2 s of
 # shear (strain 10-50) at the converged time step (2.5e-6 s,

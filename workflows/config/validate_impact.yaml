@@ -1,4 +1,4 @@
-# Validation sweep of the impact scene (seed 003), docs/validation/impact.md:
+# Validation sweep of the impact scene (the impact paper), docs/validation/impact.md:
 # as close to the paper as about an hour on 2 cores allows.  1000 particles
 # (the paper: 31,470), the paper's time-step scale (5e-8 s; the seed's 2e-8 s
 # differs from it by < 1 % in sigma_p and 4 % in Z_lost at 600 particles,

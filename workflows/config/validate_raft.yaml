@@ -1,4 +1,4 @@
-# Validation sweep of the raft scene (seed 002), docs/validation/raft.md: the
+# Validation sweep of the raft scene (the rafts paper), docs/validation/raft.md: the
 # paper's protocol (its §2.2: T_s = 200/gdot, sampled over [0.5 T_s, T_s], 20
 # samples a run) on the paper's 1304 particles at area fraction 0.16, with
 # 5 realizations per shear rate (the paper: 20) and 6 shear rates

@@ -1,4 +1,4 @@
-# Validation sweep of the shear-fragmentation scene (seed 000),
+# Validation sweep of the shear-fragmentation scene (the shear-fragmentation paper),
 # docs/validation/shear_fragmentation.md: its claim that the exponents of the
 # Fa power laws do not depend on the particle size a or the chemical context
 # (A, h0), tested with a contact stiffness that does not scale with the

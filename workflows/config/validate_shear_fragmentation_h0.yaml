@@ -1,6 +1,6 @@
 # The h0 ladder of the shear-fragmentation validation
 # (docs/validation/shear_fragmentation.md): the scene runs at h0 = 40 nm
-# (a/h0 = 25) where seed 000 has ~0.4 nm; here a/h0 = 25, 79, 250 at one
+# (a/h0 = 25) where the shear-fragmentation paper has ~0.4 nm; here a/h0 = 25, 79, 250 at one
 # Fa (0.2), a = 1 um, A = 1e-20 J, 3 CCA realizations.  A fixed Young's
 # modulus cannot serve the ladder (F_max grows as h0^-2: 355 Pa would press
 # the spheres 43 % of a into each other at a/h0 = 250), so each rung keeps the

@@ -1,4 +1,4 @@
-# Seed 004: bonded agglomerates compressed between plates, LIGGGHTS and YADE.
+# The BPM paper: bonded agglomerates compressed between plates, LIGGGHTS and YADE.
 
 if scene_enabled("compression"):
     COMPRESSION = SCENES["compression"]

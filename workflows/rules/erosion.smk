@@ -1,4 +1,4 @@
-# Seed 001: wet agglomerates eroded in a sheared dry bed; the I_m master curve.
+# The erosion paper: wet agglomerates eroded in a sheared dry bed; the I_m master curve.
 
 if scene_enabled("erosion"):
     EROSION = SCENES["erosion"]

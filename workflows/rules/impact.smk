@@ -1,4 +1,4 @@
-# Seed 003: wet agglomerate impacting a plane; the I_CS master curves.
+# The impact paper: wet agglomerate impacting a plane; the I_CS master curves.
 
 if scene_enabled("impact"):
     IMPACT = SCENES["impact"]

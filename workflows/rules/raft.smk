@@ -1,4 +1,4 @@
-# Seed 002: 2D wet granular rafts in linear shear flow, in LIGGGHTS and YADE;
+# The rafts paper: 2D wet granular rafts in linear shear flow, in LIGGGHTS and YADE;
 # cluster statistics and the N_c ~ gdot^-beta law.
 
 if scene_enabled("raft"):

@@ -1,4 +1,4 @@
-# Seed 000: fractal agglomerates breaking in simple shear; the Fa master curves.
+# The shear-fragmentation paper: fractal agglomerates breaking in simple shear; the Fa master curves.
 
 if scene_enabled("shear_fragmentation"):
     SHEARFRAG = SCENES["shear_fragmentation"]

@@ -1,4 +1,4 @@
-"""Snakemake script: force-displacement curves and breakage quantities of seed 004."""
+"""Snakemake script: force-displacement curves and breakage quantities of the BPM paper."""
 
 # agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
 from agglo.scenes.compression import figures

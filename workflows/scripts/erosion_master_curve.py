@@ -1,4 +1,4 @@
-"""Snakemake script: the I_m master curve of seed 001 with the collapse fit."""
+"""Snakemake script: the I_m master curve of the erosion paper with the collapse fit."""
 
 # agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
 from agglo.scenes.erosion import master_curve

@@ -1,4 +1,4 @@
-"""Snakemake script: the I_CS master curves of seed 003 with fits."""
+"""Snakemake script: the I_CS master curves of the impact paper with fits."""
 
 # agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
 from agglo.scenes.impact import master_curves

@@ -1,4 +1,4 @@
-"""Snakemake script: P(N), its collapse, N vs R_g and N_c vs gdot of seed 002, both engines."""
+"""Snakemake script: P(N), its collapse, N vs R_g and N_c vs gdot of the rafts paper, both engines."""
 
 # agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
 from agglo.scenes.raft import master_curves

@@ -1,4 +1,4 @@
-"""Snakemake script: the Fa master curves of seed 000 with power-law fits."""
+"""Snakemake script: the Fa master curves of the shear-fragmentation paper with power-law fits."""
 
 # agglo is importable: the Snakefile puts analysis/ on PYTHONPATH
 from agglo.scenes.shear_fragmentation import master_curves

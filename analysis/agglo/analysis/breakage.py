@@ -1,4 +1,4 @@
-"""Breakage of a bonded agglomerate under compression (seed 004), engine-independent.
+"""Breakage of a bonded agglomerate under compression (the BPM paper), engine-independent.
 
 Input: a force-displacement table (``displacement`` of the top plate [m]
 into the agglomerate, ``force`` on it [N], optionally ``broken`` bonds) and

@@ -1,4 +1,4 @@
-"""Clusters of 2D rafts in a sheared periodic (Lees-Edwards) box (seed 002).
+"""Clusters of 2D rafts in a sheared periodic (Lees-Edwards) box (the rafts paper).
 
 Engine-independent: positions come as arrays or DataFrames (columns ``x y``
 and, where needed, ``radius``), bonds as arrays of index pairs; every
@@ -11,7 +11,7 @@ of that lattice; clusters are unwrapped by walking their bonds, so a
 cluster that crosses the boundary has its true shape, and a cluster that
 wraps onto itself (percolates) is flagged.
 
-Definitions (seed 002)
+Definitions (the rafts paper)
 ----------------------
 gyration tensor (Eq. 5)
     ``M = <r r> - <r><r>`` over the cluster's unwrapped centres;
@@ -156,14 +156,14 @@ def unwrap_clusters(
 
 
 def radius_of_gyration_2d(points: ArrayLike) -> float:
-    """``(tr M)^(1/2)`` of seed 002 Eqs. 5-6 for unwrapped centres (n, 2)."""
+    """``(tr M)^(1/2)`` of the rafts paper Eqs. 5-6 for unwrapped centres (n, 2)."""
     p = np.asarray(points, dtype=float)
     c = p - p.mean(axis=0)
     return math.sqrt(float(np.mean(np.sum(c * c, axis=1))))
 
 
 def cluster_table(positions: ArrayLike, bonds: ArrayLike, box: float, shift: float = 0.0) -> pd.DataFrame:
-    """Size, R_g and anisotropy of every cluster (seed 002 Eqs. 5-6).
+    """Size, R_g and anisotropy of every cluster (the rafts paper Eqs. 5-6).
 
     Returns
     -------

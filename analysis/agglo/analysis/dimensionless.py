@@ -13,38 +13,38 @@ from numpy.typing import ArrayLike
 
 
 def inertial_number(gdot: ArrayLike, d: ArrayLike, rho: ArrayLike, sigma_p: ArrayLike) -> np.ndarray:
-    """Inertial number ``I = gdot <d> sqrt(rho / sigma_p)`` (seed 001 Eq. 12)."""
+    """Inertial number ``I = gdot <d> sqrt(rho / sigma_p)`` (the erosion paper Eq. 12)."""
     return np.asarray(gdot) * np.asarray(d) * np.sqrt(np.asarray(rho) / np.asarray(sigma_p))
 
 
 def stokes_number(rho: ArrayLike, gdot: ArrayLike, d: ArrayLike, eta: ArrayLike) -> np.ndarray:
-    """Stokes number ``St = rho gdot <d>^2 / eta`` (seed 001 Eq. 13, seed 003 Sect. 4)."""
+    """Stokes number ``St = rho gdot <d>^2 / eta`` (the erosion paper Eq. 13, the impact paper Sect. 4)."""
     return np.asarray(rho) * np.asarray(gdot) * np.asarray(d) ** 2 / np.asarray(eta)
 
 
 def cohesion_index(gamma: ArrayLike, theta: ArrayLike, sigma_p: ArrayLike, d: ArrayLike) -> np.ndarray:
-    """Cohesion index ``xi = pi gamma cos(theta) / (sigma_p <d>)`` (seed 001 Eq. 8)."""
+    """Cohesion index ``xi = pi gamma cos(theta) / (sigma_p <d>)`` (the erosion paper Eq. 8)."""
     return np.pi * np.asarray(gamma) * np.cos(theta) / (np.asarray(sigma_p) * np.asarray(d))
 
 
 def confining_stress(xi: ArrayLike, gamma: ArrayLike, d: ArrayLike, theta: ArrayLike = 0.0) -> np.ndarray:
     """The confining stress that gives cohesion index ``xi`` at surface tension ``gamma``: Eq. 8
-    of seed 001 solved for ``sigma_p = pi gamma cos(theta) / (xi <d>)``."""
+    of the erosion paper solved for ``sigma_p = pi gamma cos(theta) / (xi <d>)``."""
     return np.pi * np.asarray(gamma) * np.cos(theta) / (np.asarray(xi) * np.asarray(d))
 
 
 def capillary_number(eta: ArrayLike, gdot: ArrayLike, d: ArrayLike, gamma: ArrayLike) -> np.ndarray:
-    """Capillary number ``Ca = eta gdot <d> / gamma`` (seed 003 Sect. 4)."""
+    """Capillary number ``Ca = eta gdot <d> / gamma`` (the impact paper Sect. 4)."""
     return np.asarray(eta) * np.asarray(gdot) * np.asarray(d) / np.asarray(gamma)
 
 
 def modified_inertial_number(i: ArrayLike, st: ArrayLike, xi: ArrayLike, beta: float) -> np.ndarray:
-    """Erosion control parameter ``I_m = I^(1/4) / ((1 + beta/St) xi)`` (seed 001)."""
+    """Erosion control parameter ``I_m = I^(1/4) / ((1 + beta/St) xi)`` (the erosion paper)."""
     return np.asarray(i) ** 0.25 / ((1.0 + beta / np.asarray(st)) * np.asarray(xi))
 
 
 def capillary_stokes_number(ca: ArrayLike, st: ArrayLike) -> np.ndarray:
-    """Capillary-Stokes inertial number ``I_CS = (Ca St)^(1/2)`` (seed 003 Eq. 13).
+    """Capillary-Stokes inertial number ``I_CS = (Ca St)^(1/2)`` (the impact paper Eq. 13).
 
     Note ``Ca St = rho <d>^3 gdot^2 / gamma``: the viscosity cancels.
     """
@@ -52,7 +52,7 @@ def capillary_stokes_number(ca: ArrayLike, st: ArrayLike) -> np.ndarray:
 
 
 def fragmentation_number(eta: ArrayLike, a: ArrayLike, gdot: ArrayLike, f_max: ArrayLike) -> np.ndarray:
-    """Fragmentation number ``Fa = 6 pi eta a^2 gdot / F_max`` (seed 000).
+    """Fragmentation number ``Fa = 6 pi eta a^2 gdot / F_max`` (the shear-fragmentation paper).
 
     ``a``: primary-particle radius [m]; ``F_max = A a / (12 h0^2)`` [N].
     """
@@ -60,5 +60,5 @@ def fragmentation_number(eta: ArrayLike, a: ArrayLike, gdot: ArrayLike, f_max: A
 
 
 def cohesive_stress(gamma: ArrayLike, d: ArrayLike) -> np.ndarray:
-    """Cohesive stress ``sigma_c = gamma / <d>`` used by seed 003 to scale sigma_p."""
+    """Cohesive stress ``sigma_c = gamma / <d>`` used by the impact paper to scale sigma_p."""
     return np.asarray(gamma) / np.asarray(d)

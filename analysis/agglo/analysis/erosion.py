@@ -1,4 +1,4 @@
-"""Observables of the erosion scene (seed 001)."""
+"""Observables of the erosion scene (the erosion paper)."""
 
 from __future__ import annotations
 
@@ -50,7 +50,7 @@ def eroded(active: np.ndarray | pd.Series, lost: np.ndarray | pd.Series) -> np.n
 
 
 def cumulative_erosion(snapshots: pd.DataFrame, wet_types: dict[str, int]) -> pd.DataFrame:
-    """C_e(t) = N_eroded / N_w per agglomerate (seed 001 Eq. 14) from snapshots.
+    """C_e(t) = N_eroded / N_w per agglomerate (the erosion paper Eq. 14) from snapshots.
 
     Parameters
     ----------
@@ -94,7 +94,7 @@ def erosion_rate(
     c_max: float = 1.0,
     reading: str = "fit",
 ) -> tuple[float, float]:
-    """Erosion rate K_e = dC_e/dt (seed 001 Eq. 15, "the average slope" of C_e(t)) after ``t_start``.
+    """Erosion rate K_e = dC_e/dt (the erosion paper Eq. 15, "the average slope" of C_e(t)) after ``t_start``.
 
     Only samples with ``C_e <= c_max`` count, so that an agglomerate that is
     nearly used up does not flatten the slope.
@@ -215,7 +215,7 @@ def summarize(
 ) -> pd.DataFrame:
     """One-row summary of an erosion run.
 
-    Columns: ``K_e`` (the erosion rate of agglomerate ``primary``, seed 001's
+    Columns: ``K_e`` (the erosion rate of agglomerate ``primary``, the erosion paper's
     "wet agglomerate A" of Eq. 17 and Figs. 7-13), ``K_e_<name>`` of each,
     ``K_e_mean`` (their mean) and ``K_e_over_gdot_<name>``;
     ``K_e_secant`` (Eq. 15's Delta C_e / Delta t over the same window) and
@@ -232,7 +232,7 @@ def summarize(
     ``fn_dry``, ``ft_dry``: the mean normal and tangential force of the dry
     bed's contacts (compute contact/forces, same force pass) and
     ``fn_dry_star``, ``ft_dry_star``: the same over ``d_mean**2 * sigma_p``
-    (seed 001 Fig. 3), and ``n_contacts_dry`` their number, time averaged
+    (the erosion paper Fig. 3), and ``n_contacts_dry`` their number, time averaged
     over the steady part.  The steady flow is taken as
     the part after ``steady_fraction`` of the run; the erosion rate uses it
     up to ``C_e = 0.6`` (before the agglomerate is used up), or, for an

@@ -34,24 +34,24 @@ def power_law(x: ArrayLike, a: float, alpha: float) -> np.ndarray:
 
 
 def cutoff_power_law(x: ArrayLike, a: float, x0: float, alpha: float) -> np.ndarray:
-    """``A (x^alpha - x0^alpha)`` (seed 001 erosion master curve)."""
+    """``A (x^alpha - x0^alpha)`` (the erosion paper erosion master curve)."""
     x = np.asarray(x, dtype=float)
     return a * (x**alpha - x0**alpha)
 
 
 def quadratic(x: ArrayLike, a: float, b: float, c: float) -> np.ndarray:
-    """``a x^2 + b x + c`` (seed 003 Eq. 14, sigma_p/sigma_c against I_CS)."""
+    """``a x^2 + b x + c`` (the impact paper Eq. 14, sigma_p/sigma_c against I_CS)."""
     x = np.asarray(x, dtype=float)
     return a * x**2 + b * x + c
 
 
 def inverse_power(x: ArrayLike, d: float, n: float) -> np.ndarray:
-    """``1 / (1 + d x^n)`` (seed 003, D_stop/D_0 against I_CS)."""
+    """``1 / (1 + d x^n)`` (the impact paper, D_stop/D_0 against I_CS)."""
     return 1.0 / (1.0 + d * np.asarray(x, dtype=float) ** n)
 
 
 def exponential_tail(x: ArrayLike, a: float, xc: float) -> np.ndarray:
-    """``A exp(-x / x_c)`` (seed 002 cluster sizes, ``P(N) ~ exp(-N/N_c)``)."""
+    """``A exp(-x / x_c)`` (the rafts paper cluster sizes, ``P(N) ~ exp(-N/N_c)``)."""
     return a * np.exp(-np.asarray(x, dtype=float) / xc)
 
 
@@ -125,7 +125,7 @@ def fit_cutoff_power_law(
 
 
 def fit_quadratic(x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None) -> pd.DataFrame:
-    """Fit ``y = a x^2 + b x + c`` (seed 003 Eq. 14: ``a_s``, ``b_s``, ``c_s``)."""
+    """Fit ``y = a x^2 + b x + c`` (the impact paper Eq. 14: ``a_s``, ``b_s``, ``c_s``)."""
     c2, c1, c0 = np.polyfit(np.asarray(x, float), np.asarray(y, float), 2)
     return _fit(quadratic, ["a", "b", "c"], x, y, [c2, c1, c0], sigma)
 
@@ -133,7 +133,7 @@ def fit_quadratic(x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None) ->
 def fit_inverse_power(
     x: ArrayLike, y: ArrayLike, sigma: ArrayLike | None = None, p0: Sequence[float] = (50.0, 1.5)
 ) -> pd.DataFrame:
-    """Fit ``y = 1/(1 + d x^n)`` (seed 003 deposit height: ``d``, ``n_d``)."""
+    """Fit ``y = 1/(1 + d x^n)`` (the impact paper deposit height: ``d``, ``n_d``)."""
     return _fit(inverse_power, ["d", "n"], x, y, p0, sigma, bounds=([0, 0.05], [np.inf, 10]))
 
 
@@ -165,7 +165,7 @@ def fit_im_collapse(
     p0: Sequence[float] = (0.003, 0.05, 0.05, 1.5),
     beta: float | None = None,
 ) -> pd.DataFrame:
-    """Seed 001 collapse: find ``beta`` in I_m together with ``A``, ``I_0``, ``alpha_e``.
+    """The erosion paper collapse: find ``beta`` in I_m together with ``A``, ``I_0``, ``alpha_e``.
 
     Parameters
     ----------

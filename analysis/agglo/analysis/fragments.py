@@ -1,4 +1,4 @@
-"""Fragments of a broken agglomerate and the fragmentation number (seed 000).
+"""Fragments of a broken agglomerate and the fragmentation number (the shear-fragmentation paper).
 
 Engine-independent: every function takes particle tables (columns ``x y z``
 and ``radius``, optionally ``step``) or arrays and returns DataFrames.
@@ -49,7 +49,7 @@ def max_vdw_force(hamaker: ArrayLike, radius: ArrayLike, h0: ArrayLike) -> np.nd
 def fragmentation_number(
     eta: ArrayLike, gdot: ArrayLike, radius: ArrayLike, hamaker: ArrayLike, h0: ArrayLike
 ) -> np.ndarray:
-    """``Fa = 6 pi eta a^2 gdot / F_max`` (seed 000).
+    """``Fa = 6 pi eta a^2 gdot / F_max`` (the shear-fragmentation paper).
 
     Parameters
     ----------

@@ -1,4 +1,4 @@
-"""Observables of the impact scene (seed 003).
+"""Observables of the impact scene (the impact paper).
 
 Inputs are the tables the impact deck writes, read with :func:`read_timeseries`
 and :func:`read_pairs`, or any DataFrames with the same columns.
@@ -55,7 +55,7 @@ def read_timeseries(path: str | Path) -> pd.DataFrame:
 
 
 def sigma_zz_series(series: pd.DataFrame, volume: float, pairs: str = "bonds") -> pd.DataFrame:
-    """Vertical stress of the pair network (seed 003 Eq. 11) from the integrated forces.
+    """Vertical stress of the pair network (the impact paper Eq. 11) from the integrated forces.
 
     ``sigma_zz = W_zz / V_a`` with ``W_zz = sum_k l_z^k f_z^k`` tallied by
     LIGGGHTS in the force pass that moves the particles (``compute
@@ -125,7 +125,7 @@ def read_pairs(path: str | Path) -> pd.DataFrame:
 
 
 def sigma_zz(pairs: pd.DataFrame, volume: float) -> pd.DataFrame:
-    """Vertical stress of the pair network (seed 003 Eq. 11).
+    """Vertical stress of the pair network (the impact paper Eq. 11).
 
     ``sigma_zz = (1/V_a) sum_k f_z^k l_z^k`` with ``l_z = z_i - z_j`` the
     branch vector from j to i and ``f_z`` the force on i; positive in
@@ -233,7 +233,7 @@ def deposit_height(snapshot: pd.DataFrame, pairs: pd.DataFrame | None = None) ->
 
 
 def peak_strength(stress: pd.DataFrame, npoints: int = 5, reading: str = "largest") -> tuple[float, float]:
-    """Peak strength sigma_p, seed 003's "average value of five data points closest to the peak value".
+    """Peak strength sigma_p, the impact paper's "average value of five data points closest to the peak value".
 
     Parameters
     ----------
@@ -319,7 +319,7 @@ def summarize(
     sigma_p_compressive height_at_peak_over_H0 gdot
     Ca St I_CS``.  ``Z_lost`` counts the bridges lost since the drop
     started, per particle (each lost bridge counts for both particles, as a
-    lost coordination); ``gdot = v_i / D0``.  ``sigma_p`` is seed 003's
+    lost coordination); ``gdot = v_i / D0``.  ``sigma_p`` is the impact paper's
     reading: Eq. 11 over the capillary bonds present at each sample (``W_zz_bonds``),
     the mean of the five largest samples; ``N_b_peak`` the bonds at the
     largest; ``sigma_p_all_pairs`` the same over every interacting pair and
@@ -439,7 +439,7 @@ def size_ladder_extrapolation(
     ladder : pandas.DataFrame
         One row per run: ``n``, the ``point`` columns, ``I_CS`` and the ``observables``.
     target_n : float
-        Particles of the agglomerate to carry the values to (seed 003: 31,470).
+        Particles of the agglomerate to carry the values to (the impact paper: 31,470).
     observables : tuple of str
         Columns to carry.
     point : tuple of str

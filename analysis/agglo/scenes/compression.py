@@ -1,4 +1,4 @@
-"""Compression of a bonded agglomerate between two plates (seed 004), LIGGGHTS.
+"""Compression of a bonded agglomerate between two plates (the BPM paper), LIGGGHTS.
 
 The run/observe/summarise shape of the other scenes: :func:`generate_agglomerate`
 (:mod:`agglo.bpm`), :func:`run_point` (one run of
@@ -460,7 +460,7 @@ QUANTITIES = (
 def seed_reference(axis: str, quantity: str) -> tuple[Any, str] | None:
     """The seed's published relation for a (sweep axis, quantity) panel, or None.
 
-    Seed 004 §3 (cylinder of 10 mm x 20 mm, 7200 spheres of 0.5 mm):
+    The BPM paper §3 (cylinder of 10 mm x 20 mm, 7200 spheres of 0.5 mm):
     Eq. 13 ``K = 15.721 E_D^0.729`` and Eq. 14 ``eps = 2078.5 E_D^-0.789``
     (printed with exponent +0.789, which would make the strain grow with E_D
     against the text and Fig. 11; the sign is read as negative), both for E_D
@@ -485,7 +485,7 @@ SEED_CYLINDER = {
     "breakage_displacement_fig12": 450e-6,  # §3.3, Fig. 12, E_D = 20 MPa [m]
     "height": 20e-3,  # §3.1 [m]
 }
-"""Numbers of seed 004's cylinder that :func:`reproduction_table` compares with."""
+"""Numbers of the BPM paper's cylinder that :func:`reproduction_table` compares with."""
 
 
 def _log_power_fit(x: np.ndarray, y: np.ndarray, groups: np.ndarray) -> tuple[float, float, float]:
@@ -504,7 +504,7 @@ def _log_power_fit(x: np.ndarray, y: np.ndarray, groups: np.ndarray) -> tuple[fl
 
 
 def reproduction_table(table: pd.DataFrame, at: float = 2.0e7) -> pd.DataFrame:
-    """Seed 004 §3.3 reproduced: the measured quantities next to the seed's, with their ratio.
+    """The BPM paper §3.3 reproduced: the measured quantities next to the seed's, with their ratio.
 
     Parameters
     ----------

@@ -1,4 +1,4 @@
-"""Erosion scene (seed 001): sheared dry bed with embedded wet agglomerates."""
+"""Erosion scene (the erosion paper): sheared dry bed with embedded wet agglomerates."""
 
 from __future__ import annotations
 
@@ -23,7 +23,7 @@ from ..paths import repo_root
 from . import require_positive
 from ..workflow import atomic_write_csv, atomic_write_json, point_label, scene_defaults
 
-WALL_RATIO = 2.23  # wall sphere diameter / d_min (seed 001)
+WALL_RATIO = 2.23  # wall sphere diameter / d_min (the erosion paper)
 TYPE_DRY, TYPE_A, TYPE_B, TYPE_WALL = 1, 2, 3, 4
 # defaults: workflows/config/schema.yaml (scenes.erosion.bed), the one place they are written
 BED_DEFAULTS: dict[str, Any] = scene_defaults("erosion", "bed")
@@ -403,7 +403,7 @@ def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> 
 
 
 def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd.DataFrame:
-    """The I_m collapse of seed 001: K_e/gdot against I_m, with the fitted and the published curve."""
+    """The I_m collapse of the erosion paper: K_e/gdot against I_m, with the fitted and the published curve."""
     from ..analysis.dimensionless import modified_inertial_number
     from ..analysis.figures import master_curve_panel, new_figure
 
@@ -470,7 +470,7 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
         ylabel=r"$K_e$ [1/s]",
     )
     if contacts:
-        # seed 001 Fig. 3: the dry bed's mean contact forces over <d>^2 sigma_p against I,
+        # the erosion paper Fig. 3: the dry bed's mean contact forces over <d>^2 sigma_p against I,
         # one line per cohesion index
         table["ξ"] = table["xi"].round(2)
         for ax, col, label in (

@@ -1,4 +1,4 @@
-"""Impact scene (seed 003): agglomerate generation, one run, master curves."""
+"""Impact scene (the impact paper): agglomerate generation, one run, master curves."""
 
 from __future__ import annotations
 
@@ -36,7 +36,7 @@ def generate_agglomerate(cfg: Mapping[str, Any], data: str | Path, info: str | P
     """Build the agglomerate and write it as a LIGGGHTS data file.
 
     The particles are placed with their lowest point at half the agglomerate
-    radius above the plane z = 0 (seed 003) in a box wide enough for the
+    radius above the plane z = 0 (the impact paper) in a box wide enough for the
     deposit to spread.
 
     Parameters
@@ -275,7 +275,7 @@ def pictures(out_dir: Path, release: pd.DataFrame, final: pd.DataFrame, point: M
 
 
 def fit_master_curves(table: pd.DataFrame) -> pd.DataFrame:
-    """Fit the two I_CS master curves of seed 003.
+    """Fit the two I_CS master curves of the impact paper.
 
     Returns
     -------

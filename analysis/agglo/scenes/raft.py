@@ -1,4 +1,4 @@
-"""2D raft scene (seed 002) in LIGGGHTS and YADE: one run, its clusters, the N_c law.
+"""2D raft scene (the rafts paper) in LIGGGHTS and YADE: one run, its clusters, the N_c law.
 
 The same run/observe/summarise shape as the other scenes: :func:`run_point`
 runs one engine at one parameter point from the same initial state
@@ -485,7 +485,7 @@ def realization_fits(clusters: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-# seed 002's numbers for the reproduction table (its simulations, §3.2-3.3; the
+# the rafts paper's numbers for the reproduction table (its simulations, §3.2-3.3; the
 # experiments beside them where the paper gives them)
 PUBLISHED_SOURCES = {
     "beta": "§3.3: beta = 0.68 ± 0.02 (DEM); 0.65 ± 0.06 (experiment)",
@@ -494,7 +494,7 @@ PUBLISHED_SOURCES = {
 
 
 def reproduction_table(fits: pd.DataFrame, clusters: pd.DataFrame | None = None) -> pd.DataFrame:
-    """Seed 002 reproduced: beta, delta and N_c per shear rate of each engine, with errors and ratios.
+    """The rafts paper reproduced: beta, delta and N_c per shear rate of each engine, with errors and ratios.
 
     Parameters
     ----------

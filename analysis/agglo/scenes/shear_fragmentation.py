@@ -1,4 +1,4 @@
-"""Shear-fragmentation scene (seed 000): a CCA agglomerate in simple shear.
+"""Shear-fragmentation scene (the shear-fragmentation paper): a CCA agglomerate in simple shear.
 
 The same run/observe/summarise shape as the other scenes:
 :func:`generate_agglomerate` (the CCA cluster in units of the sphere
