@@ -24,10 +24,11 @@ scenes:
       drupt_over_dmin: 0.1
       dt: 5.0e-8
       relax_steps: 20000
-      # until the deposit is at rest in shape (checked every 1 ms, 5 calm
-      # checks in a row), at most 20 ms after the release (the 0.4 m/s drop
-      # reaches the plane after 4.5 ms)
-      impact_time: 0.02
+      # released 0.1 radii above the plane (the 0.4 m/s drop reaches it after
+      # 0.9 ms), until the deposit is at rest in shape (checked every 1 ms, 5
+      # calm checks in a row), at most 15 ms after the release
+      release_gap_over_radius: 0.1
+      impact_time: 0.015
       rest_check_steps: 20000
       rest_window: 5
       rest_criterion: shape
@@ -72,7 +73,7 @@ scenes:
       snap_every: 4000
     sweep:
       gamma: [0.036, 0.072, 0.288]
-      shear_velocity: [0.1, 0.3, 0.6]
+      shear_velocity: [0.1, 0.6]
   shear_fragmentation:
     # Scaled down from the shear-fragmentation paper (see docs/scenes/shear_fragmentation.md):
     # 256 spheres, h0 = 40 nm instead of ~0.4 nm (a/h0 = 25-50) and soft

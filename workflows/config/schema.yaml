@@ -113,6 +113,7 @@ definitions:
           g: {type: number, minimum: 0, default: 9.81, description: "gravity [m/s^2]"}
           dt: {type: number, exclusiveMinimum: 0, default: 5.0e-8, description: "time step [s] (the tangential limit of the smallest spheres is 1.5e-7 s with the seed's k_t, gamma_t: agglo dt)"}
           relax_steps: {type: integer, minimum: 0, default: 20000, description: "steps of bridge relaxation before the drop"}
+          release_gap_over_radius: {type: number, exclusiveMinimum: 0, default: 0.5, description: "gap between the agglomerate and the plane at release, in agglomerate radii (free flight before the impact)"}
           impact_time: {type: number, exclusiveMinimum: 0, description: "time after release [s] (the maximum when rest_check_steps > 0)"}
           rest_check_steps: {type: integer, minimum: 0, default: 0, description: "steps between at-rest checks after the release; the run stops when the deposit is at rest (0: run impact_time)"}
           rest_window: {type: integer, minimum: 1, default: 5, description: "consecutive checks that must find the deposit at rest"}

@@ -274,28 +274,25 @@ def _alpha_filtration(pos: np.ndarray, box: float, shift: float) -> tuple[int, n
         return (p[:, 1] >= 0) & (p[:, 1] < box) & (p[:, 0] >= 0) & (p[:, 0] < box)
 
     tri_values = circ[inside(cent)]
-    # edges with their adjacent triangles and opposite vertices
-    edge_tri: dict[tuple[int, int], list[tuple[int, int]]] = {}
-    for t, s in enumerate(simplices):
-        for k in range(3):
-            u, v, w = s[k], s[(k + 1) % 3], s[(k + 2) % 3]
-            key = (min(u, v), max(u, v))
-            edge_tri.setdefault(key, []).append((t, w))
-    edges = np.array(list(edge_tri.keys()))
-    mid = 0.5 * (pts[edges[:, 0]] + pts[edges[:, 1]])
-    keep = inside(mid)
-    values = []
-    for (u, v), m_ok in zip(edges, keep):
-        if not m_ok:
-            continue
-        half = 0.5 * float(np.linalg.norm(pts[u] - pts[v]))
-        gabriel = True
-        best = math.inf
-        for t, w in edge_tri[(min(u, v), max(u, v))]:
-            if np.dot(pts[u] - pts[w], pts[v] - pts[w]) <= 0.0:
-                gabriel = False  # the opposite vertex lies in the diametral circle
-            best = min(best, float(circ[t]))
-        values.append(half if gabriel else best)
+    # every (edge, triangle, opposite vertex) of the triangulation, grouped by edge: an edge is
+    # Gabriel (its value half its length) unless an opposite vertex lies in its diametral
+    # circle; otherwise its value is the smallest circumradius of its triangles
+    u = simplices[:, [0, 1, 2]].ravel()
+    v = simplices[:, [1, 2, 0]].ravel()
+    w = simplices[:, [2, 0, 1]].ravel()
+    t = np.repeat(np.arange(len(simplices)), 3)
+    m = np.int64(len(pts))
+    keys = np.minimum(u, v).astype(np.int64) * m + np.maximum(u, v)
+    unique, group = np.unique(keys, return_inverse=True)
+    dots = np.einsum("ij,ij->i", pts[u] - pts[w], pts[v] - pts[w])
+    violated = np.zeros(len(unique), dtype=bool)
+    np.logical_or.at(violated, group, dots <= 0.0)
+    best = np.full(len(unique), np.inf)
+    np.minimum.at(best, group, circ[t])
+    eu, ev = unique // m, unique % m
+    keep = inside(0.5 * (pts[eu] + pts[ev]))
+    half = 0.5 * np.linalg.norm(pts[eu] - pts[ev], axis=1)
+    values = np.where(violated, best, half)[keep]
     return n, np.asarray(values), tri_values
 
 

@@ -125,7 +125,8 @@ def deck_variables(params: Mapping[str, float], info: Mapping[str, float], data:
         "vb": cap.bridge_volume_from_rupture(float(params["drupt_over_dmin"]) * d_min, 0.0),
         "delta0": float(params["delta0_over_dmin"]) * d_min,
         "v0": float(params["v0"]),
-        "hdrop": 0.5 * float(info["radius"]),
+        "hdrop": float(params.get("release_gap_over_radius", FIXED_DEFAULTS["release_gap_over_radius"]))
+        * float(info["radius"]),
         "kn": float(params["kn"]),
         "kt": float(params["kt"]),
         "gn": float(params["gn"]),
