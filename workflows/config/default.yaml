@@ -1,5 +1,5 @@
 # Default sweep: the README's main job (a few minutes on 2 cores).
-# Scaled down from the impact paper: 400 particles instead of 31,470, a 2.5x larger
+# Scaled down from the impact paper: 300 particles instead of 31,470, a 2.5x larger
 # time step (5e-8 s, a third of the tangential contact limit of the smallest
 # spheres: docs/scenes/impact.md "Time step"), until at rest (at most 20 ms),
 # v0 chosen so that the points lie in the seed's I_CS range.
@@ -10,7 +10,7 @@ engine:
 scenes:
   impact:
     agglomerate:
-      n: 400
+      n: 300
       d_min: 6.0e-4
       density: 2600.0
       phi: 0.62
@@ -38,7 +38,7 @@ scenes:
       gamma: [1.0, 14.4]
       eta: [0.01, 1.0]
       # I_CS = (v_i/D_0) <d> (rho <d>/gamma_s)^(1/2) falls as the agglomerate
-      # grows: on these 400 spheres (D_0 = 7.6 mm) v0 0.4 and 1 m/s put the
+      # grows: on these 300 spheres (D_0 about 7 mm) v0 0.4 and 1 m/s put the
       # points at I_CS 0.018-0.15, inside the range the impact paper's parameters span
       # on its 31,470 spheres (0.010-0.18; docs/validation/impact.md); its own
       # v0 of 1-5 m/s would give 0.04-0.8 here
@@ -46,7 +46,7 @@ scenes:
   erosion:
     # Scaled down from the erosion paper: ~600 bed particles instead of 20,000,
     # agglomerates of 60 instead of 300, soft contacts (k_n = 1e3 N/m, still
-    # k_n/(sigma_p d) = 1e4) and a 0.4 s shear; see docs/scenes/erosion.md.
+    # k_n/(sigma_p d) = 1e4) and a 0.3 s shear; see docs/scenes/erosion.md.
     bed:
       d_min: 8.0e-4
       cell_over_dmin: 11.0
@@ -68,7 +68,7 @@ scenes:
       # (5e-6 s was above it: docs/scenes/erosion.md "Time step")
       dt: 2.5e-6
       relax_steps: 10000
-      shear_time: 0.4
+      shear_time: 0.3
       every: 400
       snap_every: 4000
     sweep:
