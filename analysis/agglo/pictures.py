@@ -192,11 +192,15 @@ class View:
         ``(axis, half-width)``: only the particles whose centre lies within
         ``half-width`` (in mean particle diameters) of the frame's middle
         along ``axis``: a slab cut through the sample.
+    scale : str
+        Frames of one picture drawn with equal views and equal ``scale`` share one scale (the
+        default); a different ``scale`` gives a frame its own.
     """
 
     direction: tuple[float, float, float] = (0.0, 1.0, 0.0)
     up: tuple[float, float, float] = (0.0, 0.0, 1.0)
     cut: tuple[str, float] | None = None
+    scale: str = ""
 
 
 NO_VALUE = (0.78, 0.78, 0.78)  # the grey of particles without a value of the colour field
@@ -266,8 +270,36 @@ def prepare(frame: pd.DataFrame, to_rgb: Any, color: str | None, view: View) -> 
     )
 
 
-def render_image(panel: Panel, view: View, size: tuple[int, int] = (640, 480)) -> np.ndarray:
+def frame_extent(panels: Sequence[Panel], view: View) -> tuple[np.ndarray, float, float]:
+    """The centre and the half widths (right, up) of the smallest box of the picture plane that
+    holds every sphere of ``panels`` seen along ``view``: one scale for the frames of a row."""
+    d = np.asarray(view.direction, float) / np.linalg.norm(view.direction)
+    up = np.asarray(view.up, float) - np.dot(view.up, d) * d
+    up /= np.linalg.norm(up)
+    right = np.cross(d, up)
+    pts = np.vstack([p.positions for p in panels if len(p.radii)])
+    rad = np.concatenate([p.radii for p in panels if len(p.radii)])
+    lo_r, hi_r = float(np.min(pts @ right - rad)), float(np.max(pts @ right + rad))
+    lo_u, hi_u = float(np.min(pts @ up - rad)), float(np.max(pts @ up + rad))
+    lo_d = float(np.min(pts @ d - rad))
+    centre = (
+        0.5 * (lo_r + hi_r) * right
+        + 0.5 * (lo_u + hi_u) * up
+        + (lo_d - 1.0 * (hi_u - lo_u + hi_r - lo_r)) * d
+    )
+    return centre, 0.5 * (hi_r - lo_r), 0.5 * (hi_u - lo_u)
+
+
+def render_image(
+    panel: Panel,
+    view: View,
+    size: tuple[int, int] = (640, 480),
+    extent: tuple[np.ndarray, float, float] | None = None,
+) -> np.ndarray:
     """Render one panel's spheres with OVITO off-screen; the image as an RGBA array.
+
+    ``extent`` (:func:`frame_extent`) fixes the camera, so that panels rendered with the same
+    extent share one scale; without it the camera fits this panel.
 
     Raises
     ------
@@ -291,7 +323,12 @@ def render_image(panel: Panel, view: View, size: tuple[int, int] = (640, 480)) -
     pipeline.add_to_scene()
     try:
         vp = Viewport(type=Viewport.Type.Ortho, camera_dir=view.direction, camera_up=view.up)
-        vp.zoom_all(size=size)
+        if extent is None:
+            vp.zoom_all(size=size)
+        else:
+            centre, half_right, half_up = extent
+            vp.camera_pos = tuple(float(c) for c in centre)
+            vp.fov = 1.05 * max(half_up, half_right * size[1] / size[0])
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp) / "panel.png"
             try:
@@ -357,8 +394,10 @@ def before_after(
         views = [view or PLANES.get(tuple(plane), SIDE)] * len(frames)
     to_rgb, span = colour_scale(frames, color, categorical, clim=clim)
     panels = [prepare(f, to_rgb, color, v) for f, v in zip(frames, views)]
+    # frames seen along the same view share one scale (a deposit's flattening shows)
+    extents = {v: frame_extent([p for p, w in zip(panels, views) if w == v], v) for v in set(views)}
     try:
-        images = [render_image(panel, v) for panel, v in zip(panels, views)]
+        images = [render_image(panel, v, extent=extents[v]) for panel, v in zip(panels, views)]
     except (ImportError, RuntimeError) as exc:  # no OVITO, or no Vulkan driver for it
         why = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(

@@ -205,15 +205,40 @@ def pictures(out_dir: Path, frames: pd.DataFrame, threshold: float, point: Mappi
     for name, f in zip(("start", "end"), shown):
         pic.write_vtk(f, out_dir / f"particles_{name}.vtk", scalars=("fragment",))
     label = point_label(point)
+    # the flow carries the fragments far apart: drawn side by side (largest first), each in its
+    # own shape and orientation
+    gallery = fragment_gallery(shown[1])
     return pic.before_after(
-        shown,
-        ["start", f"end ({int(shown[1]['fragment'].nunique())} fragments)"],
+        [shown[0], gallery],
+        ["start", f"end: the {int(shown[1]['fragment'].nunique())} fragments side by side, largest first"],
         out_dir / "particles.png",
         color="fragment",
-        plane=("x", "y"),
+        views=[pic.TOP, pic.View(direction=pic.TOP.direction, up=pic.TOP.up, scale="gallery")],
         categorical=True,
         suptitle=f"shear fragmentation {label}: shear plane, colour = fragment",
     )
+
+
+def fragment_gallery(frame: pd.DataFrame) -> pd.DataFrame:
+    """The fragments of ``frame`` (column ``fragment``) moved onto a square grid in the x-y
+    plane, largest first, each translated rigidly (its shape and orientation kept)."""
+    f = frame.copy()
+    sizes = f["fragment"].value_counts()
+    order = list(sizes.index)
+    centres = f.groupby("fragment")[["x", "y", "z"]].mean()
+    extent = max(
+        float(np.max(np.hypot(g["x"] - centres.loc[k, "x"], g["y"] - centres.loc[k, "y"]) + g["radius"]))
+        for k, g in f.groupby("fragment")
+    )
+    spacing = 2.4 * extent
+    columns = int(np.ceil(np.sqrt(len(order))))
+    for rank, k in enumerate(order):
+        rows = f["fragment"] == k
+        target = np.array([(rank % columns) * spacing, -(rank // columns) * spacing, 0.0])
+        f.loc[rows, ["x", "y", "z"]] = (
+            f.loc[rows, ["x", "y", "z"]].to_numpy() - centres.loc[k].to_numpy() + target
+        )
+    return f
 
 
 def read_checks(path: str | Path) -> tuple[pd.DataFrame, bool]:
