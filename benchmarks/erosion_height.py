@@ -69,11 +69,14 @@ def bed_config(gap: float, seed: int) -> dict[str, float]:
     }
 
 
-def run_one(args: tuple[float, int, str, float]) -> dict[str, float]:
-    """One bed (gap, seed) and its run, or the stored result of a finished one."""
-    gap, seed, out_root, shear_time = args
+def run_one(args: tuple[float, int, str, float, bool]) -> dict[str, float] | None:
+    """One bed (gap, seed) and its run, or the stored result of a finished one (``None`` for an
+    unfinished one when only collecting)."""
+    gap, seed, out_root, shear_time, collect_only = args
     folder = Path(out_root) / f"gap{gap:.0f}_s{seed}"
     bed_data, bed_info = folder / "bed" / "bed.data", folder / "bed" / "bed.json"
+    if collect_only and not (folder / "summary.csv").exists():
+        return None
     if not bed_info.exists():
         sc.build_bed(bed_config(gap, seed), bed_data, bed_info)
     info = json.loads(bed_info.read_text())
@@ -119,13 +122,22 @@ def main() -> None:
     parser.add_argument("--shear-time", type=float, default=1.2, help="seconds of shear")
     parser.add_argument("--out", default=str(ROOT / "results-validate-erosion-height"))
     parser.add_argument("--dest", default=str(ROOT / "docs" / "validation" / "erosion" / "height"))
+    parser.add_argument("--collect", action="store_true", help="only gather the finished runs")
     args = parser.parse_args()
     gaps = [float(g) for g in args.gaps.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]
     # the tallest beds first: they take longest
-    tasks = [(g, s, args.out, args.shear_time) for g in sorted(gaps, reverse=True) for s in seeds]
-    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        table = pd.DataFrame(list(pool.map(run_one, tasks)))
+    tasks = [
+        (g, s, args.out, args.shear_time, args.collect) for g in sorted(gaps, reverse=True) for s in seeds
+    ]
+    if args.collect:
+        rows = [r for r in map(run_one, tasks) if r is not None]
+    else:
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            rows = list(pool.map(run_one, tasks))
+    if not rows:
+        raise SystemExit(f"no finished run under {args.out}")
+    table = pd.DataFrame(rows)
     table = table.sort_values(["gap_over_dmin", "seed"]).reset_index(drop=True)
     pub = fitting.PUBLISHED["erosion"]
     im = modified_inertial_number(table["I"], table["St"], table["xi"], pub["beta"])
