@@ -18,6 +18,8 @@ K_e of A and B over the fitted window, C_e at the end) and ``erosion.csv`` (C_e(
 run) into ``--dest`` (default ``docs/validation/erosion/height``).
 
     .venv/bin/python benchmarks/erosion_height.py --jobs 2
+    .venv/bin/python benchmarks/erosion_height.py --gaps 30 --seeds 1 --kns 1e3,1e4,1e5   # stiffness
+    .venv/bin/python benchmarks/erosion_height.py --collect    # the finished runs only
 """
 
 from __future__ import annotations
@@ -69,12 +71,17 @@ def bed_config(gap: float, seed: int) -> dict[str, float]:
     }
 
 
-def run_one(args: tuple[float, int, str, float, bool]) -> dict[str, float] | None:
-    """One bed (gap, seed) and its run, or the stored result of a finished one (``None`` for an
-    unfinished one when only collecting)."""
-    gap, seed, out_root, shear_time, collect_only = args
-    folder = Path(out_root) / f"gap{gap:.0f}_s{seed}"
-    bed_data, bed_info = folder / "bed" / "bed.data", folder / "bed" / "bed.json"
+def run_one(args: tuple[float, int, str, float, bool, float]) -> dict[str, float] | None:
+    """One bed (gap, seed) and its run at contact stiffness ``kn``, or the stored result of a
+    finished one (``None`` for an unfinished one when only collecting).
+
+    A stiffer contact keeps the damping ratio (gamma_n ~ sqrt(k_n)) and the fraction of the
+    contact limit (Delta t ~ 1/sqrt(k_n)); the bed is the one made at 1e3 N/m (sigma_p d / k_n
+    = 1.3e-4 there: the geometry hardly depends on k_n)."""
+    gap, seed, out_root, shear_time, collect_only, kn = args
+    bed_folder = Path(out_root) / f"gap{gap:.0f}_s{seed}"
+    folder = bed_folder if kn == KN else Path(out_root) / f"gap{gap:.0f}_s{seed}_kn{kn:.0e}"
+    bed_data, bed_info = bed_folder / "bed" / "bed.data", bed_folder / "bed" / "bed.json"
     if collect_only and not (folder / "summary.csv").exists():
         return None
     if not bed_info.exists():
@@ -87,16 +94,18 @@ def run_one(args: tuple[float, int, str, float, bool]) -> dict[str, float] | Non
             "gamma": XI * SIGMA_P * info["d_mean"] / math.pi,
             "shear_velocity": gdot * info["gap"],
         }
+        stiff = math.sqrt(kn / KN)
+        dt = DT / stiff
         fixed = {
             "eta": 0.001,
             "drupt_over_dmin": 0.125,
-            "kn": KN,
-            "gn": GN,
+            "kn": kn,
+            "gn": GN * stiff,
             "shear_time": shear_time,
-            "dt": DT,
-            "relax_steps": int(round(0.025 / DT)),
-            "every": int(round(1e-3 / DT)),
-            "snap_every": int(round(2e-2 / DT)),
+            "dt": dt,
+            "relax_steps": int(round(0.025 / dt)),
+            "every": int(round(1e-3 / dt)),
+            "snap_every": int(round(2e-2 / dt)),
         }
         sc.run_point(point, fixed, {"timeout_s": 14400}, bed_data, bed_info, outputs)
     s = pd.read_csv(outputs["summary"]).iloc[0]
@@ -104,6 +113,7 @@ def run_one(args: tuple[float, int, str, float, bool]) -> dict[str, float] | Non
     return {
         "gap_over_dmin": info["gap"] / D_MIN,
         "seed": seed,
+        "kn": kn,
         "n_bed": info["n_bed"],
         "packing_fraction": info["packing_fraction"],
         "compaction_drift": info["compaction_drift"],
@@ -123,12 +133,19 @@ def main() -> None:
     parser.add_argument("--out", default=str(ROOT / "results-validate-erosion-height"))
     parser.add_argument("--dest", default=str(ROOT / "docs" / "validation" / "erosion" / "height"))
     parser.add_argument("--collect", action="store_true", help="only gather the finished runs")
+    parser.add_argument(
+        "--kns", default=f"{KN:g}", help="contact stiffnesses k_n [N/m] (the stiffness ladder)"
+    )
     args = parser.parse_args()
     gaps = [float(g) for g in args.gaps.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]
     # the tallest beds first: they take longest
+    kns = [float(k) for k in args.kns.split(",")]
     tasks = [
-        (g, s, args.out, args.shear_time, args.collect) for g in sorted(gaps, reverse=True) for s in seeds
+        (g, s, args.out, args.shear_time, args.collect, k)
+        for k in sorted(kns, reverse=True)
+        for g in sorted(gaps, reverse=True)
+        for s in seeds
     ]
     if args.collect:
         rows = [r for r in map(run_one, tasks) if r is not None]
@@ -138,7 +155,7 @@ def main() -> None:
     if not rows:
         raise SystemExit(f"no finished run under {args.out}")
     table = pd.DataFrame(rows)
-    table = table.sort_values(["gap_over_dmin", "seed"]).reset_index(drop=True)
+    table = table.sort_values(["kn", "gap_over_dmin", "seed"]).reset_index(drop=True)
     pub = fitting.PUBLISHED["erosion"]
     im = modified_inertial_number(table["I"], table["St"], table["xi"], pub["beta"])
     table["I_m"] = im
@@ -149,12 +166,14 @@ def main() -> None:
     series = []
     for _, r in table.iterrows():
         e = pd.read_csv(Path(r["folder"]) / "erosion.csv")
+        e.insert(0, "kn", r["kn"])
         e.insert(0, "seed", r["seed"])
         e.insert(0, "gap_over_dmin", r["gap_over_dmin"])
         series.append(e)
     table.drop(columns="folder").to_csv(dest / "runs.csv", index=False)
     pd.concat(series, ignore_index=True).to_csv(dest / "erosion.csv", index=False)
     cols = [
+        "kn",
         "gap_over_dmin",
         "seed",
         "n_bed",
