@@ -187,6 +187,10 @@ def test_movie_names_the_folder_without_frames_and_the_unknown_field(tmp_path: P
     pic.write_vtk(spheres(5, 1), run / "particles_end.vtk")
     with pytest.raises(FileNotFoundError, match=r"holds no frame series.*particles_end.vtk.*--vtk-every"):
         pic.movie(run)
+    yade_run = tmp_path / "raft" / "yade" / "runs" / "gdot~1"
+    yade_run.mkdir(parents=True)
+    with pytest.raises(FileNotFoundError, match="is a YADE run.*--engine liggghts --vtk-every"):
+        pic.movie(yade_run)
     (run / "vtk").mkdir()
     for step in (0, 100, 20):
         f = spheres(30, step)

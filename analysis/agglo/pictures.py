@@ -537,6 +537,12 @@ def frame_series(run: str | Path) -> list[Path]:
             series.append((int(step), p))
     if not series:
         have = sorted(p.name for p in run.glob("particles_*.vtk"))
+        if "yade" in run.resolve().parts:
+            raise FileNotFoundError(
+                f"{run} is a YADE run: the YADE scripts keep only the pictures' frames "
+                f"({', '.join(have) or 'none'}); a movie needs the LIGGGHTS run of the point "
+                "(`agglo run SCENE OUT --engine liggghts --vtk-every N`)"
+            )
         raise FileNotFoundError(
             f"{run} holds no frame series (vtk/particles_<step>.vtk"
             + (f"; only the pictures' frames {', '.join(have)}" if have else "")
