@@ -42,22 +42,23 @@ add_custom_target(agglo_styles DEPENDS "${AGGLO_GEN_DIR}/.stamp")
 # common settings for everything that includes LIGGGHTS headers
 add_library(agglo_liggghts_headers INTERFACE)
 target_include_directories(agglo_liggghts_headers INTERFACE
-  "${CMAKE_CURRENT_SOURCE_DIR}/src" "${AGGLO_GEN_DIR}" "${LIGGGHTS_INCLUDE_DIR}")
+  "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/src/upstream" "${AGGLO_GEN_DIR}" "${LIGGGHTS_INCLUDE_DIR}")
 target_link_libraries(agglo_liggghts_headers INTERFACE MPI::MPI_CXX ${LIGGGHTS_LIBRARY})
 # stock headers are old-style C++: keep their warnings out of ours
 target_compile_options(agglo_liggghts_headers INTERFACE -Wno-deprecated-declarations)
 
 # --- the plugin library ----------------------------------------------------
 add_library(agglo_liggghts SHARED
-  src/agglo_access.cpp
-  src/agglo_interpose.cpp
-  src/agglo_restart_interpose.cpp
-  src/agglo_restart_settings.cpp
+  src/upstream/agglo_access.cpp
+  src/upstream/agglo_interpose.cpp
+  src/upstream/agglo_restart_interpose.cpp
+  src/upstream/agglo_restart_settings.cpp
   src/agglo_register.cpp
   src/compute_bridges_atom.cpp
   src/compute_contact_forces.cpp
-  src/agglo_tally.cpp
-  src/agglo_tally_interpose.cpp
+  src/upstream/agglo_tally.cpp
+  src/upstream/agglo_tally_interpose.cpp
+  src/upstream/agglo_triclinic_lamda.cpp
   src/fix_stokes_flow.cpp
   src/fix_bond_bpm.cpp
   src/fix_restart_forces.cpp
@@ -85,7 +86,7 @@ set_target_properties(liggghts-agglo PROPERTIES
 
 # --- checks ------------------------------------------------------------------
 # style headers vs. what libliggghts.so was built with (no plugin linked)
-add_executable(agglo_style_check tests/style_check.cpp src/agglo_access.cpp)
+add_executable(agglo_style_check tests/style_check.cpp src/upstream/agglo_access.cpp)
 add_dependencies(agglo_style_check agglo_styles)
 target_link_libraries(agglo_style_check PRIVATE agglo_liggghts_headers)
 set_target_properties(agglo_style_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -7,7 +7,7 @@
  *   combination naming one of our cohesion models fails with the list of the
  *   registered ones (stock combinations still reach the stock fallback);
  * - fixes and computes: entries in this Modify's style tables;
- * - the triclinic prd_lamda repair of Domain (upstream leaves it 0).
+ * - then the triclinic prd_lamda repair of Domain (upstream/agglo_triclinic_lamda.cpp).
  */
 #ifndef _GNU_SOURCE
 #define _GNU_SOURCE
@@ -387,15 +387,7 @@ AGGLO_API void agglo_install(LAMMPS *lmp, Modify *modify) {
   // fallback included) before it creates Modify, so ours goes in here
   install_fallbacks();
   install_modify_styles(modify);
-  // LAMMPS::create() builds Domain before Modify; upstream LIGGGHTS leaves
-  // the lamda box at 0, so triclinic boxes get no ghosts across periodic
-  // boundaries (lost atoms, hangs under MPI).  LAMMPS sets (1,1,1).
-  if (lmp->domain) {
-    for (int k = 0; k < 3; ++k) {
-      lmp->domain->prd_lamda[k] = 1.0;
-      lmp->domain->prd_half_lamda[k] = 0.5;
-    }
-  }
+  agglo_repair_triclinic_lamda(lmp);  // upstream/agglo_triclinic_lamda.cpp
 }
 
 AGGLO_API void agglo_print_styles(void *file) {
