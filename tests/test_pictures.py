@@ -214,3 +214,46 @@ def test_movie_names_the_folder_without_frames_and_the_unknown_field(tmp_path: P
     from PIL import Image
 
     assert Image.open(tmp_path / "m.gif").n_frames == 3
+
+
+def test_a_stored_picture_renders_as_the_run_would_have(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """engine.pictures false: the run stores its picture's frames; `agglo picture RUN` and the
+    pictures rule draw the same image later."""
+    import matplotlib.pyplot as plt
+
+    from agglo.cli import main
+
+    f = spheres(120, 11)
+    f["bridges"] = np.arange(120.0)
+    direct = pic.before_after([f, f], ["a", "b"], tmp_path / "direct.png", color="bridges", view=pic.TOP)
+    run = tmp_path / "run"
+    run.mkdir()
+    monkeypatch.setenv("AGGLO_PICTURES", "defer")
+    stored = pic.before_after([f, f], ["a", "b"], run / "particles.png", color="bridges", view=pic.TOP)
+    assert (
+        not stored.exists() and (run / "particles.png.npz").exists() and (run / "particles.png.json").exists()
+    )
+    assert main(["picture", str(run)]) == 0  # renders even though the sweep deferred
+    a, b = plt.imread(direct), plt.imread(run / "particles.png")
+    assert a.shape == b.shape and float(np.abs(a - b).mean()) < 1e-3
+    with pytest.raises(FileNotFoundError, match="no stored picture"):
+        pic.render_stored(tmp_path / "nothing")
+    assert main(["picture", str(tmp_path / "nothing")]) == 2
+
+
+def test_the_pictures_rule_renders_the_stored_pictures_it_shows(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    f = spheres(60, 12)
+    f["type"] = 1.0
+    monkeypatch.setenv("AGGLO_PICTURES", "defer")
+    for name in ("a", "b", "c", "d"):
+        (tmp_path / "erosion" / "runs" / name).mkdir(parents=True)
+        pic.before_after([f], [name], tmp_path / "erosion" / "runs" / name / "particles.png", color="type")
+    (tmp_path / "erosion" / "summary.csv").write_text("x\n1\n")
+    out = pic.scene_montage("erosion", tmp_path / "erosion" / "summary.csv", tmp_path / "fig.png")
+    assert not pic.is_blank(out)
+    drawn = sorted(p.parent.name for p in (tmp_path / "erosion" / "runs").glob("*/particles.png"))
+    assert drawn == ["a", "c", "d"]  # first, middle and last: only those are rendered

@@ -260,6 +260,10 @@ def _main(argv: list[str]) -> int:
     sub.add_parser("make", help="make an agglomerate or bed (`agglo make --help`)", add_help=False)
     sub.add_parser("run", help="run one scene point (`agglo run --help`)", add_help=False)
     sub.add_parser("dt", help="time-step limits of a LIGGGHTS deck (`agglo dt --help`)", add_help=False)
+    pic = sub.add_parser(
+        "picture", help="render a run's particles.png that its sweep stored (engine.pictures: false)"
+    )
+    pic.add_argument("run", type=Path, help="the run's folder")
     mov = sub.add_parser("movie", help="an animated GIF of a run's frames (its vtk/ dumps, engine.vtk_every)")
     mov.add_argument("run", type=Path, help="the run's folder")
     mov.add_argument(
@@ -294,6 +298,11 @@ def _main(argv: list[str]) -> int:
         from .validation import validate
 
         return validate(args.scene, cores=args.cores)
+    if args.command == "picture":
+        from .pictures import render_stored
+
+        print(f"picture: {render_stored(args.run)}")
+        return 0
     if args.command == "movie":
         from .pictures import movie
 

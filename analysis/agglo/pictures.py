@@ -14,6 +14,8 @@ matplotlib drawing of earlier versions, kept for machines without OVITO.
 
 from __future__ import annotations
 
+import json
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -392,6 +394,9 @@ def before_after(
 
     if views is None:
         views = [view or PLANES.get(tuple(plane), SIDE)] * len(frames)
+    if os.environ.get("AGGLO_PICTURES") == "defer":
+        _store(frames, titles, path, color, plane, categorical, suptitle, labels, on_top, views, clim)
+        return Path(path)
     to_rgb, span = colour_scale(frames, color, categorical, clim=clim)
     panels = [prepare(f, to_rgb, color, v) for f, v in zip(frames, views)]
     # frames seen along the same view share one scale (a deposit's flattening shows)
@@ -432,6 +437,102 @@ def before_after(
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return Path(path)
+
+
+def _store(
+    frames: Sequence[pd.DataFrame],
+    titles: Sequence[str],
+    path: str | Path,
+    color: str | None,
+    plane: tuple[str, str],
+    categorical: bool,
+    suptitle: str,
+    labels: dict[int, str] | None,
+    on_top: str | None,
+    views: Sequence[View],
+    clim: tuple[float, float] | None,
+) -> None:
+    """What :func:`before_after` would draw into ``path``: the frames' drawn columns in
+    ``<path>.npz`` and the rest in ``<path>.json`` (:func:`render_stored` draws it)."""
+    from dataclasses import asdict
+
+    from .workflow import atomic_write_json
+
+    path = Path(path)
+    keep = [c for c in ("x", "y", "z", "radius", color, on_top) if c]
+    arrays = {}
+    for k, f in enumerate(frames):
+        for c in keep:
+            if c in f:
+                arrays[f"{k}:{c}"] = f[c].to_numpy(float)
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez_compressed(tmp, **arrays)
+    tmp.replace(path.with_name(path.name + ".npz"))
+    spec = {
+        "frames": len(frames),
+        "titles": list(titles),
+        "color": color,
+        "plane": list(plane),
+        "categorical": categorical,
+        "suptitle": suptitle,
+        "labels": {str(k): v for k, v in (labels or {}).items()},
+        "on_top": on_top,
+        "views": [asdict(v) for v in views],
+        "clim": list(clim) if clim is not None else None,
+    }
+    atomic_write_json(path.with_name(path.name + ".json"), spec)
+
+
+def render_stored(path: str | Path) -> Path:
+    """Render the picture that a run stored instead of drawing (``engine.pictures: false``).
+
+    Raises
+    ------
+    FileNotFoundError
+        Neither the picture's stored frames nor a folder holding them.
+    """
+    path = Path(path)
+    if path.is_dir():
+        path = path / "particles.png"
+    spec_file, data_file = path.with_name(path.name + ".json"), path.with_name(path.name + ".npz")
+    if not spec_file.exists() or not data_file.exists():
+        raise FileNotFoundError(
+            f"{path.parent}: no stored picture ({spec_file.name} and {data_file.name}); its run "
+            "drew particles.png itself or wrote no picture"
+        )
+    spec = json.loads(spec_file.read_text())
+    data = np.load(data_file)
+    frames = []
+    for k in range(int(spec["frames"])):
+        cols = {key.split(":", 1)[1]: data[key] for key in data.files if key.startswith(f"{k}:")}
+        frames.append(pd.DataFrame(cols))
+    views = [
+        View(
+            direction=tuple(v["direction"]),
+            up=tuple(v["up"]),
+            cut=tuple(v["cut"]) if v["cut"] else None,
+            scale=v.get("scale", ""),
+        )
+        for v in spec["views"]
+    ]
+    saved = os.environ.pop("AGGLO_PICTURES", None)
+    try:
+        return before_after(
+            frames,
+            spec["titles"],
+            path,
+            color=spec["color"],
+            plane=tuple(spec["plane"]),
+            categorical=bool(spec["categorical"]),
+            suptitle=spec["suptitle"],
+            labels={int(k): v for k, v in spec["labels"].items()} or None,
+            on_top=spec["on_top"],
+            views=views,
+            clim=tuple(spec["clim"]) if spec["clim"] else None,
+        )
+    finally:
+        if saved is not None:
+            os.environ["AGGLO_PICTURES"] = saved
 
 
 def _flat_before_after(
@@ -507,11 +608,17 @@ def scene_montage(scene: str, summary: str | Path, out: str | Path, at_most: int
     """The ``particles.png`` of up to ``at_most`` runs of a scene (first, middle and last in the
     order of their folders) next to its ``summary.csv``, in one figure."""
     root = Path(summary).parent
-    images = sorted(root.glob("runs/*/particles.png")) + sorted(root.glob("*/runs/*/particles.png"))
+    found = sorted(root.glob("runs/*/particles.png*")) + sorted(root.glob("*/runs/*/particles.png*"))
+    images = sorted(
+        {p.parent / "particles.png" for p in found if p.name in ("particles.png", "particles.png.json")}
+    )
     if not images:
         raise ValueError(f"{scene}: no run wrote particles.png under {root}")
     pick = sorted({0, len(images) // 2, len(images) - 1})[:at_most]
     chosen = [images[k] for k in pick]
+    for image in chosen:
+        if not image.exists():  # stored by a run with engine.pictures false
+            render_stored(image)
     titles = [str(p.parent.relative_to(root)) for p in chosen]
     path = montage(chosen, out, titles)
     print(f"{scene}: pictures of {len(chosen)} of {len(images)} runs in {out}")

@@ -7,6 +7,8 @@ results: results
 engine:
   mpi_ranks: 1
   timeout_s: 900
+  # only the report's three pictures a scene are rendered (`agglo picture RUN` renders any other)
+  pictures: false
 scenes:
   impact:
     agglomerate:

@@ -37,6 +37,10 @@ properties:
         minimum: 0
         default: 0
         description: "steps between LIGGGHTS VTK dumps (dump custom/vtk) into each run's vtk/ folder; 0: none"
+      pictures:
+        type: boolean
+        default: true
+        description: "every run renders its particles.png; false: the runs keep what it would show and only the pictures rule renders (three runs a scene; `agglo picture RUN` for any other)"
   scenes:
     type: object
     additionalProperties: false
