@@ -689,7 +689,8 @@ def master_curves(
     for ax in axes:
         ax.xaxis.set_minor_formatter(NullFormatter())
         ax.yaxis.set_minor_formatter(NullFormatter())
-        ax.legend(fontsize=6)
+        if ax.get_legend_handles_labels()[0]:  # a panel without labelled lines has no legend
+            ax.legend(fontsize=6)
     fig.suptitle(f"2D wet rafts in shear (rafts paper): {len(runs)} runs; δ published 1.56 ± 0.03")
     fig.tight_layout()
     Path(figure).parent.mkdir(parents=True, exist_ok=True)
