@@ -35,7 +35,7 @@ ENGINE = config.get("engine", {})
 # engine.pictures false: the runs store what their picture shows (particles.png.npz, .json) and
 # only the `pictures` rule renders, three runs a scene (OVITO's start-up costs seconds a process)
 if not ENGINE.get("pictures", True):
-    os.environ["AGGLO_PICTURES"] = "defer"
+    os.environ.update(AGGLO_PICTURES="defer")
 SCENES = config["scenes"]
 
 
