@@ -14,8 +14,8 @@ d_min spheres: gamma_n = 0.0253 N s/m here), Delta t = 2.5e-6 s.  The agglomerat
 
 Each run is kept under ``--out`` (default ``results-validate-erosion-height``) and skipped when
 its summary exists, so a killed ladder resumes.  Writes ``runs.csv`` (one row per run: the bed,
-K_e of A and B over the fitted window, C_e at the end) and ``erosion.csv`` (C_e(t) of every
-run) into ``--dest`` (default ``docs/validation/erosion/height``).
+K_e of A and B over the fitted window, C_e at the end), ``erosion.csv`` (C_e(t) of every
+run) and ``profile.csv`` (the bed's v_x(z) at every snapshot) into ``--dest`` (default ``docs/validation/erosion/height``).
 
     .venv/bin/python benchmarks/erosion_height.py --jobs 2
     .venv/bin/python benchmarks/erosion_height.py --gaps 30 --seeds 1 --kns 1e3,1e4,1e5   # stiffness
@@ -87,7 +87,7 @@ def run_one(args: tuple[float, int, str, float, bool, float]) -> dict[str, float
     if not bed_info.exists():
         sc.build_bed(bed_config(gap, seed), bed_data, bed_info)
     info = json.loads(bed_info.read_text())
-    outputs = cv.run_outputs(folder, ("summary", "series", "erosion"))
+    outputs = cv.run_outputs(folder, ("summary", "series", "erosion", "profile"))
     if not Path(outputs["summary"]).exists():
         gdot = INERTIAL * math.sqrt(SIGMA_P / info["density"]) / info["d_mean"]
         point = {
@@ -163,15 +163,20 @@ def main() -> None:
     table["ratio_to_published"] = table["K_e_over_gdot"] / table["published_K_e_over_gdot"]
     dest = Path(args.dest)
     dest.mkdir(parents=True, exist_ok=True)
-    series = []
-    for _, r in table.iterrows():
-        e = pd.read_csv(Path(r["folder"]) / "erosion.csv")
-        e.insert(0, "kn", r["kn"])
-        e.insert(0, "seed", r["seed"])
-        e.insert(0, "gap_over_dmin", r["gap_over_dmin"])
-        series.append(e)
     table.drop(columns="folder").to_csv(dest / "runs.csv", index=False)
-    pd.concat(series, ignore_index=True).to_csv(dest / "erosion.csv", index=False)
+    for name in ("erosion", "profile"):
+        # C_e(t) of every run; the bed's v_x(z) over time (runs made before the profile was
+        # written have none)
+        per_run = []
+        for _, r in table.iterrows():
+            path = Path(r["folder"]) / f"{name}.csv"
+            if path.exists():
+                e = pd.read_csv(path)
+                for key in ("kn", "seed", "gap_over_dmin"):
+                    e.insert(0, key, r[key])
+                per_run.append(e)
+        if per_run:
+            pd.concat(per_run, ignore_index=True).to_csv(dest / f"{name}.csv", index=False)
     cols = [
         "kn",
         "gap_over_dmin",

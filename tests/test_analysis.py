@@ -272,6 +272,40 @@ def test_erosion_summary_uses_agglomerate_a_and_the_imposed_shear_rate() -> None
         summarize(series, snaps, n_wet={"B": n_b}, **bed)
 
 
+def test_velocity_profile_tells_a_spread_shear_from_a_confined_one() -> None:
+    """Two constructed snapshots of a bed between z_b and a plate that rises: the linear
+    Couette profile v_x = v (z - z_b)/h gives each bin's centre and a measured slope of v/h;
+    a profile confined under the plate (v_x = v above 0.85 h, 0 below) gives empty shear in the
+    middle (slope 0) and the plate's speed in the top bin only.  Wall particles and particles
+    outside the gap are not counted; a bin without particles is NaN, not zero."""
+    from agglo.analysis.erosion import velocity_profile
+
+    z_b, v = 1e-3, 0.25
+    tops = pd.Series({100: 21e-3, 200: 22e-3})
+    frames = []
+    for step, top in tops.items():
+        h = top - z_b
+        z = z_b + h * (np.arange(400) + 0.5) / 400
+        z = z[(z - z_b < 0.3 * h) | (z - z_b > 0.4 * h)]  # bin 3 of 10 left empty
+        vx = v * (z - z_b) / h if step == 100 else np.where(z - z_b > 0.85 * h, v, 0.0)
+        bed = pd.DataFrame({"step": step, "type": 1 + np.arange(len(z)) % 3, "z": z, "vx": vx})
+        wall = pd.DataFrame({"step": step, "type": 4, "z": [z_b, top, top + 1e-3], "vx": [0, v, v]})
+        frames += [bed, wall]
+    prof = velocity_profile(pd.concat(frames), z_b, tops, v, n_bins=10)
+    lin, conf = prof[prof["step"] == 100], prof[prof["step"] == 200]
+    assert list(lin["z_over_h"]) == pytest.approx([(b + 0.5) / 10 for b in range(10)])
+    full = lin.dropna(subset=["vx_over_v"])
+    assert np.allclose(full["vx_over_v"], full["z_over_h"], atol=1e-12)
+    assert lin["vx_over_v"].isna().sum() == 1 and lin.loc[lin["n"] == 0, "z_over_h"].item() == 0.35
+    assert lin["n"].sum() == 360  # the 40 of the empty bin gone, no wall particle counted
+    assert lin["gdot_measured_over_nominal"].iloc[0] == pytest.approx(1.0, rel=1e-9)
+    assert conf["gdot_measured_over_nominal"].iloc[0] == pytest.approx(0.0, abs=1e-12)
+    assert conf["vx_over_v"].iloc[:8].dropna().abs().max() == 0.0
+    assert 0.0 < conf["vx_over_v"].iloc[8] < conf["vx_over_v"].iloc[9] == 1.0
+    with pytest.raises(ValueError, match="v_top"):
+        velocity_profile(pd.concat(frames), z_b, tops, 0.0)
+
+
 def test_confining_stress_from_the_cohesion_index() -> None:
     """Seed 001's gamma_s range 0.057-0.458 N/m spans its xi = 1-8 (Eq. 8, theta = 0) at one
     sigma_p: pi gamma / (xi <d>), 165 Pa for <d> = 1.085 mm; the round trip gives xi back."""

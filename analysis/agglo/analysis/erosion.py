@@ -197,6 +197,71 @@ def shear_rate(
     return float(np.polyfit(mid["z"], mid["vx"], 1)[0])
 
 
+def velocity_profile(
+    snapshots: pd.DataFrame,
+    z_bottom: float,
+    z_top: float | pd.Series,
+    v_top: float,
+    n_bins: int = 10,
+    bed_types: tuple[int, ...] = (1, 2, 3),
+) -> pd.DataFrame:
+    """The bed's v_x(z) profile of every snapshot, and its slope away from the walls.
+
+    Shows whether the imposed shear has spread over the whole gap (a linear profile from 0 at
+    the bottom to ``v_top`` at the top) or is still confined under the plate.
+
+    Parameters
+    ----------
+    snapshots : pandas.DataFrame
+        Columns ``step type z vx``.
+    z_bottom : float
+        Inner face of the bottom wall [m].
+    z_top : float or pandas.Series
+        Inner face of the top plate [m]; a Series indexed by step follows a plate that moves.
+    v_top : float
+        Speed of the top plate [m/s].
+    n_bins : int
+        Equal bins over the gap.
+    bed_types : tuple of int
+        Types of the bed particles.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per snapshot and bin: ``step``, ``z_over_h`` (the bin's centre over the gap),
+        ``vx_over_v`` (mean v_x of its particles over ``v_top``; NaN for an empty bin), ``n``
+        (its particles), ``gdot_measured_over_nominal`` (the snapshot's :func:`shear_rate`
+        over ``v_top / h``, the same on every row of the snapshot).
+    """
+    if n_bins < 1:
+        raise ValueError(f"n_bins = {n_bins}: give at least one bin")
+    if v_top == 0:
+        raise ValueError("v_top = 0: the profile is given over the plate's speed")
+    rows = []
+    for step, snap in snapshots.groupby("step"):
+        top = float(z_top.loc[step]) if isinstance(z_top, pd.Series) else float(z_top)
+        h = top - z_bottom
+        bed = snap[snap["type"].isin(bed_types)]
+        s = ((bed["z"] - z_bottom) / h).to_numpy()
+        k = np.clip((s * n_bins).astype(int), 0, n_bins - 1)
+        vx = bed["vx"].to_numpy() / v_top
+        inside = (s >= 0) & (s <= 1)
+        counts = np.bincount(k[inside], minlength=n_bins)
+        sums = np.bincount(k[inside], weights=vx[inside], minlength=n_bins)
+        ratio = shear_rate(snap, z_bottom, top, bed_types) / (v_top / h)
+        for b in range(n_bins):
+            rows.append(
+                {
+                    "step": int(step),
+                    "z_over_h": (b + 0.5) / n_bins,
+                    "vx_over_v": sums[b] / counts[b] if counts[b] else float("nan"),
+                    "n": int(counts[b]),
+                    "gdot_measured_over_nominal": ratio,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
 def summarize(
     series: pd.DataFrame,
     snapshots: pd.DataFrame,
