@@ -225,13 +225,14 @@ def run(**kwargs) -> dict:
     nb = len(listed)
     rows = []
     start = time.time()
-    t0 = O.time
     sys.path.insert(0, os.path.dirname(os.path.abspath(_SELF)))  # yade_scripts/agglo_progress.py
     from agglo_progress import Progress
 
     progress = Progress(every * (nsteps // every), "compression", O.iter)
-    for _ in range(nsteps // every):
-        O.run(every, True)
+
+    def sample() -> None:
+        """One row of the curve, every ``every`` steps (a PyRunner: one O.run for the whole
+        compression, each O.run call costs YADE about 20 ms of waiting)."""
         progress(O.iter)  # machine lines for the driver, else one line for a person
         intact = 0
         for i, j in listed:
@@ -239,8 +240,17 @@ def run(**kwargs) -> dict:
             if inter is not None and inter.isReal and not inter.phys.cohesionBroken:
                 intact += 1
         ft, fb = O.forces.f(top)[2], O.forces.f(bottom)[2]
-        t = O.time - t0
+        # the runner acts after step O.iter's forces, which are those of the positions
+        # after O.iter - iter0 steps of the plates (as LIGGGHTS' output at that step)
+        t = (O.iter - iter0) * O.dt
         rows.append((t, p["speed"] * t, 0.5 * (abs(ft) + abs(fb)), ft, fb, intact, nb - intact))
+
+    import builtins
+
+    builtins._agglo_compression_sample = sample
+    iter0 = O.iter
+    O.engines = O.engines + [PyRunner(iterPeriod=every, command="_agglo_compression_sample()")]
+    O.run(every * (nsteps // every) + 1, True)  # + 1: the step of the last sample
     wall = time.time() - start
     tmp = os.path.join(out, "curve.csv.tmp")
     with open(tmp, "w") as handle:
