@@ -8,6 +8,9 @@ from snakemake.utils import Paramspace, validate
 
 # the agglo package, for this file and for the rules' scripts (subprocesses)
 AGGLO_ANALYSIS = str(Path(workflow.basedir) / "analysis")
+# the order in which ready jobs start: the generators first (each unlocks a scene's runs),
+# then the longest runs, so that a job on 2 cores ends on short runs, not on one long one
+PRIORITY = {"generator": 50, "long": 20, "medium": 15, "short": 10}
 # the decks and YADE scripts a scene's runs execute: inputs of the run rules, so
 # that editing one reruns the points it made (Snakemake's mtime trigger)
 SCENE_CODE = {

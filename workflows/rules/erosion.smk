@@ -5,6 +5,7 @@ if scene_enabled("erosion"):
     EROSION_SPACE = paramspace("erosion")
 
     rule erosion_bed:
+        priority: PRIORITY["generator"]
         output:
             data=f"{RESULTS}/erosion/bed/bed.data",
             info=f"{RESULTS}/erosion/bed/bed.json",
@@ -18,6 +19,7 @@ if scene_enabled("erosion"):
             "../scripts/erosion_bed.py"
 
     rule erosion_run:
+        priority: PRIORITY["long"]
         input:
             code=SCENE_CODE["erosion"],
             data=rules.erosion_bed.output.data,

@@ -5,6 +5,7 @@ if scene_enabled("impact"):
     IMPACT_SPACE = paramspace("impact")
 
     rule impact_agglomerate:
+        priority: PRIORITY["generator"]
         output:
             data=f"{RESULTS}/impact/agglomerate/agglomerate.data",
             info=f"{RESULTS}/impact/agglomerate/generator.json",
@@ -19,6 +20,7 @@ if scene_enabled("impact"):
             "../scripts/impact_agglomerate.py"
 
     rule impact_run:
+        priority: PRIORITY["long"]
         input:
             code=SCENE_CODE["impact"],
             data=rules.impact_agglomerate.output.data,

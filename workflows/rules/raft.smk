@@ -7,6 +7,7 @@ if scene_enabled("raft"):
     RAFT_ENGINES = RAFT.get("engines", ["liggghts", "yade"])
 
     rule raft_run:
+        priority: PRIORITY["medium"]
         input:
             code=SCENE_CODE["raft"],
         output:

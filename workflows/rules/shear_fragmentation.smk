@@ -9,6 +9,7 @@ if scene_enabled("shear_fragmentation"):
     SHEARFRAG_AGG = os.path.join(RESULTS, "shear_fragmentation", "agglomerate")
 
     rule shear_fragmentation_agglomerate:
+        priority: PRIORITY["generator"]
         output:
             table=realization_path(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca_unit_radius.csv"),
             info=realization_path(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca.json"),
@@ -25,6 +26,7 @@ if scene_enabled("shear_fragmentation"):
             "../scripts/shear_fragmentation_agglomerate.py"
 
     rule shear_fragmentation_run:
+        priority: PRIORITY["short"]
         input:
             code=SCENE_CODE["shear_fragmentation"],
             table=realization_input(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca_unit_radius.csv"),
