@@ -99,6 +99,7 @@ def run(**kwargs) -> dict:
         Ip2_CohFrictMat_CohFrictMat_CohFrictPhys,
         Law2_ScGeom6D_CohFrictPhys_CohesionMoment,
         NewtonIntegrator,
+        PyRunner,
     )
 
     unknown = set(kwargs) - set(DEFAULTS)
