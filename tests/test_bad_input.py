@@ -743,12 +743,12 @@ def classify_deck(case: Case, workdir: Path) -> str:
 def cli_cases() -> list[tuple[str, list[str], str]]:
     """(group, argv, parameter name) for bad values of every schema parameter."""
     schema = yaml.safe_load((ROOT / "workflows" / "config" / "schema.yaml").read_text())
-    from agglo.commands import MAKERS
+    from agglo.scenes.registry import MAKERS, SCENES
     from agglo.workflow import scene_schema_of
 
     sections = {
         "run": [(scene, "fixed") for scene in schema["properties"]["scenes"]["properties"]],
-        "make": [(kind, maker.scene, maker.section) for kind, maker in MAKERS.items()],
+        "make": [(kind, sc.name, sc.input.section) for kind, sc in MAKERS.items() if sc.input],
     }
     out = []
 
@@ -774,15 +774,13 @@ def cli_cases() -> list[tuple[str, list[str], str]]:
             return vals
         return []
 
-    from agglo.cli import INPUT_SECTION
-
     for scene, section in sections["run"]:
         sch = scene_schema_of(schema, scene)
         for name, p in sch["properties"].get(section, {}).get("properties", {}).items():
             for v in bad_values(p):
                 out.append((f"run {scene}", ["run", scene, "OUT", f"--{name}", v], name))
         # the input the run makes (--agglomerate-n, --bed-sigma_p ...)
-        inp = INPUT_SECTION.get(scene)
+        inp = SCENES[scene].input.section if SCENES[scene].input else None
         for name, p in (sch["properties"].get(inp, {}).get("properties", {}) if inp else {}).items():
             if p.get("type") == "array":
                 continue

@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 import yaml
 from conftest import ROOT, snakemake
+from agglo.scenes.registry import SCENES as REGISTRY
 
 
 def tiny_config(results: Path, **engine: object) -> dict:
@@ -462,13 +463,6 @@ def test_log_to_removes_the_outputs_of_a_job_that_fails(tmp_path: Path) -> None:
     assert a.exists()
 
 
-SCENE_DECKS = {
-    "impact": "impact.in",
-    "erosion": "erosion.in",
-    "shear_fragmentation": "shear_fragmentation.in",
-    "raft": "raft2d.in",
-    "compression": "compression.in",
-}
 # deck or YADE-script names for a schema parameter, and names that mean something else there
 ALIASES = {("raft", "kn"): "kn_yade", ("raft", "seed"): "realization", ("compression", "Ep"): "Ep1"}
 OTHER_MEANING = {
@@ -495,7 +489,7 @@ def _same(a: object, b: object) -> bool:
         return str(a) == str(b)
 
 
-@pytest.mark.parametrize("scene", list(SCENE_DECKS))
+@pytest.mark.parametrize("scene", list(REGISTRY))
 def test_defaults_are_written_once(scene: str) -> None:
     """The schema is the one source of defaults: the scene's Python defaults are the schema's,
     and every ``variable NAME index VALUE`` of the scene's deck and every entry of its YADE
@@ -510,14 +504,15 @@ def test_defaults_are_written_once(scene: str) -> None:
         for key, value in getattr(module, name, {}).items():
             assert _same(value, schema[key]), (name, key)
     compared = []
-    deck = (ROOT / "workflows" / "decks" / SCENE_DECKS[scene]).read_text()
+    code = [ROOT / f for f in REGISTRY[scene].code]
+    (deck_path,) = [f for f in code if f.suffix == ".in"]
+    deck = deck_path.read_text()
     for name, value in re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", deck, re.M):
         key = ALIASES.get((scene, name), name)
         if key in schema and (scene, name) not in OTHER_MEANING:
-            assert _same(value, schema[key]), (SCENE_DECKS[scene], name, value, schema[key])
+            assert _same(value, schema[key]), (deck_path.name, name, value, schema[key])
             compared.append(name)
-    script = ROOT / "yade_scripts" / SCENE_DECKS[scene].replace("2d.in", "2d.py").replace(".in", ".py")
-    if script.exists():
+    for script in [f for f in code if f.suffix == ".py"]:
         found = re.search(r"^DEFAULTS = (\{.*?\n\})", script.read_text(), re.M | re.S)
         assert found, script
         for name, value in ast.literal_eval(found.group(1)).items():

@@ -10,13 +10,7 @@ from typing import NoReturn
 
 from . import __version__
 
-SCENES = ("impact", "erosion", "shear_fragmentation", "raft", "compression")
-INPUT_SECTION = {
-    "impact": "agglomerate",
-    "erosion": "bed",
-    "shear_fragmentation": "agglomerate",
-    "compression": "agglomerate",
-}
+from .scenes.registry import MAKERS, SCENES
 
 
 class ArgumentParser(argparse.ArgumentParser):
@@ -29,6 +23,12 @@ class ArgumentParser(argparse.ArgumentParser):
         self.exit(2, f"{where}{message}\nagglo: (`{self.prog} --help` lists the options)\n")
 
 
+def _input_section(scene: str) -> str | None:
+    """The schema section of the input a scene's runs share, or None."""
+    inp = SCENES[scene].input
+    return inp.section if inp else None
+
+
 def _config_path(argv: Sequence[str]) -> str | None:
     for k, word in enumerate(argv):
         if word == "--config" and k + 1 < len(argv):
@@ -39,23 +39,25 @@ def _config_path(argv: Sequence[str]) -> str | None:
 
 
 def _make_parser(kind: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParser, list[str]]:
-    from .commands import MAKERS, add_section_options, load_config
+    from .commands import add_section_options, load_config
 
-    maker = MAKERS[kind]
-    cfg = (load_config(_config_path(argv)).get("scenes", {}).get(maker.scene) or {}).get(maker.section, {})
+    sc = MAKERS[kind]
+    inp = sc.input
+    assert inp is not None
+    cfg = (load_config(_config_path(argv)).get("scenes", {}).get(sc.name) or {}).get(inp.section, {})
     parser = ArgumentParser(
         prog=f"agglo make {kind}",
-        description=f"Make the {maker.help}. Parameters from the config schema; unset ones from "
-        f"the {maker.scene} scene's {maker.section} section of the config, then the schema.",
+        description=f"Make the {inp.help}. Parameters from the config schema; unset ones from "
+        f"the {sc.name} scene's {inp.section} section of the config, then the schema.",
     )
     parser.add_argument("out", type=Path, help="output file (or prefix)")
     parser.add_argument("--config", help="a sweep config (default: workflows/config/default.yaml)")
-    names = add_section_options(parser, maker.scene, maker.section, cfg, f"{maker.section} parameters")
+    names = add_section_options(parser, sc.name, inp.section, cfg, f"{inp.section} parameters")
     return parser, names
 
 
 def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParser, list[str], list[str]]:
-    from .commands import RUNNERS, add_section_options, load_config
+    from .commands import add_section_options, load_config
 
     cfg = load_config(_config_path(argv)).get("scenes", {}).get(scene) or {}
     sweep = cfg.get("sweep", {})
@@ -67,7 +69,7 @@ def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
     )
     parser.add_argument("outdir", type=Path, help="folder for the run's tables")
     parser.add_argument("--config", help="a sweep config (default: workflows/config/default.yaml)")
-    engines = RUNNERS[scene].engines
+    engines = SCENES[scene].engines
     parser.add_argument("--engine", choices=engines, default=engines[0], help="default: %(default)s")
     parser.add_argument("--mpi-ranks", type=int, default=None, help="MPI ranks of a LIGGGHTS run")
     parser.add_argument("--timeout", type=float, default=None, help="wall-clock limit of the run [s]")
@@ -77,7 +79,7 @@ def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
         default=None,
         help="steps between LIGGGHTS VTK dumps into OUTDIR/vtk (0: none)",
     )
-    if RUNNERS[scene].maker:
+    if SCENES[scene].input is not None and SCENES[scene].input.shared:
         parser.add_argument("--data", type=Path, help="an input made before by `agglo make` (else made here)")
     from .workflow import expand_axis
 
@@ -86,7 +88,7 @@ def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
         defaults[axis] = expand_axis(spec)[0]  # as a point of the sweep
     fixed_names = add_section_options(parser, scene, "fixed", defaults, "run parameters (fixed section)")
     input_names: list[str] = []
-    section = INPUT_SECTION.get(scene)
+    section = _input_section(scene)
     if section:
         group_defaults = dict(cfg.get(section, {}))
         for axis, spec in sweep.items():
@@ -109,26 +111,28 @@ def _run_parser(scene: str, argv: Sequence[str]) -> tuple[argparse.ArgumentParse
 
 
 def _cmd_make(argv: list[str]) -> int:
-    from .commands import MAKERS, given, load_config
+    from .commands import given, load_config
 
     if not argv or argv[0] in ("-h", "--help") or argv[0] not in MAKERS:
         print("usage: agglo make {" + ",".join(MAKERS) + "} OUT [--PARAM VALUE ...]")
-        for kind, maker in MAKERS.items():
-            print(f"  {kind:20s} {maker.help}")
+        for kind, sc in MAKERS.items():
+            print(f"  {kind:20s} {sc.input.help if sc.input else ''}")
         print("`agglo make KIND --help` lists the parameters, units and defaults.")
         return 0 if argv and argv[0] in ("-h", "--help") else 2
     kind = argv[0]
     parser, names = _make_parser(kind, argv[1:])
     args = parser.parse_args(argv[1:])
-    maker = MAKERS[kind]
-    cfg = dict((load_config(args.config).get("scenes", {}).get(maker.scene) or {}).get(maker.section, {}))
+    sc = MAKERS[kind]
+    section = _input_section(sc.name)
+    assert section is not None
+    cfg = dict((load_config(args.config).get("scenes", {}).get(sc.name) or {}).get(section, {}))
     cfg.update(given(args, names))
     from .commands import load_schema
     from .workflow import validate_section
 
-    validate_section(load_schema(), maker.scene, maker.section, cfg, "parameter")
+    validate_section(load_schema(), sc.name, section, cfg, "parameter")
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    maker.make(cfg, args.out)
+    sc.make_input(cfg, args.out)
     return 0
 
 
@@ -149,7 +153,7 @@ def _cmd_run(argv: list[str]) -> int:
     sweep = cfg.get("sweep", {})
     fixed = dict(cfg.get("fixed", {}))
     fixed.update(given(args, fixed_names))
-    section = INPUT_SECTION.get(scene)
+    section = _input_section(scene)
     inputs = dict(cfg.get(section, {})) if section else {}
     inputs.update(
         {

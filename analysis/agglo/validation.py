@@ -14,30 +14,22 @@ import yaml
 from .mainjob import snakemake_command
 from .paths import repo_root
 
-# sweep -> (scene, fit table or None, figure), relative to the sweep's results folder;
-# its config is workflows/config/validate_<sweep>.yaml
-OUTPUTS: dict[str, tuple[str, str | None, str]] = {
-    "impact": ("impact", "impact/fit.csv", "figures/impact_master_curves.png"),
-    "erosion": ("erosion", "erosion/fit.csv", "figures/erosion_master_curve.png"),
-    # the BPM paper §3.3 (Fig. 11) and §3.2 (Fig. 10): tables written by collect() from the runs
-    "compression_stiffness": ("compression", None, "figures/compression_breakage.png"),
-    "compression_bonds": ("compression", None, "figures/compression_breakage.png"),
-    # the rafts paper: the paper's protocol (LIGGGHTS), its inertia arm and YADE beside LIGGGHTS
-    "raft": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
-    "raft_rho": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
-    "raft_engines": ("raft", "raft/fit.csv", "figures/raft_cluster_statistics.png"),
-    # the shear-fragmentation paper: contexts (a, A) at one Young's modulus, and the h0 ladder
-    "shear_fragmentation": (
-        "shear_fragmentation",
-        "shear_fragmentation/fit.csv",
-        "figures/shear_fragmentation_master_curves.png",
-    ),
-    "shear_fragmentation_h0": (
-        "shear_fragmentation",
-        "shear_fragmentation/fit.csv",
-        "figures/shear_fragmentation_master_curves.png",
-    ),
-}
+
+def _sweeps() -> dict[str, tuple[str, str | None, str]]:
+    """sweep -> (scene, fit table or None, figure), relative to the sweep's results folder, for
+    every ``workflows/config/validate_<sweep>.yaml`` (its scene: the registry's name it begins with)."""
+    from .scenes.registry import scene_of_sweep
+
+    out = {}
+    for path in sorted((repo_root() / "workflows" / "config").glob("validate_*.yaml")):
+        sweep = path.stem[len("validate_") :]
+        sc = scene_of_sweep(sweep)
+        out[sweep] = (sc.name, f"{sc.name}/fit.csv" if sc.fit else None, f"figures/{sc.figures[0]}")
+    return out
+
+
+OUTPUTS: dict[str, tuple[str, str | None, str]] = _sweeps()
+"""Every validation sweep: (scene, fit table or None, figure)."""
 
 
 def destination(sweep: str) -> Path:
@@ -168,46 +160,55 @@ def collect(scene: str, results: str | Path, dest: str | Path) -> list[Path]:
     for name, src in sources.items():
         shutil.copyfile(src, dest / name)
         written.append(dest / name)
-    if fit_rel is not None and scene not in ("raft", "shear_fragmentation"):  # those: tables below
+    from .scenes.registry import SCENES, resolve
+
+    hook = SCENES[scene].validation_tables
+    if hook is None and fit_rel is not None:
         (dest / "fit.md").write_text(fit_markdown(pd.read_csv(sources["fit.csv"])) + "\n")
         written.append(dest / "fit.md")
-    if scene == "compression":
-        # the breakage quantities of every run from its curve, by the present analysis
-        from .scenes.compression import resummarize
-        from .workflow import atomic_write_csv
-
-        runs = sorted(p.parent for p in (results / scene).glob("*/runs/*/curve.csv"))
-        table = (
-            pd.concat([resummarize(r) for r in runs], ignore_index=True)
-            if runs
-            else pd.read_csv(sources["summary.csv"])
-        )
-        atomic_write_csv(dest / "summary.csv", table)
-        written += compression_tables(sweep, table, dest)
-        if runs:  # the figure from the same table
-            from .scenes.compression import figures
-
-            figures(dest / "summary.csv", [str(r / "curve.csv") for r in runs], dest / Path(fig_rel).name)
-    if scene == "raft":
-        written += raft_tables(results, dest, Path(fig_rel).name)
-    if scene == "shear_fragmentation":
-        written += shear_fragmentation_tables(results, dest, Path(fig_rel).name)
-    if scene == "impact":
-        from .workflow import atomic_write_csv
-
-        runs = [
-            (pd.read_csv(folder / "summary.csv").iloc[0], pd.read_csv(folder / "sigma_zz.csv"))
-            for folder in sorted((results / "impact" / "runs").iterdir())
-            if (folder / "sigma_zz.csv").exists() and (folder / "summary.csv").exists()
-        ]
-        readings = impact_readings(runs)
-        atomic_write_csv(dest / "readings.csv", readings)
-        atomic_write_csv(dest / "readings_fit.csv", readings_fits(readings))
-        written += [dest / "readings.csv", dest / "readings_fit.csv"]
+    if hook is not None:  # the scene's own tables (they may rewrite fit.csv from the runs)
+        written += resolve(hook)(sweep, results, dest, Path(fig_rel).name)
     return written
 
 
-def raft_tables(results: Path, dest: Path, figure: str) -> list[Path]:
+def impact_tables(sweep: str, results: Path, dest: Path, figure: str) -> list[Path]:
+    """The impact sweep's ``fit.md`` and its readings of sigma_p: ``readings.csv`` (every run by
+    every reading, :func:`impact_readings`) and ``readings_fit.csv`` (Eq. 14 fitted to each)."""
+    from .workflow import atomic_write_csv
+
+    (dest / "fit.md").write_text(fit_markdown(pd.read_csv(dest / "fit.csv")) + "\n")
+    runs = [
+        (pd.read_csv(folder / "summary.csv").iloc[0], pd.read_csv(folder / "sigma_zz.csv"))
+        for folder in sorted((results / "impact" / "runs").iterdir())
+        if (folder / "sigma_zz.csv").exists() and (folder / "summary.csv").exists()
+    ]
+    readings = impact_readings(runs)
+    atomic_write_csv(dest / "readings.csv", readings)
+    atomic_write_csv(dest / "readings_fit.csv", readings_fits(readings))
+    return [dest / "fit.md", dest / "readings.csv", dest / "readings_fit.csv"]
+
+
+def compression_validation_tables(sweep: str, results: Path, dest: Path, figure: str) -> list[Path]:
+    """The breakage quantities of every compression run from its curve, by the present analysis
+    (``summary.csv`` rewritten), the sweep's tables (:func:`compression_tables`) and the figure
+    from the same table."""
+    from .scenes.compression import figures, resummarize
+    from .workflow import atomic_write_csv
+
+    runs = sorted(p.parent for p in (results / "compression").glob("*/runs/*/curve.csv"))
+    table = (
+        pd.concat([resummarize(r) for r in runs], ignore_index=True)
+        if runs
+        else pd.read_csv(dest / "summary.csv")
+    )
+    atomic_write_csv(dest / "summary.csv", table)
+    written = compression_tables(sweep, table, dest)
+    if runs:
+        figures(dest / "summary.csv", [str(r / "curve.csv") for r in runs], dest / figure)
+    return written
+
+
+def raft_tables(sweep: str, results: Path, dest: Path, figure: str) -> list[Path]:
     """The raft sweep's fits, figure and reproduction table recomputed from its runs' clusters by the
     present analysis (errors from the realizations): ``fit.csv``, ``realizations.csv`` (each
     realization's own beta, delta, N_c), ``reproduction.csv`` and ``reproduction.md``."""
@@ -243,7 +244,7 @@ def raft_tables(results: Path, dest: Path, figure: str) -> list[Path]:
     ]  # fit.csv: rewritten
 
 
-def shear_fragmentation_tables(results: Path, dest: Path, figure: str) -> list[Path]:
+def shear_fragmentation_tables(sweep: str, results: Path, dest: Path, figure: str) -> list[Path]:
     """The shear-fragmentation sweep's exponents recomputed from its runs by the present analysis
     (errors from the CCA realizations): ``fit.csv`` and the figure; ``agreement.csv``/``.md``
     (whether the contexts' exponents agree, per observable and fragment criterion);

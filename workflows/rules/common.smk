@@ -11,21 +11,14 @@ AGGLO_ANALYSIS = str(Path(workflow.basedir) / "analysis")
 # the order in which ready jobs start: the generators first (each unlocks a scene's runs),
 # then the longest runs, so that a job on 2 cores ends on short runs, not on one long one
 PRIORITY = {"generator": 50, "long": 20, "medium": 15, "short": 10}
-# the decks and YADE scripts a scene's runs execute: inputs of the run rules, so
-# that editing one reruns the points it made (Snakemake's mtime trigger)
-SCENE_CODE = {
-    scene: [str(Path(workflow.basedir) / f) for f in files]
-    for scene, files in {
-        "impact": ["workflows/decks/impact.in"],
-        "erosion": ["workflows/decks/erosion.in"],
-        "shear_fragmentation": ["workflows/decks/shear_fragmentation.in"],
-        "raft": ["workflows/decks/raft2d.in", "yade_scripts/raft2d.py"],
-        "compression": ["workflows/decks/compression.in", "yade_scripts/compression.py"],
-    }.items()
-}
 sys.path.insert(0, AGGLO_ANALYSIS)
 os.environ.update(PYTHONPATH=os.pathsep.join(p for p in (AGGLO_ANALYSIS, os.getenv("PYTHONPATH")) if p))
+from agglo.scenes.registry import SCENES as REGISTRY  # noqa: E402
 from agglo.workflow import sweep_table, validate_sweep_axes  # noqa: E402
+
+# the decks and YADE scripts a scene's runs execute: inputs of the run rules, so
+# that editing one reruns the points it made (Snakemake's mtime trigger)
+SCENE_CODE = {name: [str(Path(workflow.basedir) / f) for f in sc.code] for name, sc in REGISTRY.items()}
 
 validate(config, "../config/schema.yaml")
 import yaml  # noqa: E402
@@ -51,26 +44,25 @@ def paramspace(name):
     return Paramspace(sweep_table(SCENES[name]["sweep"]), filename_params="*", param_sep="~")
 
 
+def run_outputs(name, folder):
+    """A run rule's named outputs: the registry's files of the scene, in ``folder``."""
+    return {key: f"{folder}/{file}" for key, file in REGISTRY[name].outputs.items()}
+
+
+def figure_output(name):
+    """A scene's figure (the first of the registry's), in the Snakemake report."""
+    sc = REGISTRY[name]
+    return report(f"{RESULTS}/figures/{sc.figures[0]}", category=sc.report_category)
+
+
 def scene_targets():
+    """Every enabled scene's figures, fit table and pictures."""
     targets = []
-    if scene_enabled("impact"):
-        targets += [f"{RESULTS}/figures/impact_master_curves.png", f"{RESULTS}/impact/fit.csv"]
-    if scene_enabled("erosion"):
-        targets += [f"{RESULTS}/figures/erosion_master_curve.png", f"{RESULTS}/erosion/fit.csv"]
-    if scene_enabled("shear_fragmentation"):
-        targets += [
-            f"{RESULTS}/figures/shear_fragmentation_master_curves.png",
-            f"{RESULTS}/shear_fragmentation/fit.csv",
-        ]
-    if scene_enabled("compression"):
-        targets += [f"{RESULTS}/figures/compression_breakage.png"]
-    if scene_enabled("raft"):
-        targets += [f"{RESULTS}/figures/raft_cluster_statistics.png", f"{RESULTS}/raft/fit.csv"]
-    targets += [
-        f"{RESULTS}/figures/{s}_particles.png"
-        for s in ("impact", "erosion", "shear_fragmentation", "raft", "compression")
-        if scene_enabled(s)
-    ]
+    for name, sc in REGISTRY.items():
+        if scene_enabled(name):
+            targets += [f"{RESULTS}/figures/{f}" for f in sc.figures]
+            targets += [f"{RESULTS}/{name}/fit.csv"] if sc.fit else []
+            targets += [f"{RESULTS}/figures/{name}_particles.png"]
     return targets
 
 

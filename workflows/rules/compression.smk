@@ -3,22 +3,21 @@
 if scene_enabled("compression"):
     COMPRESSION = SCENES["compression"]
     COMPRESSION_SPACE = paramspace("compression")
-    COMPRESSION_ENGINES = COMPRESSION.get("engines", ["liggghts", "yade"])
+    COMPRESSION_ENGINES = COMPRESSION.get("engines", list(REGISTRY["compression"].engines))
 
     rule compression_run:
         input:
             code=SCENE_CODE["compression"],
         output:
-            summary=f"{RESULTS}/compression/{{engine}}/runs/{COMPRESSION_SPACE.wildcard_pattern}/summary.csv",
-            curve=f"{RESULTS}/compression/{{engine}}/runs/{COMPRESSION_SPACE.wildcard_pattern}/curve.csv",
-            params=f"{RESULTS}/compression/{{engine}}/runs/{COMPRESSION_SPACE.wildcard_pattern}/params.json",
+            **run_outputs("compression", f"{RESULTS}/compression/{{engine}}/runs/{COMPRESSION_SPACE.wildcard_pattern}"),
         log:
             f"{RESULTS}/logs/compression_run/{{engine}}/{COMPRESSION_SPACE.wildcard_pattern}.log",
         wildcard_constraints:
-            engine="liggghts|yade",
+            engine="|".join(REGISTRY["compression"].engines),
         params:
+            scene="compression",
             point=lambda wildcards: COMPRESSION_SPACE.instance(wildcards),
-            agglomerate=COMPRESSION["agglomerate"],
+            inputs=COMPRESSION["agglomerate"],
             fixed=COMPRESSION["fixed"],
             engine=ENGINE,
         threads: 1
@@ -27,7 +26,7 @@ if scene_enabled("compression"):
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/compression_run.py"
+            "../scripts/scene_run.py"
 
     rule compression_collect:
         input:
@@ -47,17 +46,19 @@ if scene_enabled("compression"):
 
     rule compression_figures:
         input:
-            summary=rules.compression_collect.output,
-            curves=expand(
+            summary=f"{RESULTS}/compression/summary.csv",
+            runs=expand(
                 f"{RESULTS}/compression/{{engine}}/runs/{{params}}/curve.csv",
                 engine=COMPRESSION_ENGINES,
                 params=COMPRESSION_SPACE.instance_patterns,
             ),
         output:
-            figure=report(f"{RESULTS}/figures/compression_breakage.png", category="compression (bonded agglomerates)"),
+            figure=figure_output("compression"),
         log:
             f"{RESULTS}/logs/compression_figures.log",
+        params:
+            scene="compression",
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/compression_figures.py"
+            "../scripts/scene_figures.py"

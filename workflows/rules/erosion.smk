@@ -25,13 +25,11 @@ if scene_enabled("erosion"):
             data=rules.erosion_bed.output.data,
             info=rules.erosion_bed.output.info,
         output:
-            summary=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/summary.csv",
-            series=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/timeseries.csv",
-            erosion=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/cumulative_erosion.csv",
-            params=f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}/params.json",
+            **run_outputs("erosion", f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}"),
         log:
             f"{RESULTS}/logs/erosion_run/{EROSION_SPACE.wildcard_pattern}.log",
         params:
+            scene="erosion",
             point=lambda wildcards: EROSION_SPACE.instance(wildcards),
             fixed=EROSION["fixed"],
             engine=ENGINE,
@@ -41,7 +39,7 @@ if scene_enabled("erosion"):
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/erosion_run.py"
+            "../scripts/scene_run.py"
 
     rule erosion_collect:
         input:
@@ -57,13 +55,15 @@ if scene_enabled("erosion"):
 
     rule erosion_master_curve:
         input:
-            rules.erosion_collect.output,
+            summary=f"{RESULTS}/erosion/summary.csv",
         output:
-            figure=report(f"{RESULTS}/figures/erosion_master_curve.png", category="erosion of wet agglomerates"),
+            figure=figure_output("erosion"),
             fit=f"{RESULTS}/erosion/fit.csv",
         log:
             f"{RESULTS}/logs/erosion_master_curve.log",
+        params:
+            scene="erosion",
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/erosion_master_curve.py"
+            "../scripts/scene_figures.py"

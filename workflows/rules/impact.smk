@@ -26,13 +26,11 @@ if scene_enabled("impact"):
             data=rules.impact_agglomerate.output.data,
             info=rules.impact_agglomerate.output.info,
         output:
-            summary=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/summary.csv",
-            series=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/timeseries.csv",
-            stress=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/sigma_zz.csv",
-            params=f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}/params.json",
+            **run_outputs("impact", f"{RESULTS}/impact/runs/{IMPACT_SPACE.wildcard_pattern}"),
         log:
             f"{RESULTS}/logs/impact_run/{IMPACT_SPACE.wildcard_pattern}.log",
         params:
+            scene="impact",
             point=lambda wildcards: IMPACT_SPACE.instance(wildcards),
             fixed=IMPACT["fixed"],
             engine=ENGINE,
@@ -42,7 +40,7 @@ if scene_enabled("impact"):
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/impact_run.py"
+            "../scripts/scene_run.py"
 
     rule impact_collect:
         input:
@@ -58,13 +56,15 @@ if scene_enabled("impact"):
 
     rule impact_master_curve:
         input:
-            rules.impact_collect.output,
+            summary=f"{RESULTS}/impact/summary.csv",
         output:
-            figure=report(f"{RESULTS}/figures/impact_master_curves.png", category="impact of wet agglomerates"),
+            figure=figure_output("impact"),
             fit=f"{RESULTS}/impact/fit.csv",
         log:
             f"{RESULTS}/logs/impact_master_curve.log",
+        params:
+            scene="impact",
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/impact_master_curve.py"
+            "../scripts/scene_figures.py"

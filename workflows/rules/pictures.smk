@@ -2,7 +2,7 @@
 # few of its runs (each run writes particles.png and VTK files for ParaView
 # into its folder) in one figure for the report and results/figures/.
 
-PICTURE_SCENES = [s for s in ("impact", "erosion", "shear_fragmentation", "raft", "compression") if scene_enabled(s)]
+PICTURE_SCENES = [s for s in REGISTRY if scene_enabled(s)]
 
 if PICTURE_SCENES:
 

@@ -4,22 +4,20 @@
 if scene_enabled("raft"):
     RAFT = SCENES["raft"]
     RAFT_SPACE = paramspace("raft")
-    RAFT_ENGINES = RAFT.get("engines", ["liggghts", "yade"])
+    RAFT_ENGINES = RAFT.get("engines", list(REGISTRY["raft"].engines))
 
     rule raft_run:
         priority: PRIORITY["medium"]
         input:
             code=SCENE_CODE["raft"],
         output:
-            summary=f"{RESULTS}/raft/{{engine}}/runs/{RAFT_SPACE.wildcard_pattern}/summary.csv",
-            clusters=f"{RESULTS}/raft/{{engine}}/runs/{RAFT_SPACE.wildcard_pattern}/clusters.csv",
-            euler=f"{RESULTS}/raft/{{engine}}/runs/{RAFT_SPACE.wildcard_pattern}/euler.csv",
-            params=f"{RESULTS}/raft/{{engine}}/runs/{RAFT_SPACE.wildcard_pattern}/params.json",
+            **run_outputs("raft", f"{RESULTS}/raft/{{engine}}/runs/{RAFT_SPACE.wildcard_pattern}"),
         log:
             f"{RESULTS}/logs/raft_run/{{engine}}/{RAFT_SPACE.wildcard_pattern}.log",
         wildcard_constraints:
-            engine="liggghts|yade",
+            engine="|".join(REGISTRY["raft"].engines),
         params:
+            scene="raft",
             point=lambda wildcards: RAFT_SPACE.instance(wildcards),
             fixed=RAFT["fixed"],
             engine=ENGINE,
@@ -29,7 +27,7 @@ if scene_enabled("raft"):
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/raft_run.py"
+            "../scripts/scene_run.py"
 
     rule raft_collect:
         input:
@@ -49,18 +47,20 @@ if scene_enabled("raft"):
 
     rule raft_master_curve:
         input:
-            summary=rules.raft_collect.output,
-            clusters=expand(
+            summary=f"{RESULTS}/raft/summary.csv",
+            runs=expand(
                 f"{RESULTS}/raft/{{engine}}/runs/{{params}}/clusters.csv",
                 engine=RAFT_ENGINES,
                 params=RAFT_SPACE.instance_patterns,
             ),
         output:
-            figure=report(f"{RESULTS}/figures/raft_cluster_statistics.png", category="2D wet rafts"),
+            figure=figure_output("raft"),
             fit=f"{RESULTS}/raft/fit.csv",
         log:
             f"{RESULTS}/logs/raft_master_curve.log",
+        params:
+            scene="raft",
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/raft_master_curve.py"
+            "../scripts/scene_figures.py"

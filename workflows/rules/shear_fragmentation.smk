@@ -29,15 +29,14 @@ if scene_enabled("shear_fragmentation"):
         priority: PRIORITY["short"]
         input:
             code=SCENE_CODE["shear_fragmentation"],
-            table=realization_input(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca_unit_radius.csv"),
+            data=realization_input(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca_unit_radius.csv"),
             info=realization_input(SHEARFRAG_AGG, SHEARFRAG_SEEDED, "cca.json"),
         output:
-            summary=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/summary.csv",
-            series=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/timeseries.csv",
-            params=f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}/params.json",
+            **run_outputs("shear_fragmentation", f"{RESULTS}/shear_fragmentation/runs/{SHEARFRAG_SPACE.wildcard_pattern}"),
         log:
             f"{RESULTS}/logs/shear_fragmentation_run/{SHEARFRAG_SPACE.wildcard_pattern}.log",
         params:
+            scene="shear_fragmentation",
             point=lambda wildcards: SHEARFRAG_SPACE.instance(wildcards),
             fixed=SHEARFRAG["fixed"],
             engine=ENGINE,
@@ -47,7 +46,7 @@ if scene_enabled("shear_fragmentation"):
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/shear_fragmentation_run.py"
+            "../scripts/scene_run.py"
 
     rule shear_fragmentation_collect:
         input:
@@ -66,16 +65,15 @@ if scene_enabled("shear_fragmentation"):
 
     rule shear_fragmentation_master_curve:
         input:
-            rules.shear_fragmentation_collect.output,
+            summary=f"{RESULTS}/shear_fragmentation/summary.csv",
         output:
-            figure=report(
-                f"{RESULTS}/figures/shear_fragmentation_master_curves.png",
-                category="shear fragmentation",
-            ),
+            figure=figure_output("shear_fragmentation"),
             fit=f"{RESULTS}/shear_fragmentation/fit.csv",
         log:
             f"{RESULTS}/logs/shear_fragmentation_master_curve.log",
+        params:
+            scene="shear_fragmentation",
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/shear_fragmentation_master_curve.py"
+            "../scripts/scene_figures.py"

@@ -13,7 +13,7 @@ import json
 import math
 import shutil
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -725,3 +725,43 @@ def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
     fig.savefig(figure)
     plt.close(fig)
     print(f"compression figures: {figure}")
+
+
+# ----------------------------------------------------------------- the registry's interface
+# (agglo.scenes.registry: what the CLI, the Snakemake rules and validation call)
+
+
+def make_input(cfg: Mapping[str, Any], out: Path) -> dict[str, float]:
+    """A bonded agglomerate with ``out`` as prefix (.data, _bonds.txt, _particles.csv, _bonds.csv,
+    .json)."""
+    return generate_agglomerate(cfg, Path(out).with_suffix(""))
+
+
+def sweep_run(
+    point: Mapping[str, float],
+    fixed: Mapping[str, float],
+    engine: Mapping[str, Any],
+    outputs: Mapping[str, str],
+    *,
+    which: str,
+    data: str | Path | None = None,
+    info: str | Path | None = None,
+    inputs: Mapping[str, Any] | None = None,
+) -> pd.DataFrame:
+    """One sweep point in engine ``which``: its agglomerate built from ``inputs`` (the config's
+    agglomerate section) beside the outputs."""
+    return sweep_point(point, dict(inputs or {}), fixed, engine, which, outputs)
+
+
+def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:
+    """The breakage figure from ``scene_dir/summary.csv`` and the ``runs``' curves (default:
+    every run under ``scene_dir``)."""
+    from .registry import SCENES
+
+    if runs is None:
+        curves = sorted(str(p) for p in Path(scene_dir).glob("*/runs/*/curve.csv"))
+    else:
+        curves = [str(Path(r) / "curve.csv") for r in runs]
+    out = Path(figures_dir) / SCENES["compression"].figures[0]
+    figures(Path(scene_dir) / "summary.csv", curves, out)
+    return [out]

@@ -13,7 +13,7 @@ import json
 import math
 import shutil
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -697,3 +697,36 @@ def master_curves(
     fig.savefig(figure)
     print(f"raft figures: {figure}")
     return fits
+
+
+# ----------------------------------------------------------------- the registry's interface
+# (agglo.scenes.registry: what the CLI, the Snakemake rules and validation call)
+
+
+def sweep_run(
+    point: Mapping[str, float],
+    fixed: Mapping[str, float],
+    engine: Mapping[str, Any],
+    outputs: Mapping[str, str],
+    *,
+    which: str,
+    data: str | Path | None = None,
+    info: str | Path | None = None,
+    inputs: Mapping[str, Any] | None = None,
+) -> pd.DataFrame:
+    """One sweep point in engine ``which`` (the raft has no shared input)."""
+    return run_point(point, fixed, engine, which, outputs)
+
+
+def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:
+    """The cluster statistics and ``fit.csv`` from the ``runs`` (default: every finished run
+    under ``scene_dir``)."""
+    from .registry import SCENES
+
+    if runs is None:
+        files = sweep_cluster_files(Path(scene_dir).parent)
+    else:
+        files = [str(Path(r) / "clusters.csv") for r in runs]
+    out = Path(figures_dir) / SCENES["raft"].figures[0]
+    master_curves(files, Path(scene_dir) / "summary.csv", figure=out, fit=Path(scene_dir) / "fit.csv")
+    return [out]

@@ -13,7 +13,7 @@ import json
 import math
 import shutil
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -424,3 +424,47 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
     fig.savefig(figure)
     print(f"master curves: {figure}")
     return fits
+
+
+# ----------------------------------------------------------------- the registry's interface
+# (agglo.scenes.registry: what the CLI, the Snakemake rules and validation call)
+
+
+def make_input(cfg: Mapping[str, Any], out: Path) -> dict[str, float]:
+    """``out`` .csv: the unit-radius table (what the rule makes); ``out`` .data: also the
+    LIGGGHTS data file of spheres of the default sweep's radius and density (``fixed.radius``,
+    ``fixed.density``); the report ``out`` .json."""
+    from ..commands import load_config
+
+    out = Path(out)
+    table = out if out.suffix == ".csv" else out.with_suffix(".csv")
+    report = generate_agglomerate(cfg, table=table, info=out.with_suffix(".json"))
+    if out.suffix == ".data":
+        section = load_config(None)["scenes"]["shear_fragmentation"].get("fixed") or {}
+        fixed = {**FIXED_DEFAULTS, **section}
+        write_scaled_data(table, float(fixed["radius"]), float(fixed["density"]), out)
+    return report
+
+
+def sweep_run(
+    point: Mapping[str, float],
+    fixed: Mapping[str, float],
+    engine: Mapping[str, Any],
+    outputs: Mapping[str, str],
+    *,
+    which: str,
+    data: str | Path,
+    info: str | Path | None = None,
+    inputs: Mapping[str, Any] | None = None,
+) -> pd.DataFrame:
+    """One sweep point on the unit-radius agglomerate table ``data`` (its report ``info``)."""
+    return run_point(point, fixed, engine, data, info or Path(data).with_suffix(".json"), outputs)
+
+
+def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:
+    """The Fa master curves and ``fit.csv`` from ``scene_dir/summary.csv``."""
+    from .registry import SCENES
+
+    out = Path(figures_dir) / SCENES["shear_fragmentation"].figures[0]
+    master_curves(Path(scene_dir) / "summary.csv", out, Path(scene_dir) / "fit.csv")
+    return [out]

@@ -1,0 +1,244 @@
+"""The scenes: one entry each, read by the CLI, the Snakemake rules, validation and pictures.
+
+A scene is its module ``agglo.scenes.<name>`` (its deck or YADE script, inputs, run, figure)
+plus one :class:`Scene` line in :data:`SCENES`.  The module provides
+
+- ``sweep_run(point, fixed, engine, outputs, *, which, data, inputs)``: one sweep point into
+  ``outputs`` (the files of :attr:`Scene.outputs`), as the scene's run rule does;
+- ``draw_figures(scene_dir, figures_dir)``: its figures (and ``fit.csv`` where it fits) from
+  ``scene_dir/summary.csv`` and its runs; returns the figures written;
+- ``make_input(cfg, out)``: its input (agglomerate, bed), where it has one;
+- ``validation_tables(sweep, results, dest, figure)``: the tables a validation sweep writes
+  beyond the summary, figure and fit (optional).
+
+This module imports nothing heavy: the Snakefile reads it on every start.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+
+@dataclass(frozen=True)
+class SceneInput:
+    """The input a scene's runs share (an agglomerate, a bed), made by ``agglo make KIND``."""
+
+    kind: str
+    """The ``agglo make`` kind."""
+    section: str
+    """The schema section of its parameters."""
+    help: str
+    """One line for ``agglo make``'s usage."""
+    suffix: str = ".data"
+    """The file a run reads (its report: the same stem, ``.json``)."""
+    shared: bool = True
+    """Made once and read by every run (``agglo run --data``); else each run builds its own
+    from the section (with the point's values of its keys)."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    """What the tools know of one scene."""
+
+    name: str
+    paper: str
+    """The paper's short name (docs/references.md)."""
+    engines: tuple[str, ...]
+    """Engines its runs can use, the default first."""
+    code: tuple[str, ...]
+    """Decks and YADE scripts its runs execute, relative to the repository (rule inputs)."""
+    outputs: Mapping[str, str] = field(default_factory=dict)
+    """A run's files: key (as ``run_point`` and the rule name them) -> file name."""
+    figures: tuple[str, ...] = ()
+    """Its figures under ``results/figures/``."""
+    fit: bool = True
+    """Whether its figure rule writes ``results/<scene>/fit.csv``."""
+    input: SceneInput | None = None
+    report_category: str = ""
+    """The Snakemake report's category of its figures."""
+    validation_tables: str | None = None
+    """``module:function`` writing a validation sweep's own tables (see the module's doc)."""
+
+    @property
+    def module(self) -> ModuleType:
+        """``agglo.scenes.<name>``, imported on first use."""
+        return importlib.import_module(f"agglo.scenes.{self.name}")
+
+    @property
+    def per_engine(self) -> bool:
+        """Whether its runs lie under ``<scene>/<engine>/runs`` (more than one engine)."""
+        return len(self.engines) > 1
+
+    def runs_glob(self, file: str = "summary.csv") -> str:
+        """Glob of one file of every run, relative to the results folder."""
+        middle = "*/runs" if self.per_engine else "runs"
+        return f"{self.name}/{middle}/*/{file}"
+
+    def run(
+        self,
+        point: Mapping[str, Any],
+        fixed: Mapping[str, Any],
+        engine: Mapping[str, Any],
+        outputs: Mapping[str, str],
+        *,
+        which: str | None = None,
+        data: str | Path | None = None,
+        info: str | Path | None = None,
+        inputs: Mapping[str, Any] | None = None,
+    ) -> Any:
+        """One sweep point, as the scene's run rule does: ``which`` engine (default the first),
+        ``data`` its shared input (``info`` the input's report, default beside it), ``inputs``
+        the config's section of that input."""
+        which = which or self.engines[0]
+        if which not in self.engines:
+            raise ValueError(f"{self.name}: engine = {which!r} is not one of {list(self.engines)}")
+        return self.module.sweep_run(
+            dict(point),
+            dict(fixed),
+            dict(engine),
+            dict(outputs),
+            which=which,
+            data=data,
+            info=info,
+            inputs=dict(inputs or {}),
+        )
+
+    def draw(
+        self, scene_dir: str | Path, figures_dir: str | Path, runs: Sequence[str | Path] | None = None
+    ) -> list[Path]:
+        """Its figures from ``scene_dir`` (``results/<scene>``: the summary, the fit it writes)
+        into ``figures_dir``; ``runs``: the run folders to draw (default: every finished one)."""
+        folders = None if runs is None else [Path(r) for r in runs]
+        return self.module.draw_figures(Path(scene_dir), Path(figures_dir), folders)
+
+    def make_input(self, cfg: Mapping[str, Any], out: str | Path) -> Any:
+        """Make its input into ``out`` (see :class:`SceneInput`)."""
+        if self.input is None:
+            raise ValueError(f"{self.name} has no input to make")
+        return self.module.make_input(dict(cfg), Path(out))
+
+
+SCENES: dict[str, Scene] = {
+    s.name: s
+    for s in (
+        Scene(
+            "impact",
+            "impact paper",
+            ("liggghts",),
+            ("workflows/decks/impact.in",),
+            {
+                "summary": "summary.csv",
+                "series": "timeseries.csv",
+                "stress": "sigma_zz.csv",
+                "params": "params.json",
+            },
+            ("impact_master_curves.png",),
+            input=SceneInput(
+                "impact-agglomerate",
+                "agglomerate",
+                "wet agglomerate of the impact paper (LIGGGHTS data file OUT and OUT's .json report)",
+            ),
+            report_category="impact of wet agglomerates",
+            validation_tables="agglo.validation:impact_tables",
+        ),
+        Scene(
+            "erosion",
+            "erosion paper",
+            ("liggghts",),
+            ("workflows/decks/erosion.in",),
+            {
+                "summary": "summary.csv",
+                "series": "timeseries.csv",
+                "erosion": "cumulative_erosion.csv",
+                "params": "params.json",
+            },
+            ("erosion_master_curve.png",),
+            input=SceneInput(
+                "erosion-bed",
+                "bed",
+                "sheared bed with two wet agglomerates of the erosion paper (data file OUT and .json)",
+            ),
+            report_category="erosion of wet agglomerates",
+        ),
+        Scene(
+            "shear_fragmentation",
+            "shear-fragmentation paper",
+            ("liggghts",),
+            ("workflows/decks/shear_fragmentation.in",),
+            {"summary": "summary.csv", "series": "timeseries.csv", "params": "params.json"},
+            ("shear_fragmentation_master_curves.png",),
+            input=SceneInput(
+                "cca-agglomerate",
+                "agglomerate",
+                "CCA fractal agglomerate of the shear-fragmentation paper (OUT.csv: unit radius; "
+                "OUT.data: also the data file for the default radius)",
+                suffix=".csv",
+            ),
+            report_category="shear fragmentation",
+            validation_tables="agglo.validation:shear_fragmentation_tables",
+        ),
+        Scene(
+            "raft",
+            "rafts paper",
+            ("liggghts", "yade"),
+            ("workflows/decks/raft2d.in", "yade_scripts/raft2d.py"),
+            {
+                "summary": "summary.csv",
+                "clusters": "clusters.csv",
+                "euler": "euler.csv",
+                "params": "params.json",
+            },
+            ("raft_cluster_statistics.png",),
+            report_category="2D wet rafts",
+            validation_tables="agglo.validation:raft_tables",
+        ),
+        Scene(
+            "compression",
+            "BPM paper",
+            ("liggghts", "yade"),
+            ("workflows/decks/compression.in", "yade_scripts/compression.py"),
+            {"summary": "summary.csv", "curve": "curve.csv", "params": "params.json"},
+            ("compression_breakage.png",),
+            fit=False,
+            input=SceneInput(
+                "bonded-agglomerate",
+                "agglomerate",
+                "bonded agglomerate of the BPM paper (OUT as prefix: .data, _bonds.txt, _particles.csv, "
+                "_bonds.csv, .json)",
+                shared=False,
+            ),
+            report_category="compression (bonded agglomerates)",
+            validation_tables="agglo.validation:compression_validation_tables",
+        ),
+    )
+}
+"""Every scene, in the order the tools list them."""
+
+MAKERS: dict[str, Scene] = {s.input.kind: s for s in SCENES.values() if s.input is not None}
+"""The scenes by the ``agglo make`` kind of their input."""
+
+
+def scene(name: str) -> Scene:
+    """The scene called ``name``; a ValueError naming the scenes there are otherwise."""
+    if name not in SCENES:
+        raise ValueError(f"scene = {name!r} is not one of {list(SCENES)}")
+    return SCENES[name]
+
+
+def scene_of_sweep(sweep: str) -> Scene:
+    """The scene of a sweep named ``<scene>`` or ``<scene>_<arm>`` (the longest name that fits)."""
+    fits = [s for s in SCENES.values() if sweep == s.name or sweep.startswith(s.name + "_")]
+    if not fits:
+        raise ValueError(f"sweep = {sweep!r} names no scene: it must begin with one of {list(SCENES)}")
+    return max(fits, key=lambda s: len(s.name))
+
+
+def resolve(ref: str) -> Any:
+    """The object ``module:name`` names."""
+    module, _, name = ref.partition(":")
+    return getattr(importlib.import_module(module), name)

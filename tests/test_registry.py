@@ -1,0 +1,98 @@
+"""The scene registry (agglo.scenes.registry) is the one list of scenes: the CLI, the Snakemake
+rules, validation and pictures read it, and no other code lists the scenes."""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+from conftest import ROOT
+
+from agglo.scenes.registry import MAKERS, SCENES, scene, scene_of_sweep
+
+NAMES = set(SCENES)
+
+
+def _lists_of_scenes(path: Path) -> list[tuple[int, list[str]]]:
+    """Literal tuples, lists, sets and dict keys of ``path`` that hold three or more scene names."""
+    text = path.read_text()
+    found = []
+    if path.suffix == ".py":
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.Tuple, ast.List, ast.Set, ast.Dict)):
+                items = node.keys if isinstance(node, ast.Dict) else node.elts
+                names = {e.value for e in items if isinstance(e, ast.Constant) and e.value in NAMES}
+                if len(names) >= 3:
+                    found.append((node.lineno, sorted(names)))
+    else:  # Snakemake files: any bracketed group
+        for m in re.finditer(r"[(\[{][^)\]}]*[)\]}]", text):
+            names = set(re.findall(r"[\"'](\w+)[\"']", m.group(0))) & NAMES
+            if len(names) >= 3:
+                found.append((text[: m.start()].count("\n") + 1, sorted(names)))
+    return found
+
+
+def _code_files() -> list[Path]:
+    files = [ROOT / "Snakefile"]
+    for top in ("analysis", "workflows", "yade_scripts", "benchmarks"):
+        files += sorted(p for p in (ROOT / top).rglob("*.py") if "egg-info" not in str(p))
+    files += sorted((ROOT / "workflows").rglob("*.smk"))
+    return [f for f in files if f.name != "registry.py"]
+
+
+def test_no_list_of_the_scenes_outside_the_registry(tmp_path: Path) -> None:
+    """A sixth scene is one registry line: no tuple, list, set or dict of three or more scene
+    names anywhere else in the code (Python, Snakefile, rules); the scan itself finds one."""
+    planted = tmp_path / "planted.py"
+    planted.write_text('X = ("impact", "raft", "erosion")\nY = {"raft": 1, "compression": 2}\n')
+    assert _lists_of_scenes(planted) == [(1, ["erosion", "impact", "raft"])]
+    smk = tmp_path / "planted.smk"
+    smk.write_text('T = [s for s in ("impact", "erosion",\n "raft") if ok(s)]\n')
+    assert _lists_of_scenes(smk) == [(1, ["erosion", "impact", "raft"])]
+    offenders = {str(f.relative_to(ROOT)): hits for f in _code_files() if (hits := _lists_of_scenes(f))}
+    assert not offenders, offenders
+
+
+def test_every_scene_module_has_the_registry_interface() -> None:
+    """Each scene's module runs a point and draws its figures; one with a shared input makes it;
+    its decks and scripts exist; an engine is named by every scene with more than one."""
+    for sc in SCENES.values():
+        module = sc.module
+        assert callable(module.sweep_run) and callable(module.draw_figures), sc.name
+        assert callable(getattr(module, "make_input", None)) == (sc.input is not None), sc.name
+        assert sc.code and all((ROOT / f).is_file() for f in sc.code), sc.code
+        assert "summary" in sc.outputs and "params" in sc.outputs, sc.name
+        assert sc.runs_glob().startswith(f"{sc.name}/") and sc.runs_glob().endswith("/summary.csv")
+        assert ("*/runs" in sc.runs_glob()) == (len(sc.engines) > 1)
+    assert set(MAKERS) == {sc.input.kind for sc in SCENES.values() if sc.input}
+
+
+def test_lookups_name_what_exists() -> None:
+    """An unknown scene, engine or sweep: an error naming the value and what exists."""
+    assert scene_of_sweep("shear_fragmentation_h0").name == "shear_fragmentation"
+    assert scene_of_sweep("raft_rho").name == "raft" and scene_of_sweep("impact").name == "impact"
+    with pytest.raises(ValueError, match="granular_gas.*impact"):
+        scene_of_sweep("granular_gas")
+    with pytest.raises(ValueError, match="'rafts'.*raft"):
+        scene("rafts")
+    with pytest.raises(ValueError, match="engine = 'yade'.*liggghts"):
+        SCENES["impact"].run({}, {}, {}, {}, which="yade")
+
+
+def test_the_tools_read_the_registry() -> None:
+    """The CLI's scenes and `agglo make` kinds, the validation sweeps (one per
+    workflows/config/validate_*.yaml, each with its scene) and the Snakemake targets all come
+    from the registry."""
+    from agglo import cli
+    from agglo.validation import OUTPUTS
+
+    assert list(cli.SCENES) == list(SCENES) and list(cli.MAKERS) == list(MAKERS)
+    configs = {p.stem[len("validate_") :] for p in (ROOT / "workflows" / "config").glob("validate_*.yaml")}
+    assert set(OUTPUTS) == configs
+    for sweep, (name, fit, fig) in OUTPUTS.items():
+        assert sweep.startswith(name) and (fit is not None) == SCENES[name].fit
+        assert fig == f"figures/{SCENES[name].figures[0]}"
+    smk = (ROOT / "workflows" / "rules" / "common.smk").read_text()
+    assert "REGISTRY" in smk and "SCENE_CODE = {name:" in smk
