@@ -27,8 +27,8 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "analysis"))
 
-from agglo.analysis import fitting  # noqa: E402
-from agglo.analysis.dimensionless import modified_inertial_number  # noqa: E402
+from agglo.observables import fitting  # noqa: E402
+from agglo.observables.dimensionless import modified_inertial_number  # noqa: E402
 from agglo.scenes.erosion import master_curve  # noqa: E402
 
 

@@ -43,8 +43,8 @@ from pathlib import Path
 import pandas as pd
 
 import convergence as cv
-from agglo.analysis import fitting
-from agglo.analysis.dimensionless import modified_inertial_number
+from agglo.observables import fitting
+from agglo.observables.dimensionless import modified_inertial_number
 from agglo.scenes import erosion as sc
 from erosion_convergence import BED, variant_settings
 

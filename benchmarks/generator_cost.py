@@ -1,6 +1,6 @@
 """Cost of the impact agglomerate's loose packing: placement tested in cells against all pairs.
 
-``agglo.generator.loose_packing`` (random sequential addition in a periodic
+``agglo.generators.packing.loose_packing`` (random sequential addition in a periodic
 cube) tests a trial sphere against the placed spheres of the 27 cells around
 it; the baseline, written out here, tests it against every placed sphere.
 Both draw the same trials and accept the same ones: the script checks the
@@ -18,7 +18,7 @@ import time
 
 import numpy as np
 
-from agglo import generator as gen
+from agglo.generators import packing as gen
 
 
 def all_pairs(d: np.ndarray, phi: float, seed: int, max_tries: int = 2000) -> np.ndarray:

@@ -41,7 +41,7 @@ from pathlib import Path
 import pandas as pd
 
 import convergence as cv
-from agglo.analysis import impact as obs
+from agglo.observables import impact as obs
 from agglo.scenes import impact as sc
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -143,7 +143,7 @@ def drag_map(work: Path) -> list[tuple[float, float, float]]:
 
 def bond_map(work: Path) -> list[tuple[float, float, float]]:
     """fix bond/bpm: the 131-sphere bonded cluster of the tests, bond modulus swept."""
-    from agglo import bpm
+    from agglo.generators import bpm
 
     work.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(3)

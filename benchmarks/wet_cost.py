@@ -41,8 +41,8 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from agglo import bpm
-from agglo.generator import write_data
+from agglo.generators import bpm
+from agglo.io import write_data
 from agglo.liggghts import mpirun_prefix, run_deck
 from agglo.paths import launcher
 

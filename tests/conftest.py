@@ -149,10 +149,10 @@ def snakemake(
 
 @pytest.fixture(scope="session")
 def bonded_cluster(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """131 spheres of r = 0.25 mm in a 1.6 mm sphere with 339 BPM bonds (agglo.bpm): ``agg.data``,
+    """131 spheres of r = 0.25 mm in a 1.6 mm sphere with 339 BPM bonds (agglo.generators.bpm): ``agg.data``,
     ``agg_bonds.txt`` and the CSV tables in the returned folder."""
     import numpy as np
-    from agglo import bpm
+    from agglo.generators import bpm
 
     out = tmp_path_factory.mktemp("cluster")
     rng = np.random.default_rng(3)

@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from agglo.analysis import dimensionless as dl
-from agglo.analysis import fitting
-from agglo.analysis.impact import impact_velocity, peak_strength, sigma_zz
+from agglo.observables import dimensionless as dl
+from agglo.observables import fitting
+from agglo.observables.impact import impact_velocity, peak_strength, sigma_zz
 from agglo.workflow import expand_axis, sweep_table
 
 RNG = np.random.default_rng(2026)
@@ -161,7 +161,7 @@ def test_sweep_axes_refuse_what_they_cannot_run(axis: object, words: str) -> Non
 
 
 def test_deposit_height_ignores_detached_fragments() -> None:
-    from agglo.analysis.impact import deposit_height
+    from agglo.observables.impact import deposit_height
 
     snap = pd.DataFrame(
         {
@@ -178,7 +178,7 @@ def test_deposit_height_ignores_detached_fragments() -> None:
 
 
 def test_erosion_rate_and_cumulative_erosion() -> None:
-    from agglo.analysis.erosion import cumulative_erosion, erosion_rate
+    from agglo.observables.erosion import cumulative_erosion, erosion_rate
 
     t = np.linspace(0.0, 1.0, 101)
     c_e = np.where(t < 0.3, 0.0, 0.5 * (t - 0.3))
@@ -202,7 +202,7 @@ def test_erosion_rate_readings_and_steadiness_of_a_synthetic_erosion() -> None:
     slope is steady (ratio 1); over the whole run the secant includes the transient; a
     slowing erosion C_e ~ sqrt(t) is not steady: over halves [a, b], [b, c] of the window
     the slopes are about 1/(sqrt a + sqrt b) and 1/(sqrt b + sqrt c)."""
-    from agglo.analysis.erosion import erosion_rate, erosion_steadiness
+    from agglo.observables.erosion import erosion_rate, erosion_steadiness
 
     a, tau, k = 0.2, 0.02, 0.8
     t = np.linspace(0.0, 0.5, 501)
@@ -226,7 +226,7 @@ def test_erosion_summary_uses_agglomerate_a_and_the_imposed_shear_rate() -> None
     (B's reported beside it), the shear rate is the imposed v/h ("gdot = v/h ... h the height
     of the flow") in I = gdot d sqrt(rho/sigma_p), St = rho gdot d^2/eta and K_e/gdot; the
     bed's measured profile (here 0.6 v/h) is only a diagnostic."""
-    from agglo.analysis.erosion import summarize
+    from agglo.observables.erosion import summarize
 
     d_w, z_bottom, gap, v = 2e-3, 0.0, 20e-3, 0.3
     z_top = z_bottom + 0.5 * d_w + gap + 0.855 * d_w  # the plate's centre of mass: its face is gap above
@@ -278,7 +278,7 @@ def test_velocity_profile_tells_a_spread_shear_from_a_confined_one() -> None:
     a profile confined under the plate (v_x = v above 0.85 h, 0 below) gives empty shear in the
     middle (slope 0) and the plate's speed in the top bin only.  Wall particles and particles
     outside the gap are not counted; a bin without particles is NaN, not zero."""
-    from agglo.analysis.erosion import velocity_profile
+    from agglo.observables.erosion import velocity_profile
 
     z_b, v = 1e-3, 0.25
     tops = pd.Series({100: 21e-3, 200: 22e-3})
@@ -403,7 +403,7 @@ def test_peak_strength_readings_differ_where_the_peak_is_a_spike() -> None:
 def test_proximity_pairs_join_particles_within_reach() -> None:
     """Unequal spheres: 1-2 touch (overlap), 2-3 at a gap of 0.05 (within reach 0.1), 3-4 at
     0.2 (beyond); the deposit is the cluster {1, 2, 3}, from the bottom of 1 to the top of 3."""
-    from agglo.analysis.impact import deposit_height, deposit_members, proximity_pairs
+    from agglo.observables.impact import deposit_height, deposit_members, proximity_pairs
 
     snap = pd.DataFrame(
         {
@@ -428,7 +428,7 @@ def test_erosion_window_of_a_fast_erosion() -> None:
     """An agglomerate eroded beyond C_e = 0.6 before the run's steady part (C_e = 2 t on
     t in [0, 1], steady part from 0.3, C_e > 0.6 from t = 0.305): the window starts at 0.3 x 0.305 and
     the rate is the slope 2; a slow one keeps the run's steady part."""
-    from agglo.analysis.erosion import erosion_rate, erosion_window_start
+    from agglo.observables.erosion import erosion_rate, erosion_window_start
 
     t = np.linspace(0.0, 1.0, 201)
     fast = 2.0 * t
@@ -444,7 +444,7 @@ def test_size_ladder_extrapolation_recovers_a_finite_size_law() -> None:
     """y = y_inf + b N^(-1/3) on four sizes (two points, unequal laws): the fit returns b and
     y at 31,470 exactly; with a perturbation the prediction's error is the textbook
     sqrt(x0^T cov x0) of the straight-line fit; I_CS ~ 1/D_0 ~ N^(-1/3) is carried exactly."""
-    from agglo.analysis.impact import size_ladder_extrapolation
+    from agglo.observables.impact import size_ladder_extrapolation
 
     n = np.array([1000.0, 2000.0, 4000.0, 8000.0])
     rows = []

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from agglo import bpm
+from agglo.generators import bpm
 from agglo.liggghts import run_deck
 from agglo.timestep import parse_table
 

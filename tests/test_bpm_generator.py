@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from agglo import bpm
+from agglo.generators import bpm
 from scipy.integrate import quad
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
@@ -193,7 +193,7 @@ def _curve(k: float, fb: float, n: int = 400):  # noqa: ANN202 - a pandas.DataFr
 
 
 def test_breakage_summary_of_a_known_curve() -> None:
-    from agglo.analysis import breakage
+    from agglo.observables import breakage
 
     k, fb = 2.0e5, 215.0  # N/m, N
     curve = _curve(k, fb)
@@ -210,7 +210,7 @@ def test_breakage_summary_of_a_known_curve() -> None:
 
 def test_breakage_point_skips_noise_below_the_drop() -> None:
     import pandas as pd
-    from agglo.analysis import breakage
+    from agglo.observables import breakage
 
     s = np.linspace(0, 1, 11)
     f = np.array([0, 1, 2, 1.95, 3, 4, 5, 2, 1, 1, 1], dtype=float)  # a 2.5 % dip is no breakage
@@ -221,7 +221,7 @@ def test_breakage_point_skips_noise_below_the_drop() -> None:
 def test_breakage_point_skips_the_start_up_spike() -> None:
     """A plate started at full speed: a spike of 3 % of F_b, a dip to 1 %, then the real loading."""
     import pandas as pd
-    from agglo.analysis import breakage
+    from agglo.observables import breakage
 
     k, fb = 3.0e5, 75.0
     curve = _curve(k, fb)
@@ -236,7 +236,7 @@ def test_breakage_point_skips_the_start_up_spike() -> None:
 
 
 def test_fragments_over_intact_bonds() -> None:
-    from agglo.analysis import breakage
+    from agglo.observables import breakage
 
     pairs = np.array([(0, 1), (1, 2), (3, 4)])
     table = breakage.fragments(6, pairs, weights=np.array([1, 1, 1, 5, 5, 1.0]))
@@ -339,7 +339,7 @@ def test_residual_overlap_bad_input(overlap: float) -> None:
 
 
 def test_breakage_summary_says_whether_it_broke() -> None:
-    from agglo.analysis import breakage
+    from agglo.observables import breakage
 
     assert bool(breakage.summarize(_curve(2.0e5, 215.0), height=20e-3, mass=1e-3).iloc[0]["broke"])
     s = np.linspace(0, 1e-3, 200)
@@ -396,7 +396,7 @@ def test_reproduction_table_recovers_a_constructed_power_law() -> None:
 def test_breakage_point_skips_a_drop_without_broken_bonds() -> None:
     """The start-up oscillation of a plate at the seed's scale (soft bonds): a maximum of 30 % of
     the largest force and a 40 % dip with no bond broken is not breakage; the later one is."""
-    from agglo.analysis import breakage
+    from agglo.observables import breakage
 
     s = np.linspace(0, 1e-3, 500)
     f = 1e5 * s + 12.0 * np.exp(-(((s - 5e-5) / 2e-5) ** 2))  # spike at 50 um on the rising curve
@@ -416,7 +416,7 @@ def test_breakage_point_skips_a_drop_without_broken_bonds() -> None:
 def test_unbroken_soft_curve_reads_its_end_not_the_start_up_spike() -> None:
     """Seed scale, E_D = 0.2 MPa: the plate's start-up spike (8.6 N) stays above the agglomerate's
     force (2.8 N at the end of the travel, no bond broken): the fallback is the loaded end."""
-    from agglo.analysis import breakage
+    from agglo.observables import breakage
 
     s = np.linspace(0, 5e-4, 400)
     f = 5.6e3 * s + 8.6 * np.exp(-(((s - 1e-6) / 3e-6) ** 2))

@@ -668,7 +668,7 @@ def test_stiff_lubrication_in_a_packing_stable_bounded_explicit_not(
 
 def test_erosion_counter_counts_the_last_bridge_only(tmp_path: Path, agglo_launcher: Path) -> None:
     """A wet particle is eroded once it has lost its last bridge, and only then."""
-    from agglo.analysis.erosion import eroded
+    from agglo.observables.erosion import eroded
 
     run_deck(
         DECKS / "three_particles.in",

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from agglo import generator as gen
-from agglo.analysis import impact as obs
+from agglo.generators import packing as gen
+from agglo.observables import impact as obs
 from agglo.liggghts import run_deck
 from agglo.scenes.impact import deck_variables, generate_agglomerate
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from agglo import raft
+from agglo.generators import raft
 from agglo.io import read_dump
 from agglo.liggghts import run_deck
 from conftest import DECKS, liggghts_error

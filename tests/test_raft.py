@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from agglo import raft
-from agglo.analysis import clusters2d as c2
+from agglo.generators import raft
+from agglo.observables import clusters2d as c2
 from agglo.io import read_dump
 from agglo.liggghts import run_deck
 from agglo.scenes import raft as scene

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from agglo import cca
-from agglo.analysis import fragments as frag
+from agglo.generators import cca
+from agglo.observables import fragments as frag
 from agglo.scenes import shear_fragmentation as scene
 from conftest import snakemake
 from scipy.sparse.csgraph import connected_components

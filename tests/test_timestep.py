@@ -174,9 +174,9 @@ def cluster_vars(cluster: Path) -> dict[str, object]:
 def test_bond_limit_is_the_bound_of_the_bond_table(
     tmp_path: Path, agglo_launcher: Path, bonded_cluster: Path
 ) -> None:
-    """fix bond/bpm: 2/omega with omega^2 = max_i sum_{bonds at i} lambda_b (agglo.bpm's bound of
+    """fix bond/bpm: 2/omega with omega^2 = max_i sum_{bonds at i} lambda_b (agglo.generators.bpm's bound of
     the bond table, itself tested against the eigenvalues of bonded spheres in test_bond_timestep)."""
-    from agglo import bpm
+    from agglo.generators import bpm
 
     text = (DECKS / "bpm_cluster.in").read_text()
     deck = tmp_path / "bpm_dt.in"

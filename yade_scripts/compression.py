@@ -9,7 +9,7 @@ From the YADE console::
     import sys; sys.path.insert(0, "yade_scripts"); from compression import run
     run(particles="agg_particles.csv", bonds="agg_bonds.csv", out="run1")
 
-The input is agglo.bpm's output (the same agglomerate as the LIGGGHTS deck).
+The input is agglo.generators.bpm's output (the same agglomerate as the LIGGGHTS deck).
 Mapping (../shared/notes/yade-facts.md; the differences are in
 docs/scenes/compression.md):
 
@@ -112,7 +112,9 @@ def run(**kwargs) -> dict:
         elif isinstance(value, int):
             p[key] = int(p[key])
     if not p["particles"] or not p["bonds"]:
-        raise ValueError("particles=... and bonds=... (CSV tables of agglo.bpm.write_bpm) are required")
+        raise ValueError(
+            "particles=... and bonds=... (CSV tables of agglo.generators.bpm.write_bpm) are required"
+        )
     for key in ("speed", "strain", "Ep", "Eb1", "Eb2", "density"):
         if not p[key] > 0:
             raise ValueError(f"{key} = {p[key]!r} is not allowed: it must be > 0")

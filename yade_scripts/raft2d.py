@@ -102,9 +102,9 @@ def _check(params: dict) -> None:
 
 
 def _initial_state(params: dict):
-    """Positions and radii: from params['initial'] (CSV of agglo.raft) or made by agglo.raft."""
+    """Positions and radii: from params['initial'] (CSV of agglo.generators.raft) or made by agglo.generators.raft."""
     if params["initial"]:
-        # agglo.raft.write_initial_csv: "# box L", then id,type,radius,x,y
+        # agglo.generators.raft.write_initial_csv: "# box L", then id,type,radius,x,y
         rows = []
         with open(params["initial"]) as handle:
             box = float(handle.readline().split()[2])
@@ -115,7 +115,7 @@ def _initial_state(params: dict):
             (int(r["id"]), int(r["type"]), float(r["radius"]), float(r["x"]), float(r["y"])) for r in rows
         ], box
     sys.path.insert(0, os.path.join(HERE, "..", "analysis"))
-    from agglo import raft  # noqa: E402
+    from agglo.generators import raft  # noqa: E402
 
     st = raft.initial_state(
         int(params["n"]), float(params["area_fraction"]), float(params["ratio"]), int(params["seed"])

@@ -1,4 +1,5 @@
-"""Readers that turn LIGGGHTS output into tidy pandas tables."""
+"""LIGGGHTS files: readers that turn its output into tidy pandas tables, and the data-file
+writer every generator uses."""
 
 from __future__ import annotations
 
@@ -86,3 +87,62 @@ def read_thermo(log_text: str) -> pd.DataFrame:
         elif current and words[:1] == ["Loop"]:
             current = None
     return pd.DataFrame(rows, columns=columns or [])
+
+
+def write_data(
+    path: str | Path,
+    particles: pd.DataFrame,
+    box: tuple[float, float, float, float, float, float],
+    density: float | np.ndarray,
+    atom_type: int = 1,
+    ntypes: int = 1,
+    tilt: tuple[float, float, float] | None = None,
+    title: str = "LIGGGHTS data file written by agglo",
+) -> None:
+    """Write particles as a LIGGGHTS ``read_data`` file (atom_style granular), atomically.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Output file.
+    particles : pandas.DataFrame
+        Columns ``x y z d``, and optionally ``type`` (else ``atom_type``).
+    box : tuple of float
+        ``(xlo, xhi, ylo, yhi, zlo, zhi)``.
+    density : float or numpy.ndarray
+        Particle density [kg/m^3], one for all or one per particle.
+    atom_type : int
+        Type of every particle without a ``type`` column.
+    ntypes : int
+        Number of atom types of the simulation.
+    tilt : tuple of float, optional
+        ``(xy, xz, yz)`` of a triclinic box (a sheared cell); absent: orthogonal.
+    title : str
+        The file's first line.
+    """
+    types = (
+        particles["type"].to_numpy(dtype=int) if "type" in particles else np.full(len(particles), atom_type)
+    )
+    dens = np.broadcast_to(np.asarray(density, dtype=float), (len(particles),))
+    lines = [
+        title,
+        "",
+        f"{len(particles)} atoms",
+        f"{ntypes} atom types",
+        "",
+        f"{box[0]:.17g} {box[1]:.17g} xlo xhi",
+        f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
+        f"{box[4]:.17g} {box[5]:.17g} zlo zhi",
+        *([f"{tilt[0]:.17g} {tilt[1]:.17g} {tilt[2]:.17g} xy xz yz"] if tilt is not None else []),
+        "",
+        "Atoms",
+        "",
+    ]
+    for k, row in enumerate(particles.itertuples(index=False), start=1):
+        lines.append(
+            f"{k} {types[k - 1]} {row.d:.17g} {dens[k - 1]:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}"
+        )
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text("\n".join(lines) + "\n")
+    tmp.replace(path)

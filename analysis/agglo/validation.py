@@ -85,7 +85,7 @@ def impact_readings(runs: list[tuple[pd.Series, pd.DataFrame]], g: float = 9.81)
     pandas.DataFrame
         ``gamma eta v0 I_CS`` and one ``<reading>_over_sigma_c`` column per reading.
     """
-    from .analysis.impact import peak_strength
+    from .observables.impact import peak_strength
 
     rows = []
     for run, stress in runs:
@@ -111,7 +111,7 @@ def impact_readings(runs: list[tuple[pd.Series, pd.DataFrame]], g: float = 9.81)
 
 def readings_fits(readings: pd.DataFrame) -> pd.DataFrame:
     """The quadratic master curve of the impact paper (Eq. 14) fitted to each reading of sigma_p."""
-    from .analysis import fitting
+    from .observables import fitting
 
     out = []
     for key, what in IMPACT_READINGS.items():
@@ -250,7 +250,7 @@ def shear_fragmentation_tables(sweep: str, results: Path, dest: Path, figure: st
     (whether the contexts' exponents agree, per observable and fragment criterion);
     ``means.csv`` (every observable's mean and SD over realizations per context and Fa, or
     per h0 for the ladder, with the run cost)."""
-    from .analysis import fragments as frag
+    from .observables import fragments as frag
     from .scenes import shear_fragmentation as sf
     from .workflow import atomic_write_csv, atomic_write_text
 
@@ -363,7 +363,7 @@ LADDER_NAMES = {"sigma_p_over_sigma_c": "σ_p/σ_c", "D_stop_over_D0": "D_stop/D
 def impact_published(observable: str, i_cs: float) -> float:
     """The impact paper's fitted curve of an observable at ``i_cs``: Eq. 14 for sigma_p/sigma_c, Eq. 15
     for D_stop/D_0; NaN for Z_lost (the seed shows it in Figs. 10 and 15 only)."""
-    from .analysis import fitting
+    from .observables import fitting
 
     if observable == "sigma_p_over_sigma_c":
         p = fitting.PUBLISHED["impact_strength"]
@@ -376,9 +376,9 @@ def impact_published(observable: str, i_cs: float) -> float:
 
 def impact_ladder_reproduction(ladder: pd.DataFrame, target_n: float = SEED_IMPACT_N) -> pd.DataFrame:
     """The size ladder against the impact paper: per point and observable, the largest run at its own
-    I_CS and the value carried to the seed's size (:func:`agglo.analysis.impact.size_ladder_extrapolation`)
+    I_CS and the value carried to the seed's size (:func:`agglo.observables.impact.size_ladder_extrapolation`)
     at the I_CS it has there, each with the published curve and the ratio."""
-    from .analysis.impact import size_ladder_extrapolation
+    from .observables.impact import size_ladder_extrapolation
 
     out = size_ladder_extrapolation(ladder, target_n)
     largest = (
@@ -442,14 +442,14 @@ def impact_ladder_markdown(table: pd.DataFrame) -> str:
 
 def impact_ladder_figure(ladder: pd.DataFrame, path: str | Path, target_n: float = SEED_IMPACT_N) -> Path:
     """Each observable of the size ladder against N (one colour per point), its fit carried to
-    ``target_n`` (the law of :data:`agglo.analysis.impact.LADDER_LAWS`), and the impact paper's curves
+    ``target_n`` (the law of :data:`agglo.observables.impact.LADDER_LAWS`), and the impact paper's curves
     at each run's I_CS (open markers, dashed) and at the seed's size (star)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .analysis.impact import LADDER_OBSERVABLES, size_ladder_extrapolation
+    from .observables.impact import LADDER_OBSERVABLES, size_ladder_extrapolation
 
     names = LADDER_NAMES
     fits = size_ladder_extrapolation(ladder, target_n)

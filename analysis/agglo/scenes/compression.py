@@ -1,9 +1,9 @@
 """Compression of a bonded agglomerate between two plates (the BPM paper), LIGGGHTS.
 
 The run/observe/summarise shape of the other scenes: :func:`generate_agglomerate`
-(:mod:`agglo.bpm`), :func:`run_point` (one run of
+(:mod:`agglo.generators.bpm`), :func:`run_point` (one run of
 ``workflows/decks/compression.in``, its force-displacement curve and bond
-table, summarised by :mod:`agglo.analysis.breakage`).  The YADE script, the
+table, summarised by :mod:`agglo.observables.breakage`).  The YADE script, the
 sweep rules and the figures of the seed-004 issue are still open.
 """
 
@@ -20,9 +20,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import bpm
+from ..generators import bpm
 from ..io import read_dump
-from ..analysis import breakage
+from ..observables import breakage
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
@@ -113,7 +113,7 @@ def _plate(path: Path, z: float, half: float) -> None:
 
 def bond_omega_squared(prefix: str | Path, p: Mapping[str, float], density: float) -> float:
     """Upper bound of the squared angular frequency of the agglomerate's bonds at the run's bond
-    materials (:func:`agglo.bpm.bond_omega_squared_bound` over the generator's tables)."""
+    materials (:func:`agglo.generators.bpm.bond_omega_squared_bound` over the generator's tables)."""
     parts = pd.read_csv(Path(str(prefix) + "_particles.csv")).sort_values("id")
     bonds = pd.read_csv(Path(str(prefix) + "_bonds.csv"))
     radius = parts["radius"].to_numpy(float)
@@ -336,7 +336,7 @@ def run_point(
 
 def resummarize(run_dir: str | Path) -> pd.DataFrame:
     """A finished run's summary with its breakage quantities computed again from its curve by the
-    present :func:`agglo.analysis.breakage.summarize` (the run's other columns kept).
+    present :func:`agglo.observables.breakage.summarize` (the run's other columns kept).
 
     Parameters
     ----------
@@ -364,7 +364,7 @@ def pictures(
     of each particle) and VTK files with them and the fragment labels (connected components of
     the intact bonds at the end)."""
     from .. import pictures as pic
-    from ..analysis.neighbours import component_labels
+    from ..observables.neighbours import component_labels
 
     n = len(parts)
     intact = bonds[bonds["broken_step"] < 0]
@@ -631,7 +631,7 @@ def figures(summary: str | Path, curves: list[str], figure: str | Path) -> None:
     """
     import matplotlib.pyplot as plt
 
-    from ..analysis.figures import STYLE
+    from ..observables.figures import STYLE
 
     plt.rcParams.update(STYLE)
     table = pd.read_csv(summary)

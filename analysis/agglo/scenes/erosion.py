@@ -14,10 +14,10 @@ import numpy as np
 import pandas as pd
 
 from .. import capillary as cap
-from .. import generator as gen
-from ..analysis import erosion as obs
-from ..analysis import fitting
-from ..io import read_dump
+from ..generators import packing as gen
+from ..observables import erosion as obs
+from ..observables import fitting
+from ..io import read_dump, write_data
 from ..liggghts import run_deck, run_with_engine
 from ..paths import repo_root
 from . import require_positive
@@ -137,7 +137,7 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     box = (0.0, lx, 0.0, lx, -1.5 * d_wall, z_top + 1.5 * d_wall)
-    gen.write_data(work / "loose.data", table, box, float(c["density"]), ntypes=4)
+    write_data(work / "loose.data", table, box, float(c["density"]), ntypes=4)
     mass = float(c["density"]) * math.pi / 6 * d_min**3
     kn, gn = float(c["kn"]), float(c["gn"])
     dt = 0.05 * 2 * math.pi * math.sqrt(mass / kn)
@@ -184,7 +184,7 @@ def build_bed(cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> dic
     # headroom above the top plate: a compacted bed dilates when the shear starts (Reynolds) and
     # lifts the pressure-controlled plate; a fixed z boundary would lose it
     top = float(table["z"].max()) + 2 * d_wall + 0.5 * height
-    gen.write_data(tmp, table, (0.0, lx, 0.0, lx, -1.5 * d_wall, top), float(c["density"]), ntypes=4)
+    write_data(tmp, table, (0.0, lx, 0.0, lx, -1.5 * d_wall, top), float(c["density"]), ntypes=4)
     tmp.replace(data)
     beds = table[table["type"] != TYPE_WALL]
     report = {
@@ -415,8 +415,8 @@ def pictures(out_dir: Path, snaps: pd.DataFrame, point: Mapping[str, float]) -> 
 
 def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd.DataFrame:
     """The I_m collapse of the erosion paper: K_e/gdot against I_m, with the fitted and the published curve."""
-    from ..analysis.dimensionless import modified_inertial_number
-    from ..analysis.figures import master_curve_panel, new_figure
+    from ..observables.dimensionless import modified_inertial_number
+    from ..observables.figures import master_curve_panel, new_figure
 
     table = pd.read_csv(summary)
     pub = fitting.PUBLISHED["erosion"]

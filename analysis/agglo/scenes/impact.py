@@ -13,10 +13,10 @@ import numpy as np
 import pandas as pd
 
 from .. import capillary as cap
-from .. import generator as gen
-from ..analysis import fitting
-from ..analysis import impact as obs
-from ..io import read_dump
+from ..generators import packing as gen
+from ..observables import fitting
+from ..observables import impact as obs
+from ..io import read_dump, write_data
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from ..workflow import atomic_write_csv, atomic_write_json, point_label, scene_defaults
@@ -72,7 +72,7 @@ def generate_agglomerate(cfg: Mapping[str, Any], data: str | Path, info: str | P
     parts["z"] += -float((parts["z"] - 0.5 * parts["d"]).min()) + 0.5 * radius
     box = (-6 * radius, 6 * radius, -6 * radius, 6 * radius, -0.2 * radius, 3.5 * radius)
     tmp = data.with_name(data.name + ".tmp")
-    gen.write_data(tmp, parts, box, float(c["density"]))
+    write_data(tmp, parts, box, float(c["density"]))
     tmp.replace(data)
     report = agg.report(bond_gap=0.01 * float(c["d_min"]))
     report.update(
@@ -319,7 +319,7 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
     pandas.DataFrame
         The fit table.
     """
-    from ..analysis.figures import master_curve_panel, new_figure
+    from ..observables.figures import master_curve_panel, new_figure
 
     table = pd.read_csv(summary)
     fits = fit_master_curves(table)

@@ -2,9 +2,9 @@
 
 The same run/observe/summarise shape as the other scenes: :func:`run_point`
 runs one engine at one parameter point from the same initial state
-(:mod:`agglo.raft`), turns the engine's samples into one tidy format
+(:mod:`agglo.generators.raft`), turns the engine's samples into one tidy format
 (frames, bridge pairs, Lees-Edwards offset) and analyses them with
-:mod:`agglo.analysis.clusters2d`; :func:`master_curves` pools the runs.
+:mod:`agglo.observables.clusters2d`; :func:`master_curves` pools the runs.
 """
 
 from __future__ import annotations
@@ -20,9 +20,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import raft
-from ..analysis import clusters2d as c2
-from ..analysis.fitting import jackknife_stderr
+from ..generators import raft
+from ..observables import clusters2d as c2
+from ..observables.fitting import jackknife_stderr
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
@@ -598,7 +598,7 @@ def master_curves(
     pandas.DataFrame
         The fit table.
     """
-    from ..analysis.figures import new_figure
+    from ..observables.figures import new_figure
 
     clusters = load_clusters(cluster_files)
     fits = pooled_fits(clusters)

@@ -20,8 +20,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import cca
-from ..analysis import fragments as frag
+from ..generators import cca
+from ..observables import fragments as frag
 from ..io import read_dump
 from ..liggghts import run_with_engine
 from ..paths import repo_root
@@ -56,7 +56,7 @@ def generate_agglomerate(cfg: Mapping[str, Any], table: str | Path, info: str | 
     table : str or pathlib.Path
         CSV of the centres ``x y z`` in units of ``a`` (centre of mass at 0).
     info : str or pathlib.Path
-        JSON of the measured structure (:meth:`agglo.cca.CCAResult.report`).
+        JSON of the measured structure (:meth:`agglo.generators.cca.CCAResult.report`).
 
     Returns
     -------
@@ -376,7 +376,7 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
     pandas.DataFrame
         The fit table.
     """
-    from ..analysis.figures import new_figure
+    from ..observables.figures import new_figure
 
     table = pd.read_csv(summary)
     table["context"] = context_label(table)

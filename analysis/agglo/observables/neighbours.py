@@ -4,7 +4,7 @@ Engine-independent and array-in, array-out: :func:`surface_gap_pairs` finds the
 pairs of spheres whose surfaces are within a gap (a k-d tree, so memory grows
 with the pairs, not with N^2), :func:`component_labels` the connected
 components of a pair graph. The raft's periodic, sheared 2D boxes tile their
-images first (:mod:`agglo.analysis.clusters2d`) and then use the same
+images first (:mod:`agglo.observables.clusters2d`) and then use the same
 components.
 """
 

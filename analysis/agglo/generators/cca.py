@@ -35,7 +35,7 @@ import numpy as np
 import pandas as pd
 from scipy.spatial import cKDTree
 
-from .generator import write_data
+from ..io import write_data
 
 _TOUCH = 1e-9  # relative slack of the overlap test and of the contact criterion
 
@@ -413,7 +413,7 @@ def write_cca(
     dict
         The report.
     """
-    from .workflow import atomic_write_csv
+    from ..workflow import atomic_write_csv
 
     a = result.radius
     extent = write_agglomerate_data(result.positions, a, data, density, box_half, n_types)

@@ -107,28 +107,27 @@ def write_raft_data(path: str | Path, positions: np.ndarray, radii: np.ndarray, 
     The density column is a placeholder: the deck sets the mass of each type
     with ``set type N density`` so that ``m = 4/3 pi rho R^3``.
     """
+    from ..io import write_data
+
     r = np.asarray(radii, dtype=float)
-    types = np.where(r > r.min() * (1 + 1e-9), 2, 1)
-    lines = [
-        "LIGGGHTS data file written by agglo.raft (2D raft, rafts paper)",
-        "",
-        f"{len(r)} atoms",
-        "2 atom types",
-        "",
-        f"0 {box:.17g} xlo xhi",
-        f"0 {box:.17g} ylo yhi",
-        "-0.5 0.5 zlo zhi",
-        "0 0 0 xy xz yz",
-        "",
-        "Atoms",
-        "",
-    ]
-    for k in range(len(r)):
-        lines.append(f"{k + 1} {types[k]} {2 * r[k]:.17g} 1 {positions[k, 0]:.17g} {positions[k, 1]:.17g} 0")
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    tmp.replace(path)
+    disks = pd.DataFrame(
+        {
+            "x": positions[:, 0],
+            "y": positions[:, 1],
+            "z": 0.0,
+            "d": 2 * r,
+            "type": np.where(r > r.min() * (1 + 1e-9), 2, 1),
+        }
+    )
+    write_data(
+        path,
+        disks,
+        (0.0, box, 0.0, box, -0.5, 0.5),
+        1.0,
+        ntypes=2,
+        tilt=(0.0, 0.0, 0.0),
+        title="LIGGGHTS data file written by agglo.generators.raft (2D raft, rafts paper)",
+    )
 
 
 def initial_state(n: int, area_fraction: float, ratio: float = 1.05, seed: int = 1) -> pd.DataFrame:

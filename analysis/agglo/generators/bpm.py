@@ -38,7 +38,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import minimum_spanning_tree
 from scipy.spatial import cKDTree
 
-from .analysis.neighbours import component_count
+from ..observables.neighbours import component_count
 
 # ---------------------------------------------------------------- containers
 
@@ -809,8 +809,8 @@ def write_bpm(
     ``<prefix>_particles.csv`` (id type radius x y z) and
     ``<prefix>_bonds.csv`` (id1 id2 radius material length); ids from 1.
     """
-    from .generator import write_data
-    from .workflow import atomic_write_csv
+    from ..io import write_data
+    from ..workflow import atomic_write_csv
 
     prefix = Path(prefix)
     n = len(packing.r)
@@ -850,9 +850,9 @@ def write_bpm(
             }
         ),
     )
-    from .workflow import atomic_write_text
+    from ..workflow import atomic_write_text
 
-    lines = ["# fix bond/bpm bond list written by agglo.bpm: id1 id2 r_b material L0"]
+    lines = ["# fix bond/bpm bond list written by agglo.generators.bpm: id1 id2 r_b material L0"]
     for (a, b), rb, mat, length in zip(bonds.pairs, bonds.radius, bonds.material, bonds.length):
         lines.append(f"{int(a) + 1} {int(b) + 1} {float(rb)!r} {int(mat)} {float(length)!r}")
     atomic_write_text(prefix.with_name(prefix.name + "_bonds.txt"), "\n".join(lines) + "\n")

@@ -7,7 +7,7 @@
    :func:`compact`);
 4. a spherical probe grown from a centre until it holds exactly N particles
    (:func:`probe`); those become the agglomerate, written as a LIGGGHTS data
-   file (:func:`write_data`) whose bridges are activated by the scene deck
+   file (:func:`agglo.io.write_data`) whose bridges are activated by the scene deck
    (``bridge_formation initial``), which relaxes it again.
 
 All lengths in metres.  Functions take and return numpy arrays or pandas
@@ -255,58 +255,9 @@ def probe(packing: pd.DataFrame, box: float, n: int, centre: np.ndarray | None =
     return Agglomerate(chosen.reset_index(drop=True), radius)
 
 
-def write_data(
-    path: str | Path,
-    particles: pd.DataFrame,
-    box: tuple[float, float, float, float, float, float],
-    density: float | np.ndarray,
-    atom_type: int = 1,
-    ntypes: int = 1,
-) -> None:
-    """Write particles as a LIGGGHTS ``read_data`` file (atom_style granular).
-
-    Parameters
-    ----------
-    path : str or pathlib.Path
-        Output file.
-    particles : pandas.DataFrame
-        Columns ``x y z d``, and optionally ``type`` (else ``atom_type``).
-    box : tuple of float
-        ``(xlo, xhi, ylo, yhi, zlo, zhi)``.
-    density : float or numpy.ndarray
-        Particle density [kg/m^3], one for all or one per particle.
-    atom_type : int
-        Type of every particle without a ``type`` column.
-    ntypes : int
-        Number of atom types of the simulation.
-    """
-    types = (
-        particles["type"].to_numpy(dtype=int) if "type" in particles else np.full(len(particles), atom_type)
-    )
-    dens = np.broadcast_to(np.asarray(density, dtype=float), (len(particles),))
-    lines = [
-        "LIGGGHTS data file written by agglo.generator",
-        "",
-        f"{len(particles)} atoms",
-        f"{ntypes} atom types",
-        "",
-        f"{box[0]:.17g} {box[1]:.17g} xlo xhi",
-        f"{box[2]:.17g} {box[3]:.17g} ylo yhi",
-        f"{box[4]:.17g} {box[5]:.17g} zlo zhi",
-        "",
-        "Atoms",
-        "",
-    ]
-    for k, row in enumerate(particles.itertuples(index=False), start=1):
-        lines.append(
-            f"{k} {types[k - 1]} {row.d:.17g} {dens[k - 1]:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}"
-        )
-    Path(path).write_text("\n".join(lines) + "\n")
-
-
 def read_positions(dump: str | Path, diameters: pd.DataFrame) -> pd.DataFrame:
     """Final positions of a compaction dump, joined with the size classes."""
-    from .io import read_dump
+    from ..io import read_dump
 
     table = read_dump(dump)
     last = table[table["step"] == table["step"].max()].sort_values("id")
@@ -370,13 +321,15 @@ def compact(
     box : float
         The new cube edge [m].
     """
-    from .liggghts import run_deck
-    from .paths import repo_root
+    from ..liggghts import run_deck
+    from ..paths import repo_root
 
     if not 0.0 < phi_target < 0.66:
         raise ValueError(f"phi_target = {phi_target!r} is not allowed: it must be in (0, 0.66)")
     work = Path(workdir)
     work.mkdir(parents=True, exist_ok=True)
+    from ..io import write_data
+
     write_data(work / "loose.data", packing, (0.0, box, 0.0, box, 0.0, box), density)
     phi_loose = float(np.sum(np.pi / 6.0 * packing["d"] ** 3)) / box**3
     new_box = compaction_box(box, phi_loose, phi_target)
