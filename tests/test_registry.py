@@ -60,8 +60,11 @@ def test_every_scene_module_has_the_registry_interface() -> None:
     its decks and scripts exist; an engine is named by every scene with more than one."""
     for sc in SCENES.values():
         module = sc.module
-        assert callable(module.sweep_run) and callable(module.draw_figures), sc.name
-        assert callable(getattr(module, "make_input", None)) == (sc.input is not None), sc.name
+        figure = getattr(module, sc.master_curve or "draw_figures", None)
+        run = getattr(module, "sweep_run", None) or (sc.input and sc.input.shared and module.run_point)
+        assert callable(run) and callable(figure), sc.name
+        if sc.input is not None:
+            assert callable(getattr(module, sc.input.maker or "make_input")), sc.name
         assert sc.code and all((ROOT / f).is_file() for f in sc.code), sc.code
         assert "summary" in sc.outputs and "params" in sc.outputs, sc.name
         assert sc.runs_glob().startswith(f"{sc.name}/") and sc.runs_glob().endswith("/summary.csv")

@@ -26,6 +26,7 @@ from ..observables import breakage
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
+from .registry import RunRequest
 from ..workflow import atomic_write_csv, atomic_write_json, point_label, scene_defaults
 
 DECK = "workflows/decks/compression.in"
@@ -737,20 +738,10 @@ def make_input(cfg: Mapping[str, Any], out: Path) -> dict[str, float]:
     return generate_agglomerate(cfg, Path(out).with_suffix(""))
 
 
-def sweep_run(
-    point: Mapping[str, float],
-    fixed: Mapping[str, float],
-    engine: Mapping[str, Any],
-    outputs: Mapping[str, str],
-    *,
-    which: str,
-    data: str | Path | None = None,
-    info: str | Path | None = None,
-    inputs: Mapping[str, Any] | None = None,
-) -> pd.DataFrame:
-    """One sweep point in engine ``which``: its agglomerate built from ``inputs`` (the config's
-    agglomerate section) beside the outputs."""
-    return sweep_point(point, dict(inputs or {}), fixed, engine, which, outputs)
+def sweep_run(req: RunRequest) -> pd.DataFrame:
+    """One sweep point in engine ``req.which``: its agglomerate built from ``req.inputs`` (the
+    config's agglomerate section) beside the outputs."""
+    return sweep_point(req.point, req.inputs, req.fixed, req.engine, req.which, req.outputs)
 
 
 def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:

@@ -6,7 +6,7 @@ import json
 import math
 import shutil
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -496,36 +496,3 @@ def master_curve(summary: str | Path, figure: str | Path, fit: str | Path) -> pd
     fig.savefig(figure)
     print(f"master curve: {figure}")
     return res
-
-
-# ----------------------------------------------------------------- the registry's interface
-# (agglo.scenes.registry: what the CLI, the Snakemake rules and validation call)
-
-
-def make_input(cfg: Mapping[str, Any], out: Path) -> dict[str, Any]:
-    """The shared bed: data file ``out`` and its report ``out`` .json."""
-    return build_bed(cfg, data=out, info=Path(out).with_suffix(".json"))
-
-
-def sweep_run(
-    point: Mapping[str, float],
-    fixed: Mapping[str, float],
-    engine: Mapping[str, Any],
-    outputs: Mapping[str, str],
-    *,
-    which: str,
-    data: str | Path,
-    info: str | Path | None = None,
-    inputs: Mapping[str, Any] | None = None,
-) -> pd.DataFrame:
-    """One sweep point on the bed ``data`` (its report ``info``, default beside it)."""
-    return run_point(point, fixed, engine, data, info or Path(data).with_suffix(".json"), outputs)
-
-
-def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:
-    """The I_m master curve and ``fit.csv`` from ``scene_dir/summary.csv``."""
-    from .registry import SCENES
-
-    out = Path(figures_dir) / SCENES["erosion"].figures[0]
-    master_curve(Path(scene_dir) / "summary.csv", out, Path(scene_dir) / "fit.csv")
-    return [out]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import shutil
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -375,36 +375,3 @@ def master_curves(summary: str | Path, figure: str | Path, fit: str | Path) -> p
     fig.savefig(figure)
     print(f"master curves: {figure}")
     return fits
-
-
-# ----------------------------------------------------------------- the registry's interface
-# (agglo.scenes.registry: what the CLI, the Snakemake rules and validation call)
-
-
-def make_input(cfg: Mapping[str, Any], out: Path) -> dict[str, float]:
-    """The shared agglomerate: data file ``out`` and its report ``out`` .json."""
-    return generate_agglomerate(cfg, data=out, info=Path(out).with_suffix(".json"))
-
-
-def sweep_run(
-    point: Mapping[str, float],
-    fixed: Mapping[str, float],
-    engine: Mapping[str, Any],
-    outputs: Mapping[str, str],
-    *,
-    which: str,
-    data: str | Path,
-    info: str | Path | None = None,
-    inputs: Mapping[str, Any] | None = None,
-) -> pd.DataFrame:
-    """One sweep point on the agglomerate ``data`` (its report ``info``, default beside it)."""
-    return run_point(point, fixed, engine, data, info or Path(data).with_suffix(".json"), outputs)
-
-
-def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:
-    """The I_CS master curves and ``fit.csv`` from ``scene_dir/summary.csv``."""
-    from .registry import SCENES
-
-    out = Path(figures_dir) / SCENES["impact"].figures[0]
-    master_curves(Path(scene_dir) / "summary.csv", out, Path(scene_dir) / "fit.csv")
-    return [out]

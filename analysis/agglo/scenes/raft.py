@@ -26,6 +26,7 @@ from ..observables.fitting import jackknife_stderr
 from ..liggghts import run_with_engine
 from ..paths import repo_root
 from . import require_positive
+from .registry import RunRequest
 from ..workflow import atomic_write_csv, atomic_write_json, scene_defaults
 
 DECK = "workflows/decks/raft2d.in"
@@ -703,19 +704,9 @@ def master_curves(
 # (agglo.scenes.registry: what the CLI, the Snakemake rules and validation call)
 
 
-def sweep_run(
-    point: Mapping[str, float],
-    fixed: Mapping[str, float],
-    engine: Mapping[str, Any],
-    outputs: Mapping[str, str],
-    *,
-    which: str,
-    data: str | Path | None = None,
-    info: str | Path | None = None,
-    inputs: Mapping[str, Any] | None = None,
-) -> pd.DataFrame:
-    """One sweep point in engine ``which`` (the raft has no shared input)."""
-    return run_point(point, fixed, engine, which, outputs)
+def sweep_run(req: RunRequest) -> pd.DataFrame:
+    """One sweep point in engine ``req.which`` (the raft has no shared input)."""
+    return run_point(req.point, req.fixed, req.engine, req.which, req.outputs)
 
 
 def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:

@@ -3,11 +3,13 @@
 A scene is its module ``agglo.scenes.<name>`` (its deck or YADE script, inputs, run, figure)
 plus one :class:`Scene` line in :data:`SCENES`.  The module provides
 
-- ``sweep_run(point, fixed, engine, outputs, *, which, data, inputs)``: one sweep point into
-  ``outputs`` (the files of :attr:`Scene.outputs`), as the scene's run rule does;
-- ``draw_figures(scene_dir, figures_dir)``: its figures (and ``fit.csv`` where it fits) from
-  ``scene_dir/summary.csv`` and its runs; returns the figures written;
-- ``make_input(cfg, out)``: its input (agglomerate, bed), where it has one;
+- ``sweep_run(req)``: one sweep point (a :class:`RunRequest`) into ``req.outputs`` (the files
+  of :attr:`Scene.outputs`), as the scene's run rule does; a scene with a shared input may give
+  ``run_point(point, fixed, engine, data, info, outputs)`` instead;
+- its figure: the function :attr:`Scene.master_curve` names, ``(summary, figure, fit)``, or
+  ``draw_figures(scene_dir, figures_dir, runs)`` where the figure reads the runs' own files;
+- its input (agglomerate, bed), where it has one: the function :attr:`SceneInput.maker`
+  names, ``(cfg, data, info)``, or ``make_input(cfg, out)``;
 - ``validation_tables(sweep, results, dest, figure)``: the tables a validation sweep writes
   beyond the summary, figure and fit (optional).
 
@@ -39,6 +41,35 @@ class SceneInput:
     shared: bool = True
     """Made once and read by every run (``agglo run --data``); else each run builds its own
     from the section (with the point's values of its keys)."""
+    maker: str | None = None
+    """Its module's generator of ``(cfg, data, info)``; None: the module's ``make_input``."""
+
+
+@dataclass(frozen=True)
+class RunRequest:
+    """One sweep point as a scene's ``sweep_run`` receives it."""
+
+    point: dict[str, Any]
+    fixed: dict[str, Any]
+    engine: dict[str, Any]
+    outputs: dict[str, str]
+    which: str
+    """The engine."""
+    data: str | Path | None = None
+    """The shared input's file, where the scene has one."""
+    info: str | Path | None = None
+    """The shared input's report (default: ``data`` with the suffix .json)."""
+    inputs: dict[str, Any] = field(default_factory=dict)
+    """The config's section of the input (for scenes that build it per run)."""
+
+    @property
+    def info_path(self) -> Path:
+        """The input's report."""
+        if self.data is None:
+            raise ValueError(
+                "this scene's run needs its input: give data (agglo run --data, or the rule's input)"
+            )
+        return Path(self.info) if self.info is not None else Path(self.data).with_suffix(".json")
 
 
 @dataclass(frozen=True)
@@ -58,6 +89,8 @@ class Scene:
     """Its figures under ``results/figures/``."""
     fit: bool = True
     """Whether its figure rule writes ``results/<scene>/fit.csv``."""
+    master_curve: str | None = "master_curves"
+    """Its module's figure function of ``(summary, figure, fit)``; None: ``draw_figures``."""
     input: SceneInput | None = None
     report_category: str = ""
     """The Snakemake report's category of its figures."""
@@ -97,30 +130,31 @@ class Scene:
         which = which or self.engines[0]
         if which not in self.engines:
             raise ValueError(f"{self.name}: engine = {which!r} is not one of {list(self.engines)}")
-        return self.module.sweep_run(
-            dict(point),
-            dict(fixed),
-            dict(engine),
-            dict(outputs),
-            which=which,
-            data=data,
-            info=info,
-            inputs=dict(inputs or {}),
+        req = RunRequest(
+            dict(point), dict(fixed), dict(engine), dict(outputs), which, data, info, dict(inputs or {})
         )
+        return self.module.sweep_run(req)
 
     def draw(
         self, scene_dir: str | Path, figures_dir: str | Path, runs: Sequence[str | Path] | None = None
     ) -> list[Path]:
         """Its figures from ``scene_dir`` (``results/<scene>``: the summary, the fit it writes)
         into ``figures_dir``; ``runs``: the run folders to draw (default: every finished one)."""
-        folders = None if runs is None else [Path(r) for r in runs]
-        return self.module.draw_figures(Path(scene_dir), Path(figures_dir), folders)
+        scene_dir, figures_dir = Path(scene_dir), Path(figures_dir)
+        if self.master_curve is None:
+            folders = None if runs is None else [Path(r) for r in runs]
+            return self.module.draw_figures(scene_dir, figures_dir, folders)
+        out = figures_dir / self.figures[0]
+        getattr(self.module, self.master_curve)(scene_dir / "summary.csv", out, scene_dir / "fit.csv")
+        return [out]
 
     def make_input(self, cfg: Mapping[str, Any], out: str | Path) -> Any:
         """Make its input into ``out`` (see :class:`SceneInput`)."""
         if self.input is None:
             raise ValueError(f"{self.name} has no input to make")
-        return self.module.make_input(dict(cfg), Path(out))
+        if self.input.maker is None:
+            return self.module.make_input(dict(cfg), Path(out))
+        return getattr(self.module, self.input.maker)(dict(cfg), Path(out), Path(out).with_suffix(".json"))
 
 
 SCENES: dict[str, Scene] = {
@@ -142,6 +176,7 @@ SCENES: dict[str, Scene] = {
                 "impact-agglomerate",
                 "agglomerate",
                 "wet agglomerate of the impact paper (LIGGGHTS data file OUT and OUT's .json report)",
+                maker="generate_agglomerate",
             ),
             report_category="impact of wet agglomerates",
             validation_tables="agglo.validation:impact_tables",
@@ -158,10 +193,12 @@ SCENES: dict[str, Scene] = {
                 "params": "params.json",
             },
             ("erosion_master_curve.png",),
+            master_curve="master_curve",
             input=SceneInput(
                 "erosion-bed",
                 "bed",
                 "sheared bed with two wet agglomerates of the erosion paper (data file OUT and .json)",
+                maker="build_bed",
             ),
             report_category="erosion of wet agglomerates",
         ),
@@ -194,6 +231,7 @@ SCENES: dict[str, Scene] = {
                 "params": "params.json",
             },
             ("raft_cluster_statistics.png",),
+            master_curve=None,
             report_category="2D wet rafts",
             validation_tables="agglo.validation:raft_tables",
         ),
@@ -205,6 +243,7 @@ SCENES: dict[str, Scene] = {
             {"summary": "summary.csv", "curve": "curve.csv", "params": "params.json"},
             ("compression_breakage.png",),
             fit=False,
+            master_curve=None,
             input=SceneInput(
                 "bonded-agglomerate",
                 "agglomerate",

@@ -13,7 +13,7 @@ import json
 import math
 import shutil
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -444,27 +444,3 @@ def make_input(cfg: Mapping[str, Any], out: Path) -> dict[str, float]:
         fixed = {**FIXED_DEFAULTS, **section}
         write_scaled_data(table, float(fixed["radius"]), float(fixed["density"]), out)
     return report
-
-
-def sweep_run(
-    point: Mapping[str, float],
-    fixed: Mapping[str, float],
-    engine: Mapping[str, Any],
-    outputs: Mapping[str, str],
-    *,
-    which: str,
-    data: str | Path,
-    info: str | Path | None = None,
-    inputs: Mapping[str, Any] | None = None,
-) -> pd.DataFrame:
-    """One sweep point on the unit-radius agglomerate table ``data`` (its report ``info``)."""
-    return run_point(point, fixed, engine, data, info or Path(data).with_suffix(".json"), outputs)
-
-
-def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None = None) -> list[Path]:
-    """The Fa master curves and ``fit.csv`` from ``scene_dir/summary.csv``."""
-    from .registry import SCENES
-
-    out = Path(figures_dir) / SCENES["shear_fragmentation"].figures[0]
-    master_curves(Path(scene_dir) / "summary.csv", out, Path(scene_dir) / "fit.csv")
-    return [out]
