@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -354,6 +354,42 @@ def key_kind(
     return "colorbar" if span is not None and span[1] > span[0] else None
 
 
+@dataclass(frozen=True)
+class PictureOptions:
+    """How :func:`before_after` colours and titles a picture (its keyword arguments but the
+    frames, titles, path and views); stored with a deferred picture as they are."""
+
+    color: str | None = None
+    plane: tuple[str, str] = ("x", "z")
+    categorical: bool = False
+    suptitle: str = ""
+    labels: dict[int, str] | None = None
+    on_top: str | None = None
+    clim: tuple[float, float] | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        """The options as JSON values (integer label keys as strings)."""
+        return {
+            **asdict(self),
+            "plane": list(self.plane),
+            "labels": {str(k): v for k, v in (self.labels or {}).items()},
+            "clim": list(self.clim) if self.clim is not None else None,
+        }
+
+    @classmethod
+    def from_json(cls, spec: Mapping[str, Any]) -> PictureOptions:
+        """The options :meth:`to_json` wrote."""
+        return cls(
+            color=spec["color"],
+            plane=tuple(spec["plane"]),
+            categorical=bool(spec["categorical"]),
+            suptitle=spec["suptitle"],
+            labels={int(k): v for k, v in spec["labels"].items()} or None,
+            on_top=spec["on_top"],
+            clim=tuple(spec["clim"]) if spec["clim"] else None,
+        )
+
+
 def before_after(
     frames: Sequence[pd.DataFrame],
     titles: Sequence[str],
@@ -394,8 +430,9 @@ def before_after(
 
     if views is None:
         views = [view or PLANES.get(tuple(plane), SIDE)] * len(frames)
+    opts = PictureOptions(color, tuple(plane), categorical, suptitle, labels, on_top, clim)
     if os.environ.get("AGGLO_PICTURES") == "defer":
-        _store(frames, titles, path, color, plane, categorical, suptitle, labels, on_top, views, clim)
+        _store(frames, titles, path, opts, views)
         return Path(path)
     to_rgb, span = colour_scale(frames, color, categorical, clim=clim)
     panels = [prepare(f, to_rgb, color, v) for f, v in zip(frames, views)]
@@ -409,7 +446,7 @@ def before_after(
             f"pictures: OVITO cannot render here ({why}; ./setup.sh installs it and the Vulkan "
             "driver it needs); drawing flat discs instead"
         )
-        return _flat_before_after(frames, titles, path, color, plane, categorical, suptitle, labels, on_top)
+        return _flat_before_after(frames, titles, path, opts)
     fig, axes = plt.subplots(1, len(frames), figsize=(4.2 * len(frames), 3.6), squeeze=False)
     for ax, image, title in zip(axes[0], images, titles):
         ax.imshow(image)
@@ -443,23 +480,15 @@ def _store(
     frames: Sequence[pd.DataFrame],
     titles: Sequence[str],
     path: str | Path,
-    color: str | None,
-    plane: tuple[str, str],
-    categorical: bool,
-    suptitle: str,
-    labels: dict[int, str] | None,
-    on_top: str | None,
+    opts: PictureOptions,
     views: Sequence[View],
-    clim: tuple[float, float] | None,
 ) -> None:
     """What :func:`before_after` would draw into ``path``: the frames' drawn columns in
     ``<path>.npz`` and the rest in ``<path>.json`` (:func:`render_stored` draws it)."""
-    from dataclasses import asdict
-
     from .workflow import atomic_write_json
 
     path = Path(path)
-    keep = [c for c in ("x", "y", "z", "radius", color, on_top) if c]
+    keep = [c for c in ("x", "y", "z", "radius", opts.color, opts.on_top) if c]
     arrays = {}
     for k, f in enumerate(frames):
         for c in keep:
@@ -471,14 +500,8 @@ def _store(
     spec = {
         "frames": len(frames),
         "titles": list(titles),
-        "color": color,
-        "plane": list(plane),
-        "categorical": categorical,
-        "suptitle": suptitle,
-        "labels": {str(k): v for k, v in (labels or {}).items()},
-        "on_top": on_top,
+        **opts.to_json(),
         "views": [asdict(v) for v in views],
-        "clim": list(clim) if clim is not None else None,
     }
     atomic_write_json(path.with_name(path.name + ".json"), spec)
 
@@ -518,17 +541,7 @@ def render_stored(path: str | Path) -> Path:
     saved = os.environ.pop("AGGLO_PICTURES", None)
     try:
         return before_after(
-            frames,
-            spec["titles"],
-            path,
-            color=spec["color"],
-            plane=tuple(spec["plane"]),
-            categorical=bool(spec["categorical"]),
-            suptitle=spec["suptitle"],
-            labels={int(k): v for k, v in spec["labels"].items()} or None,
-            on_top=spec["on_top"],
-            views=views,
-            clim=tuple(spec["clim"]) if spec["clim"] else None,
+            frames, spec["titles"], path, views=views, **asdict(PictureOptions.from_json(spec))
         )
     finally:
         if saved is not None:
@@ -536,15 +549,7 @@ def render_stored(path: str | Path) -> Path:
 
 
 def _flat_before_after(
-    frames: Sequence[pd.DataFrame],
-    titles: Sequence[str],
-    path: str | Path,
-    color: str | None,
-    plane: tuple[str, str],
-    categorical: bool,
-    suptitle: str,
-    labels: dict[int, str] | None,
-    on_top: str | None,
+    frames: Sequence[pd.DataFrame], titles: Sequence[str], path: str | Path, opts: PictureOptions
 ) -> Path:
     """:func:`before_after` with the flat matplotlib discs of :func:`render`."""
     import matplotlib
@@ -557,15 +562,15 @@ def _flat_before_after(
         render(
             ax,
             frame,
-            color=color,
-            plane=plane,
+            color=opts.color,
+            plane=opts.plane,
             title=title,
-            categorical=categorical,
-            labels=labels,
-            on_top=on_top,
+            categorical=opts.categorical,
+            labels=opts.labels,
+            on_top=opts.on_top,
         )
-    if suptitle:
-        fig.suptitle(suptitle, fontsize=10)
+    if opts.suptitle:
+        fig.suptitle(opts.suptitle, fontsize=10)
     fig.tight_layout()
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
