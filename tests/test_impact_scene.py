@@ -72,6 +72,38 @@ def agglomerate(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
     return folder, info
 
 
+def test_slab_placement_in_cells_is_the_all_pairs_placement() -> None:
+    """The erosion bed's loose slab (periodic in x and y, walls in z), unequal diameters: the
+    cell search accepts exactly the trials that a test against every placed sphere with the
+    minimum image in x and y accepts (the same draws, written out here), so the positions are
+    the same to the bit; none overlaps across the periodic sides, none crosses a wall."""
+    from agglo.scenes.erosion import _slab_packing
+
+    rng = np.random.default_rng(11)
+    d = rng.uniform(0.8e-3, 1.3e-3, 400)
+    lx, zlo, zhi = 8.0e-3, 0.0, 12.0e-3
+    pos = _slab_packing(d, lx, zlo, zhi, seed=4)
+    draws = np.random.default_rng(4)
+    ref = np.full((len(d), 3), np.nan)
+    for idx in np.argsort(-d):
+        r = 0.5 * d[idx]
+        while True:
+            trial = np.array([draws.uniform(0, lx), draws.uniform(0, lx), draws.uniform(zlo + r, zhi - r)])
+            placed = ~np.isnan(ref[:, 0])
+            delta = ref[placed] - trial
+            delta[:, :2] -= lx * np.rint(delta[:, :2] / lx)
+            if not np.any(np.sqrt((delta**2).sum(axis=1)) < 0.5 * (d[placed] + d[idx])):
+                ref[idx] = trial
+                break
+    assert np.array_equal(pos, ref)
+    assert np.all(pos[:, 2] - 0.5 * d >= zlo) and np.all(pos[:, 2] + 0.5 * d <= zhi)
+    delta = pos[:, None, :] - pos[None, :, :]
+    delta[..., :2] -= lx * np.rint(delta[..., :2] / lx)
+    gap = np.sqrt((delta**2).sum(axis=2)) - 0.5 * (d[:, None] + d[None, :])
+    np.fill_diagonal(gap, np.inf)
+    assert gap.min() >= 0.0
+
+
 def test_generator_returns_exactly_n_dense_and_without_large_overlaps(agglomerate: tuple[Path, dict]) -> None:
     folder, info = agglomerate
     assert info["n"] == 80

@@ -16,7 +16,9 @@ DataFrames with columns ``x y z d``.
 
 from __future__ import annotations
 
+import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -70,6 +72,66 @@ def class_volumes(table: pd.DataFrame) -> pd.Series:
     return (np.pi / 6.0 * table["d"] ** 3).groupby(table["size_class"]).sum()
 
 
+class PlacementCells:
+    """Placed particles binned in cells at least d_max wide, for random sequential placement.
+
+    A placed particle that overlaps a trial lies in one of the 27 cells around it, so
+    :meth:`overlaps` against those is the test against every placed particle: the same trials
+    are accepted in the same order, in time ~ N instead of N^2.
+
+    Parameters
+    ----------
+    lo, size : sequence of float
+        The box's lower corner and edges (3 each) [m].
+    width : float
+        The smallest cell edge (the largest diameter) [m].
+    periodic : sequence of bool
+        The axes that wrap (minimum image in the overlap test).
+    """
+
+    def __init__(self, lo: Sequence[float], size: Sequence[float], width: float, periodic: Sequence[bool]):
+        self.lo = np.asarray(lo, dtype=float)
+        self.size = np.asarray(size, dtype=float)
+        self.periodic = np.asarray(periodic, dtype=bool)
+        self.m = np.maximum(1, (self.size // width).astype(int))
+        self.cells: dict[tuple[int, ...], list[int]] = {}
+        self._lo, self._mi = self.lo.tolist(), self.m.tolist()
+        self._f, self._wrap = (self.m / self.size).tolist(), self.periodic.tolist()
+        self._period = np.where(self.periodic, self.size, 0.0)
+        self._period_div = np.where(self.periodic, self.size, np.inf)
+
+    _SHIFTS = list(itertools.product((-1, 0, 1), repeat=3))
+
+    def _key(self, p: np.ndarray) -> tuple[int, int, int]:
+        # plain Python: three numbers a call, a million calls a large packing
+        lo, f, m = self._lo, self._f, self._mi
+        return tuple(min(max(int((float(p[i]) - lo[i]) * f[i]), 0), m[i] - 1) for i in range(3))  # type: ignore[return-value]
+
+    def near(self, p: np.ndarray) -> list[int]:
+        """The placed particles of the 27 cells around ``p`` (each once)."""
+        c, m, wrap = self._key(p), self._mi, self._wrap
+        keys = {
+            tuple((c[i] + s[i]) % m[i] if wrap[i] else c[i] + s[i] for i in range(3)) for s in self._SHIFTS
+        }
+        cells = self.cells
+        return [j for key in keys for j in cells.get(key, ())]
+
+    def overlaps(self, pos: np.ndarray, d: np.ndarray, trial: np.ndarray, d_trial: float) -> bool:
+        """Whether a sphere of diameter ``d_trial`` at ``trial`` overlaps a placed one (``pos``,
+        ``d``: every particle's centre and diameter, the placed ones among them)."""
+        near = self.near(trial)
+        if not near:
+            return False
+        delta = pos[near] - trial
+        # minimum image on the periodic axes (the others: 0 * rint(delta / inf) = 0)
+        delta -= self._period * np.rint(delta / self._period_div)
+        return bool(np.any(np.sqrt((delta**2).sum(axis=1)) < 0.5 * (d[near] + d_trial)))
+
+    def add(self, idx: int, p: np.ndarray) -> None:
+        """Place particle ``idx`` at ``p``."""
+        self.cells.setdefault(self._key(p), []).append(idx)
+
+
 def loose_packing(
     diameters: np.ndarray, phi: float, seed: int = 1, max_tries: int = 2000
 ) -> tuple[np.ndarray, float]:
@@ -99,38 +161,18 @@ def loose_packing(
     d = np.asarray(diameters, dtype=float)
     box = (np.sum(np.pi / 6.0 * d**3) / phi) ** (1.0 / 3.0)
     rng = np.random.default_rng(seed)
-    order = np.argsort(-d)
     pos = np.zeros((len(d), 3))
-    # cells at least d_max wide: a particle that overlaps a trial lies in one of the 27 cells
-    # around it, so testing those is the test against every placed particle (the same trials
-    # are accepted as by the full test, in the same order)
-    m = int(box // d.max()) if len(d) else 0
-    cells: dict[tuple[int, int, int], list[int]] | None = {} if m >= 3 else None
-    placed: list[int] = []
-    for idx in order:
+    # fewer than 3 cells an edge: the 27 around a trial would be the box's few twice over, so
+    # one cell (every placed particle) holds them
+    width = d.max() if len(d) and box // d.max() >= 3 else box
+    cells = PlacementCells((0.0, 0.0, 0.0), (box, box, box), width, (True, True, True))
+    for idx in np.argsort(-d):
         for _ in range(max_tries):
             trial = rng.uniform(0.0, box, 3)
-            if cells is None:
-                near = placed
-            else:
-                c = np.minimum((trial * (m / box)).astype(int), m - 1)
-                near = [
-                    j
-                    for a in (-1, 0, 1)
-                    for b in (-1, 0, 1)
-                    for e in (-1, 0, 1)
-                    for j in cells.get(((c[0] + a) % m, (c[1] + b) % m, (c[2] + e) % m), ())
-                ]
-            if near:
-                delta = pos[near] - trial
-                delta -= box * np.rint(delta / box)
-                dist = np.sqrt((delta**2).sum(axis=1))
-                if np.any(dist < 0.5 * (d[near] + d[idx])):
-                    continue
+            if cells.overlaps(pos, d, trial, d[idx]):
+                continue
             pos[idx] = trial
-            placed.append(idx)
-            if cells is not None:
-                cells.setdefault((int(c[0]), int(c[1]), int(c[2])), []).append(idx)
+            cells.add(idx, trial)
             break
         else:
             raise RuntimeError(f"could not place particle {idx} at phi = {phi}: lower phi")

@@ -32,39 +32,20 @@ FIXED_DEFAULTS: dict[str, Any] = scene_defaults("erosion", "fixed")
 
 
 def _slab_packing(d: np.ndarray, lx: float, zlo: float, zhi: float, seed: int) -> np.ndarray:
-    """Random sequential placement, periodic in x and y, between zlo and zhi.
-
-    A trial is tested against the particles of the cells around it (cells at least d_max wide:
-    any particle that overlaps it lies in one of the 27), which accepts the same trials in the
-    same order as a test against every placed particle, in time ~ N instead of N^2."""
+    """Random sequential placement, periodic in x and y, between zlo and zhi
+    (:class:`agglo.generators.packing.PlacementCells`)."""
     rng = np.random.default_rng(seed)
     pos = np.zeros((len(d), 3))
-    m = max(1, int(lx // d.max())) if len(d) else 1
-    mz = max(1, int((zhi - zlo) // d.max())) if len(d) else 1
-    cells: dict[tuple[int, int, int], list[int]] = {}
-
-    def cell_of(p: np.ndarray) -> tuple[int, int, int]:
-        return (
-            min(int(p[0] * m / lx), m - 1),
-            min(int(p[1] * m / lx), m - 1),
-            min(max(int((p[2] - zlo) * mz / (zhi - zlo)), 0), mz - 1),
-        )
-
-    shifts = [(a, b, e) for a in (-1, 0, 1) for b in (-1, 0, 1) for e in (-1, 0, 1)]
+    width = d.max() if len(d) else lx
+    cells = gen.PlacementCells((0.0, 0.0, zlo), (lx, lx, zhi - zlo), width, (True, True, False))
     for idx in np.argsort(-d):
         r = 0.5 * d[idx]
         for _ in range(5000):
             trial = np.array([rng.uniform(0, lx), rng.uniform(0, lx), rng.uniform(zlo + r, zhi - r)])
-            c = cell_of(trial)
-            keys = {((c[0] + a) % m, (c[1] + b) % m, c[2] + e) for a, b, e in shifts}
-            near = [j for key in keys for j in cells.get(key, ())]
-            if near:
-                delta = pos[near] - trial
-                delta[:, :2] -= lx * np.rint(delta[:, :2] / lx)
-                if np.any(np.sqrt((delta**2).sum(axis=1)) < 0.5 * (d[near] + d[idx])):
-                    continue
+            if cells.overlaps(pos, d, trial, d[idx]):
+                continue
             pos[idx] = trial
-            cells.setdefault(c, []).append(idx)
+            cells.add(idx, trial)
             break
         else:
             raise RuntimeError("could not place the loose bed: increase height_over_dmin")
