@@ -124,6 +124,40 @@ def run_one(args: tuple[float, int, str, float, bool, float]) -> dict[str, float
     }
 
 
+def profile_figure(
+    profile: pd.DataFrame, path: Path, times: tuple[float, ...] = (0.1, 0.25, 0.5, 1.0)
+) -> Path:
+    """v_x(z)/v of the bed at a few times after the start of the shear, one panel per gap (seed 1,
+    or the first seed), with the linear profile of a uniform shear and the agglomerates' heights."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    gaps = sorted(profile["gap_over_dmin"].unique())
+    fig, axes = plt.subplots(1, len(gaps), figsize=(3.2 * len(gaps), 3.4), squeeze=False, sharey=True)
+    for ax, gap in zip(axes[0], gaps):
+        run = profile[profile["gap_over_dmin"] == gap]
+        run = run[run["seed"] == run["seed"].min()]
+        t0 = run["t"].min()
+        for t in times:
+            at = run["t"].unique()[abs(run["t"].unique() - t0 - t).argmin()]
+            snap = run[run["t"] == at]
+            ax.plot(snap["vx_over_v"], snap["z_over_h"], "o-", ms=3, label=f"{at - t0:.2g} s")
+        ax.plot([0, 1], [0, 1], "k:", lw=1, label="uniform shear")
+        for h, name in ((0.3, "A"), (0.7, "B")):
+            ax.axhline(h, color="grey", lw=0.6)
+            ax.text(0.98, h + 0.01, name, ha="right", fontsize=7, color="grey")
+        ax.set_title(f"gap {gap:.0f} d_min", fontsize=9)
+        ax.set_xlabel("v_x / v")
+    axes[0][0].set_ylabel("z / h")
+    axes[0][-1].legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--jobs", type=int, default=2)
@@ -177,6 +211,8 @@ def main() -> None:
                 per_run.append(e)
         if per_run:
             pd.concat(per_run, ignore_index=True).to_csv(dest / f"{name}.csv", index=False)
+    if (dest / "profile.csv").exists():
+        profile_figure(pd.read_csv(dest / "profile.csv"), dest / "profile.png")
     cols = [
         "kn",
         "gap_over_dmin",
