@@ -134,10 +134,11 @@ def profile_figure(
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    gaps = sorted(profile["gap_over_dmin"].unique())
+    rung = (profile["gap_over_dmin"] / 15.0).round() * 15.0  # the ladder's nominal gaps
+    gaps = sorted(rung.unique())
     fig, axes = plt.subplots(1, len(gaps), figsize=(3.2 * len(gaps), 3.4), squeeze=False, sharey=True)
     for ax, gap in zip(axes[0], gaps):
-        run = profile[profile["gap_over_dmin"] == gap]
+        run = profile[rung == gap]
         run = run[run["seed"] == run["seed"].min()]
         t0 = run["t"].min()
         for t in times:
@@ -148,10 +149,10 @@ def profile_figure(
         for h, name in ((0.3, "A"), (0.7, "B")):
             ax.axhline(h, color="grey", lw=0.6)
             ax.text(0.98, h + 0.01, name, ha="right", fontsize=7, color="grey")
-        ax.set_title(f"gap {gap:.0f} d_min", fontsize=9)
+        ax.set_title(f"gap {run['gap_over_dmin'].iloc[0]:.1f} d_min, seed {run['seed'].iloc[0]}", fontsize=9)
         ax.set_xlabel("v_x / v")
     axes[0][0].set_ylabel("z / h")
-    axes[0][-1].legend(fontsize=7, loc="upper left")
+    axes[0][-1].legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
