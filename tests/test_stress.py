@@ -232,6 +232,34 @@ def test_contact_forces_of_the_bridged_pairs_and_their_tensor(
 
 
 @pytest.mark.parametrize("ranks", [1, 2])
+def test_contact_forces_count_the_raft_bridges_and_forget_them_after_clear(
+    tmp_path: Path, agglo_launcher: Path, mpi: None, ranks: int
+) -> None:
+    """`contacts bridged` counts the rafts' bridges (constant/capillary) as it counts the wet
+    model's: four unit spheres, 1-2 and 2-3 touching (two bridges), then 2-3 pulled to a gap of
+    s*/2 (bridge kept) and 3-4 brought to s*/2 without a contact (no bridge: bridges form on
+    touching).  The bridged pairs are the pairs compute bridges/atom counts, and `force liquid`
+    gives each the rafts' law f = -2 pi sigma sqrt(R_i R_j).  After `clear`, a dry pair style:
+    the compute warns that no bridge model is active (the first deck's model is gone).  np 2
+    splits the chain between the ranks (ghost pairs counted half on each)."""
+    out = run_deck(DECKS / "contact_forces_raft_bridges.in", tmp_path, {}, nprocs=ranks, timeout=60)
+    rows = []
+    for line in out.output.splitlines():
+        parts = line.split()
+        if len(parts) == 7 and parts[0].isdigit():
+            rows.append([float(p) for p in parts])
+    # step 0 and 1 of each run: the pass after each placement (the run's last step)
+    first, second = rows[1], rows[3]
+    f_cap = -2 * math.pi * 0.5 * math.sqrt(0.5 * 0.5)
+    # all, touching, bridged, bridged (liquid), mean liquid f_n, bridges/atom total (2 per bridge)
+    assert first[1:4] == [2, 2, 2] and first[4] == 2 and first[6] == 4
+    assert second[1:4] == [2, 1, 2] and second[6] == 4  # 3-4 at s*/2: no force, no bridge
+    assert first[5] == pytest.approx(f_cap, rel=1e-12) and second[5] == pytest.approx(f_cap, rel=1e-12)
+    wet, dry = out.output.split("AGGLO_DRY_PART\n", 1)
+    assert "no bridge model is active" not in wet and "no bridge model is active" in dry
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
 def test_contact_forces_liquid_part_and_sign_selection(
     tmp_path: Path, agglo_launcher: Path, mpi: None, ranks: int
 ) -> None:

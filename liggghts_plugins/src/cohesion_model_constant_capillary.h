@@ -42,6 +42,7 @@ COHESION_MODEL(COHESION_CONSTANT_CAPILLARY,constant/capillary,50)
 #include "neighbor.h"
 
 #include "agglo_model_support.h"
+#include "agglo_tally.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -56,6 +57,7 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
         twopisigma_(0.), sstar_(0.), fix_counts_(0) {
     if (!is_wall_) state_offset_ = hsetup->add_history_value("bridge_constant", "0");
   }
+  ~CohesionModel() { agglo::tally::bridge_model_active(this, false); }
 
   void registerSettings(Settings &) {}
   void postSettings(IContactHistorySetup *, ContactModelBase *) {
@@ -88,6 +90,7 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
     bool any_wet = false;
     for (size_t t = 1; t < wet_.size(); ++t) any_wet = any_wet || wet_[t];
     active_ = any_wet && twopisigma_ > 0.;
+    agglo::tally::bridge_model_active(this, active_);  // compute contact/forces ... contacts bridged
     if (!active_) return;
     const double rmin = minWetRadius();
     if (rmin > 0.) {
@@ -107,6 +110,7 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
     countBridge(sidata.i, sidata.j);
     const double F = -twopisigma_ * std::sqrt(sidata.radi * sidata.radj);
+    agglo::tally::mark_bridged(sidata.i, sidata.j, F);  // for compute contact/forces ... contacts bridged
     addForce(F, sidata.en, i_forces, j_forces);
   }
 
@@ -126,6 +130,7 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
     if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
     countBridge(scdata.i, scdata.j);
     const double F = -twopisigma_ * std::sqrt(scdata.radi * scdata.radj);
+    agglo::tally::mark_bridged(scdata.i, scdata.j, F);  // for compute contact/forces ... contacts bridged
     const double rinv = 1. / r;
     const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
     scdata.has_force_update = true;

@@ -87,6 +87,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       lubforce_offset_ = hsetup->add_history_value("bridge_lub_force", "0");
     }
   }
+  ~CohesionModel() { agglo::tally::bridge_model_active(this, false); }
 
   void registerSettings(Settings &settings) {
     agglo::EnumOptions formation;
@@ -140,8 +141,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     bool any_wet = false;
     for (size_t t = 1; t < wet_.size(); ++t) any_wet = any_wet || wet_[t];
     active_ = any_wet && (do_cap_ || do_lub_);
+    agglo::tally::bridge_model_active(this, active_);  // compute contact/forces ... contacts bridged
     if (active_) {
-      agglo::tally::bridge_model = true;  // compute contact/forces ... contacts bridged has pairs to count
       // a bridge outlives touching: surfacesClose must run out to d_rupt
       // (plus 10 % so that rupture is seen inside the range) for the smallest
       // wet pair; dry scenes and liquid-free settings do not extend the range

@@ -92,9 +92,10 @@ void ComputeContactForces::init() {
   if (!pair_)
     error->all(FLERR, "compute contact/forces: needs pair_style gran (it reads the pair forces of its force pass)");
   if (!atom->radius_flag) error->all(FLERR, "compute contact/forces: needs atoms with a radius (atom_style granular)");
-  if ((select_ == BRIDGED || force_ == LIQUID) && !agglo::tally::bridge_model && comm->me == 0)
+  if ((select_ == BRIDGED || force_ == LIQUID) && !agglo::tally::any_bridge_model() && comm->me == 0)
     error->warning(FLERR, "compute contact/forces: contacts bridged or force liquid, but no bridge model is active (cohesion "
-                          "richefeu/capillary/viscous with wet types and gamma_s or eta > 0): it counts no pair");
+                          "richefeu/capillary/viscous with wet types and gamma_s or eta > 0, or constant/capillary "
+                          "with wet types and sigma > 0): it counts no pair");
 }
 
 void ComputeContactForces::begin_pass(const void *pair) {

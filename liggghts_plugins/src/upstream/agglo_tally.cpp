@@ -10,13 +10,22 @@ std::vector<LAMMPS_NS::ComputeContactForces *> &registry() {
   static std::vector<LAMMPS_NS::ComputeContactForces *> r;
   return r;
 }
+std::vector<const void *> &bridge_models() {
+  static std::vector<const void *> m;
+  return m;
+}
 }  // namespace
 
 namespace agglo {
 namespace tally {
 int bridged_i = -1, bridged_j = -1;
 double bridged_fn = 0.;
-bool bridge_model = false;
+void bridge_model_active(const void *model, bool active) {
+  std::vector<const void *> &m = bridge_models();
+  m.erase(std::remove(m.begin(), m.end(), model), m.end());
+  if (active) m.push_back(model);
+}
+bool any_bridge_model() { return !bridge_models().empty(); }
 void add(LAMMPS_NS::ComputeContactForces *c) { registry().push_back(c); }
 void remove(LAMMPS_NS::ComputeContactForces *c) {
   std::vector<LAMMPS_NS::ComputeContactForces *> &r = registry();

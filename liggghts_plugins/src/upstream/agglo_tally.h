@@ -29,7 +29,12 @@ void pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx
  * bridged pair. */
 extern int bridged_i, bridged_j;
 extern double bridged_fn;
-extern bool bridge_model;  // a bridge model is active (set at its init)
+/* The bridge models that are active: a model enters at its init when it has
+ * liquid to model and leaves when it has not or is destroyed (`clear`, a new
+ * pair_style), so that `compute contact/forces ... contacts bridged` warns
+ * when nothing it could count exists. */
+void bridge_model_active(const void *model, bool active);
+bool any_bridge_model();
 inline void mark_bridged(int i, int j, double fn) {
   bridged_i = i;
   bridged_j = j;
