@@ -22,6 +22,7 @@ include: "workflows/rules/erosion.smk"
 include: "workflows/rules/shear_fragmentation.smk"
 include: "workflows/rules/raft.smk"
 include: "workflows/rules/compression.smk"
+include: "workflows/rules/collect.smk"
 include: "workflows/rules/pictures.smk"
 
 

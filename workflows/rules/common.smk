@@ -44,6 +44,19 @@ def paramspace(name):
     return Paramspace(sweep_table(SCENES[name]["sweep"]), filename_params="*", param_sep="~")
 
 
+def scene_engines(name):
+    """The engines a scene's sweep runs: its config's ``engines``, else the registry's."""
+    return list(SCENES[name].get("engines", REGISTRY[name].engines))
+
+
+def run_files(name, file):
+    """One file of every run of a scene's sweep: its points (and engines, where it has several)."""
+    points = paramspace(name).instance_patterns
+    if REGISTRY[name].per_engine:
+        return expand(f"{RESULTS}/{name}/{{engine}}/runs/{{params}}/{file}", engine=scene_engines(name), params=points)
+    return expand(f"{RESULTS}/{name}/runs/{{params}}/{file}", params=points)
+
+
 def run_outputs(name, folder):
     """A run rule's named outputs: the registry's files of the scene, in ``folder``."""
     return {key: f"{folder}/{file}" for key, file in REGISTRY[name].outputs.items()}

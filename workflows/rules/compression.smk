@@ -3,7 +3,6 @@
 if scene_enabled("compression"):
     COMPRESSION = SCENES["compression"]
     COMPRESSION_SPACE = paramspace("compression")
-    COMPRESSION_ENGINES = COMPRESSION.get("engines", list(REGISTRY["compression"].engines))
 
     rule compression_run:
         input:
@@ -28,30 +27,11 @@ if scene_enabled("compression"):
         script:
             "../scripts/scene_run.py"
 
-    rule compression_collect:
-        input:
-            expand(
-                f"{RESULTS}/compression/{{engine}}/runs/{{params}}/summary.csv",
-                engine=COMPRESSION_ENGINES,
-                params=COMPRESSION_SPACE.instance_patterns,
-            ),
-        output:
-            f"{RESULTS}/compression/summary.csv",
-        log:
-            f"{RESULTS}/logs/compression_collect.log",
-        conda:
-            "../envs/agglo.yaml"
-        script:
-            "../scripts/collect.py"
 
     rule compression_figures:
         input:
             summary=f"{RESULTS}/compression/summary.csv",
-            runs=expand(
-                f"{RESULTS}/compression/{{engine}}/runs/{{params}}/curve.csv",
-                engine=COMPRESSION_ENGINES,
-                params=COMPRESSION_SPACE.instance_patterns,
-            ),
+            runs=run_files("compression", "curve.csv"),
         output:
             figure=figure_output("compression"),
         log:

@@ -41,17 +41,6 @@ if scene_enabled("erosion"):
         script:
             "../scripts/scene_run.py"
 
-    rule erosion_collect:
-        input:
-            expand(f"{RESULTS}/erosion/runs/{{params}}/summary.csv", params=EROSION_SPACE.instance_patterns),
-        output:
-            f"{RESULTS}/erosion/summary.csv",
-        log:
-            f"{RESULTS}/logs/erosion_collect.log",
-        conda:
-            "../envs/agglo.yaml"
-        script:
-            "../scripts/collect.py"
 
     rule erosion_master_curve:
         input:

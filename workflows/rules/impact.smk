@@ -42,17 +42,6 @@ if scene_enabled("impact"):
         script:
             "../scripts/scene_run.py"
 
-    rule impact_collect:
-        input:
-            expand(f"{RESULTS}/impact/runs/{{params}}/summary.csv", params=IMPACT_SPACE.instance_patterns),
-        output:
-            f"{RESULTS}/impact/summary.csv",
-        log:
-            f"{RESULTS}/logs/impact_collect.log",
-        conda:
-            "../envs/agglo.yaml"
-        script:
-            "../scripts/collect.py"
 
     rule impact_master_curve:
         input:

@@ -4,7 +4,6 @@
 if scene_enabled("raft"):
     RAFT = SCENES["raft"]
     RAFT_SPACE = paramspace("raft")
-    RAFT_ENGINES = RAFT.get("engines", list(REGISTRY["raft"].engines))
 
     rule raft_run:
         priority: PRIORITY["medium"]
@@ -29,30 +28,11 @@ if scene_enabled("raft"):
         script:
             "../scripts/scene_run.py"
 
-    rule raft_collect:
-        input:
-            expand(
-                f"{RESULTS}/raft/{{engine}}/runs/{{params}}/summary.csv",
-                engine=RAFT_ENGINES,
-                params=RAFT_SPACE.instance_patterns,
-            ),
-        output:
-            f"{RESULTS}/raft/summary.csv",
-        log:
-            f"{RESULTS}/logs/raft_collect.log",
-        conda:
-            "../envs/agglo.yaml"
-        script:
-            "../scripts/collect.py"
 
     rule raft_master_curve:
         input:
             summary=f"{RESULTS}/raft/summary.csv",
-            runs=expand(
-                f"{RESULTS}/raft/{{engine}}/runs/{{params}}/clusters.csv",
-                engine=RAFT_ENGINES,
-                params=RAFT_SPACE.instance_patterns,
-            ),
+            runs=run_files("raft", "clusters.csv"),
         output:
             figure=figure_output("raft"),
             fit=f"{RESULTS}/raft/fit.csv",

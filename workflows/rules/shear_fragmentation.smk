@@ -48,20 +48,6 @@ if scene_enabled("shear_fragmentation"):
         script:
             "../scripts/scene_run.py"
 
-    rule shear_fragmentation_collect:
-        input:
-            expand(
-                f"{RESULTS}/shear_fragmentation/runs/{{params}}/summary.csv",
-                params=SHEARFRAG_SPACE.instance_patterns,
-            ),
-        output:
-            f"{RESULTS}/shear_fragmentation/summary.csv",
-        log:
-            f"{RESULTS}/logs/shear_fragmentation_collect.log",
-        conda:
-            "../envs/agglo.yaml"
-        script:
-            "../scripts/collect.py"
 
     rule shear_fragmentation_master_curve:
         input:
