@@ -42,6 +42,7 @@ COHESION_MODEL(COHESION_CONSTANT_CAPILLARY,constant/capillary,50)
 #include "neighbor.h"
 
 #include "agglo_model_support.h"
+#include "agglo_limits.h"
 #include "agglo_tally.h"
 
 namespace LIGGGHTS {
@@ -58,6 +59,10 @@ class CohesionModel<COHESION_CONSTANT_CAPILLARY> : public CohesionModelBase {
     if (!is_wall_) state_offset_ = hsetup->add_history_value("bridge_constant", "0");
   }
   ~CohesionModel() { agglo::tally::bridge_model_active(this, false); }
+
+  // fix check/timestep/agglo: a constant force sets no limit of its own; the softcore contact's
+  // limit at the capillary balance is the softcore model's (normal_model_softcore.h)
+  static void timestepLimits(const agglo::limits::Deck &, const agglo::limits::Pair &, const agglo::limits::Add &) {}
 
   void registerSettings(Settings &) {}
   void postSettings(IContactHistorySetup *, ContactModelBase *) {

@@ -46,6 +46,7 @@ COHESION_MODEL(COHESION_HAMAKER,hamaker,49)
 #include "neighbor.h"
 
 #include "agglo_model_support.h"
+#include "agglo_limits.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -55,6 +56,17 @@ static const int COHESION_HAMAKER = 49;
 template <>
 class CohesionModel<COHESION_HAMAKER> : public CohesionModelBase {
  public:
+  // fix check/timestep/agglo: the van der Waals force's gradient at the minimum separation h0
+  static void timestepLimits(const agglo::limits::Deck &d, const agglo::limits::Pair &p,
+                             const agglo::limits::Add &add) {
+    if (!d.h0 || !(d.hamS || d.hamP)) return;
+    const double A = d.hamS ? d.hamS->compute_scalar() : d.hamP->compute_array(p.i - 1, p.j - 1);
+    const double h = d.h0->compute_scalar();
+    if (A > 0.)
+      add("van der Waals gradient (h0)",
+          agglo::limits::dampedLimit(p.ms, A * p.ri * p.rj / (3. * (p.ri + p.rj) * h * h * h), 0.), true);
+  }
+
   CohesionModel(LAMMPS *lmp, IContactHistorySetup *, class ContactModelBase *cmb)
       : CohesionModelBase(lmp, 0, cmb), is_wall_(cmb->is_wall()), active_(false), ntypes_(0), h0_(0.), hc_(0.),
         inv_h0sq_(0.) {}

@@ -42,6 +42,7 @@ COHESION_MODEL(COHESION_RICHEFEU_CAPILLARY_VISCOUS,richefeu/capillary/viscous,48
 #include "update.h"
 
 #include "agglo_model_support.h"
+#include "agglo_limits.h"
 #include "agglo_tally.h"
 #include "agglo_settings.h"
 
@@ -88,6 +89,25 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     }
   }
   ~CohesionModel() { agglo::tally::bridge_model_active(this, false); }
+
+  // fix check/timestep/agglo: explicit lubrication at contact and the capillary force's gradient
+  static void timestepLimits(const agglo::limits::Deck &d, const agglo::limits::Pair &p,
+                             const agglo::limits::Add &add) {
+    if (!p.wet(d)) return;
+    if (d.eta && d.delta0 && d.lubrication == "explicit" && d.eta->compute_scalar() > 0.) {
+      const double c = 1.5 * M_PI * d.eta->compute_scalar() * p.ri * p.rj / d.delta0->compute_scalar();
+      add("lubrication explicit (contact)", 2. * p.ms / c, false);
+    }
+    if (d.gamma && d.vb && d.gamma->compute_scalar() > 0.) {
+      const double th = d.theta ? d.theta->compute_scalar() : 0.;
+      const double kappa = 2. * M_PI * d.gamma->compute_scalar() * std::cos(th);
+      const double Rp = 2. * p.ri * p.rj / (p.ri + p.rj), ratio = std::max(p.ri / p.rj, p.rj / p.ri);
+      const double c = d.cdecay ? d.cdecay->compute_scalar() : 0.9;
+      const double lambda = c * std::sqrt(d.vb->compute_scalar()) / std::sqrt(ratio * Rp);
+      add("capillary gradient (contact)",
+          agglo::limits::dampedLimit(p.ms, kappa * std::sqrt(p.ri * p.rj) / lambda, 0.), true);
+    }
+  }
 
   void registerSettings(Settings &settings) {
     agglo::EnumOptions formation;

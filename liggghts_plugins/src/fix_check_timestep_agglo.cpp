@@ -9,6 +9,12 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fix_insert_stream.h"  // must precede pair_gran_base.h (as in agglo_register.cpp)
+#include "granular_pair_style.h"
+#include "contact_models.h"
+#include "agglo_combinations.h"  // the project's models (their timestepLimits)
+
+#include "agglo_limits_stock.h"
 #include "agglo_restart_settings.h"
 #include "atom.h"
 #include "comm.h"
@@ -26,10 +32,34 @@ using namespace LAMMPS_NS;
 namespace {
 const char *CALLER = "fix check/timestep/agglo";
 
-// the explicit (velocity Verlet) limit of a damped linear oscillator
-double dampedLimit(double m, double k, double zeta) {
-  if (!(m > 0.) || !(k > 0.)) return HUGE_VAL;
-  return 2. * std::sqrt(m / k) * (std::sqrt(1. + zeta * zeta) - zeta);
+using agglo::limits::dampedLimit;
+
+// each contact model's limits, by the name its style gives it (the stock ones: agglo_limits_stock.h)
+typedef void (*LimitsOf)(const agglo::limits::Deck &, const agglo::limits::Pair &, const agglo::limits::Add &);
+struct ModelLimits {
+  const char *name;
+  LimitsOf limits;
+};
+const ModelLimits NORMAL_LIMITS[] = {
+    {"hertz", &agglo::limits::hertzHookeLimits},
+    {"hooke", &agglo::limits::hertzHookeLimits},
+    {"hooke/stiffness", &agglo::limits::hookeStiffnessLimits},
+#define NORMAL_MODEL(ID, NAME, CONST) {#NAME, &LIGGGHTS::ContactModels::NormalModel<LIGGGHTS::ContactModels::ID>::timestepLimits},
+#include "agglo_style_normal_model.h"
+#undef NORMAL_MODEL
+};
+const ModelLimits COHESION_LIMITS[] = {
+#define COHESION_MODEL(ID, NAME, CONST) \
+  {#NAME, &LIGGGHTS::ContactModels::CohesionModel<LIGGGHTS::ContactModels::ID>::timestepLimits},
+#include "agglo_style_cohesion_model.h"
+#undef COHESION_MODEL
+};
+
+template <size_t N>
+LimitsOf limitsOf(const ModelLimits (&table)[N], const std::string &name) {
+  for (size_t k = 0; k < N; ++k)
+    if (name == table[k].name) return table[k].limits;
+  return 0;
 }
 
 std::string typePair(int i, int j) {
@@ -131,142 +161,71 @@ void FixCheckTimestepAgglo::collect() {
   const auto prop = [mod](const char *name, const char *kind, int n1, int n2) {
     return static_cast<FixPropertyGlobal *>(mod->find_fix_property(name, "property/global", kind, n1, n2, CALLER, false));
   };
-  FixPropertyGlobal *E = prop("youngsModulus", "peratomtype", nt, 0);
-  FixPropertyGlobal *nu = prop("poissonsRatio", "peratomtype", nt, 0);
-  FixPropertyGlobal *rest = prop("coefficientRestitution", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *kn = prop("kn", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *ktp = prop("kt", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *gtabs = prop("gammat_abs", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *gt = prop("gammat", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *gnabs = prop("gamman_abs", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *gn = prop("gamman", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *vchar = prop("characteristicVelocity", "scalar", 0, 0);
-  FixPropertyGlobal *softA = prop("softcorePrefactor", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *gamma = prop("surfaceTension", "scalar", 0, 0);
-  FixPropertyGlobal *theta = prop("bridgeContactAngle", "scalar", 0, 0);
-  FixPropertyGlobal *vb = prop("bridgeVolume", "scalar", 0, 0);
-  FixPropertyGlobal *eta = prop("fluidViscosity", "scalar", 0, 0);
-  FixPropertyGlobal *delta0 = prop("lubricationRoughness", "scalar", 0, 0);
-  FixPropertyGlobal *cdecay = prop("capillaryDecayPrefactor", "scalar", 0, 0);
-  FixPropertyGlobal *wet = prop("wetTypes", "peratomtype", nt, 0);
-  FixPropertyGlobal *hamS = prop("hamakerConstant", "scalar", 0, 0);
-  FixPropertyGlobal *hamP =
-      hamS ? 0 : prop("hamakerConstant", "peratomtypepair", nt, nt);
-  FixPropertyGlobal *h0 = prop("vdwMinSeparation", "scalar", 0, 0);
+  agglo::limits::Deck d;
+  d.vimpact = vimpact;
+  d.E = prop("youngsModulus", "peratomtype", nt, 0);
+  d.nu = prop("poissonsRatio", "peratomtype", nt, 0);
+  d.rest = prop("coefficientRestitution", "peratomtypepair", nt, nt);
+  d.kn = prop("kn", "peratomtypepair", nt, nt);
+  d.kt = prop("kt", "peratomtypepair", nt, nt);
+  d.gtabs = prop("gammat_abs", "peratomtypepair", nt, nt);
+  d.gt = prop("gammat", "peratomtypepair", nt, nt);
+  d.gnabs = prop("gamman_abs", "peratomtypepair", nt, nt);
+  d.gn = prop("gamman", "peratomtypepair", nt, nt);
+  d.vchar = prop("characteristicVelocity", "scalar", 0, 0);
+  d.softA = prop("softcorePrefactor", "peratomtypepair", nt, nt);
+  d.gamma = prop("surfaceTension", "scalar", 0, 0);
+  d.theta = prop("bridgeContactAngle", "scalar", 0, 0);
+  d.vb = prop("bridgeVolume", "scalar", 0, 0);
+  d.eta = prop("fluidViscosity", "scalar", 0, 0);
+  d.delta0 = prop("lubricationRoughness", "scalar", 0, 0);
+  d.cdecay = prop("capillaryDecayPrefactor", "scalar", 0, 0);
+  d.wet = prop("wetTypes", "peratomtype", nt, 0);
+  d.hamS = prop("hamakerConstant", "scalar", 0, 0);
+  d.hamP = d.hamS ? 0 : prop("hamakerConstant", "peratomtypepair", nt, nt);
+  d.h0 = prop("vdwMinSeparation", "scalar", 0, 0);
 
   // the pair style's models, from its arguments
-  std::string normal, tangential = "no_history", cohesion = "off", lubrication = "explicit";
-  bool absolute = false, tdamping = true, kt27 = false;
   Pair *pair = force->pair_match("gran", 0);
   const std::vector<std::string> *args = pair ? agglo::restart::settings_of(pair) : 0;
   if (args)
     for (size_t a = 0; a + 1 < args->size(); ++a) {
       const std::string &k = (*args)[a], &v = (*args)[a + 1];
-      if (k == "model") normal = v;
-      if (k == "cohesion") cohesion = v;
-      if (k == "lubrication") lubrication = v;
-      if (k == "absolute_damping") absolute = (v == "on" || v == "yes");
-      if (k == "tangential") tangential = v;
-      if (k == "tangential_damping") tdamping = !(v == "off" || v == "no");
-      if (k == "ktToKnUser") kt27 = (v == "on" || v == "yes");
+      if (k == "model") d.normal = v;
+      if (k == "cohesion") d.cohesion = v;
+      if (k == "lubrication") d.lubrication = v;
+      if (k == "absolute_damping") d.absolute = (v == "on" || v == "yes");
+      if (k == "tangential") d.tangential = v;
+      if (k == "tangential_damping") d.tdamping = !(v == "off" || v == "no");
+      if (k == "ktToKnUser") d.kt27 = (v == "on" || v == "yes");
     }
+  // the models carry their limits (agglo_limits.h)
+  const LimitsOf normalLimits = limitsOf(NORMAL_LIMITS, d.normal);
+  const LimitsOf cohesionLimits = limitsOf(COHESION_LIMITS, d.cohesion);
 
   for (int i = 1; i <= ntypes; ++i) {
     if (!present[i]) continue;
-    if (E && nu && rho[i] < HUGE_VAL) {
-      const double G = E->compute_vector(i - 1) / (2. * (1. + nu->compute_vector(i - 1)));
-      const double tR = M_PI * rmin[i] * std::sqrt(rho[i] / G) / (0.1631 * nu->compute_vector(i - 1) + 0.8766);
+    if (rho[i] < HUGE_VAL) {
       char w[64];
       std::snprintf(w, sizeof w, "type %d", i);
-      if (normal == "hertz" || normal == "hooke") add("Rayleigh time (resolution)", w, tR, true);
+      add("Rayleigh time (resolution)", w, agglo::limits::rayleighTime(d, i, rmin[i], rho[i]), true);
     }
     for (int j = i; j <= ntypes; ++j) {
       if (!present[j]) continue;
-      const double ri = rmin[i], rj = rmin[j];
-      const double ms = mmin[i] * mmin[j] / (mmin[i] + mmin[j]);
-      const double Rs = ri * rj / (ri + rj);
+      agglo::limits::Pair p;
+      p.i = i;
+      p.j = j;
+      p.ri = rmin[i];
+      p.rj = rmin[j];
+      p.ms = mmin[i] * mmin[j] / (mmin[i] + mmin[j]);
+      p.Rs = p.ri * p.rj / (p.ri + p.rj);
+      p.sticks = d.tangential.compare(0, 7, "history") == 0;
       const std::string where = typePair(i, j);
-      // the tangential spring-dashpot at a sticking contact acts on the
-      // relative velocity of the contact points, whose mass includes the
-      // rotation of both spheres (I = 2/5 m R^2): m_t = m* / (1 + 5/2)
-      const bool sticks = tangential.compare(0, 7, "history") == 0;
-      const double mt = ms / 3.5;
-      const auto tangentialLimit = [mt](double k, double c) {
-        return k > 0. ? dampedLimit(mt, k, c / (2. * std::sqrt(k * mt))) : (c > 0. ? 2. * mt / c : HUGE_VAL);
+      const agglo::limits::Add addHere = [this, &where](const std::string &mechanism, double dt, bool resolution) {
+        add(mechanism, where, dt, resolution);
       };
-      // contact
-      if ((normal == "hertz" || normal == "hooke") && E && nu) {
-        const double Ei = E->compute_vector(i - 1), Ej = E->compute_vector(j - 1);
-        const double ni = nu->compute_vector(i - 1), nj = nu->compute_vector(j - 1);
-        const double Es = 1. / ((1. - ni * ni) / Ei + (1. - nj * nj) / Ej);
-        double zeta = 0.;
-        if (rest) {
-          const double e = rest->compute_array(i - 1, j - 1);
-          const double b = e > 0. ? std::fabs(std::log(e)) / std::sqrt(std::log(e) * std::log(e) + M_PI * M_PI) : 1.;
-          zeta = normal == "hertz" ? std::sqrt(5. / 6.) * b : b;
-        }
-        if (normal == "hertz" && vimpact > 0.) {
-          const double dmax = std::pow(15. * ms * vimpact * vimpact / (16. * Es * std::sqrt(Rs)), 0.4);
-          const double k = 2. * Es * std::sqrt(Rs * dmax);
-          char m[96];
-          std::snprintf(m, sizeof m, "contact hertz (impact %.3g m/s)", vimpact);
-          add(m, where, dampedLimit(ms, k, zeta));
-          if (sticks) {
-            // St = 8 G* sqrt(R* delta), gamma_t = 2 sqrt(5/6) beta sqrt(St m*)
-            const double Gs = 1. / (2. * (2. - ni) * (1. + ni) / Ei + 2. * (2. - nj) * (1. + nj) / Ej);
-            const double St = 8. * Gs * std::sqrt(Rs * dmax);
-            std::snprintf(m, sizeof m, "contact hertz tangential (impact %.3g m/s)", vimpact);
-            add(m, where, tangentialLimit(St, tdamping ? 2. * zeta * std::sqrt(St * ms) : 0.));
-          }
-        } else if (normal == "hooke" && vchar) {
-          const double V = vchar->compute_scalar();
-          const double k = 16. / 15. * std::sqrt(Rs) * Es * std::pow(15. * ms * V * V / (16. * std::sqrt(Rs) * Es), 0.2);
-          add("contact hooke", where, dampedLimit(ms, k, zeta));
-          if (sticks)  // kt = kn (2/7 kn with ktToKnUser), gamma_t = gamma_n
-            add("contact hooke tangential", where,
-                tangentialLimit(kt27 ? k * 2. / 7. : k, tdamping ? 2. * zeta * std::sqrt(k * ms) : 0.));
-        }
-      }
-      if (normal == "hooke/stiffness" && kn) {
-        const double k = kn->compute_array(i - 1, j - 1);
-        double c = 0.;
-        if (absolute && gnabs) c = gnabs->compute_array(i - 1, j - 1);
-        if (!absolute && gn) c = gn->compute_array(i - 1, j - 1) * ms;
-        add("contact hooke/stiffness", where, dampedLimit(ms, k, c / (2. * std::sqrt(k * ms))));
-        if (sticks && ktp) {
-          double ct = 0.;
-          if (tdamping && absolute && gtabs) ct = gtabs->compute_array(i - 1, j - 1);
-          if (tdamping && !absolute && gt) ct = gt->compute_array(i - 1, j - 1) * ms;
-          add("contact hooke/stiffness tangential", where, tangentialLimit(ktp->compute_array(i - 1, j - 1), ct));
-        }
-      }
-      if (normal == "softcore" && softA && cohesion == "constant/capillary" && gamma) {
-        const double A = softA->compute_array(i - 1, j - 1);
-        const double F0 = 2. * M_PI * gamma->compute_scalar() * std::sqrt(ri * rj);
-        const double d = (F0 / (1.5 * A)) * (F0 / (1.5 * A));
-        add("softcore (overlap of the capillary balance)", where, dampedLimit(ms, 0.75 * A / std::sqrt(d), 0.));
-      }
-      // liquid bridges
-      const bool wetpair = wet ? (wet->compute_vector(i - 1) != 0. && wet->compute_vector(j - 1) != 0.) : true;
-      if (cohesion == "richefeu/capillary/viscous" && wetpair) {
-        if (eta && delta0 && lubrication == "explicit" && eta->compute_scalar() > 0.) {
-          const double c = 1.5 * M_PI * eta->compute_scalar() * ri * rj / delta0->compute_scalar();
-          add("lubrication explicit (contact)", where, 2. * ms / c);
-        }
-        if (gamma && vb && gamma->compute_scalar() > 0.) {
-          const double th = theta ? theta->compute_scalar() : 0.;
-          const double kappa = 2. * M_PI * gamma->compute_scalar() * std::cos(th);
-          const double Rp = 2. * ri * rj / (ri + rj), ratio = std::max(ri / rj, rj / ri);
-          const double c = cdecay ? cdecay->compute_scalar() : 0.9;
-          const double lambda = c * std::sqrt(vb->compute_scalar()) / std::sqrt(ratio * Rp);
-          add("capillary gradient (contact)", where, dampedLimit(ms, kappa * std::sqrt(ri * rj) / lambda, 0.), true);
-        }
-      }
-      if (cohesion == "hamaker" && h0 && (hamS || hamP)) {
-        const double A = hamS ? hamS->compute_scalar() : hamP->compute_array(i - 1, j - 1);
-        const double h = h0->compute_scalar();
-        if (A > 0.) add("van der Waals gradient (h0)", where, dampedLimit(ms, A * ri * rj / (3. * (ri + rj) * h * h * h), 0.), true);
-      }
+      if (normalLimits) normalLimits(d, p, addHere);
+      if (cohesionLimits) cohesionLimits(d, p, addHere);
     }
   }
   // fixes

@@ -32,6 +32,7 @@ NORMAL_MODEL(SOFTCORE,softcore,48)
 #include "modify.h"
 #include "normal_model_base.h"
 #include "agglo_model_support.h"
+#include "agglo_limits.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -43,6 +44,18 @@ class NormalModel<SOFTCORE> : public NormalModelBase {
  public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
       : NormalModelBase(lmp, hsetup, c), ntypes_(0) {}
+
+  // fix check/timestep/agglo: the contact at the overlap where the repulsion balances the
+  // rafts' constant capillary force (the cohesion it is made for)
+  static void timestepLimits(const agglo::limits::Deck &d, const agglo::limits::Pair &p,
+                             const agglo::limits::Add &add) {
+    if (!d.softA || d.cohesion != "constant/capillary" || !d.gamma) return;
+    const double A = d.softA->compute_array(p.i - 1, p.j - 1);
+    const double F0 = 2. * M_PI * d.gamma->compute_scalar() * std::sqrt(p.ri * p.rj);
+    const double overlap = (F0 / (1.5 * A)) * (F0 / (1.5 * A));
+    add("softcore (overlap of the capillary balance)",
+        agglo::limits::dampedLimit(p.ms, 0.75 * A / std::sqrt(overlap), 0.), false);
+  }
 
   void registerSettings(Settings &) {}
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
