@@ -20,9 +20,7 @@ include: "workflows/rules/common.smk"
 include: "workflows/rules/impact.smk"
 include: "workflows/rules/erosion.smk"
 include: "workflows/rules/shear_fragmentation.smk"
-include: "workflows/rules/raft.smk"
-include: "workflows/rules/compression.smk"
-include: "workflows/rules/collect.smk"
+include: "workflows/rules/runs.smk"
 include: "workflows/rules/pictures.smk"
 
 

@@ -8,7 +8,7 @@ import re
 from pathlib import Path
 
 import pytest
-from conftest import ROOT
+from conftest import ROOT, snakemake
 
 from agglo.scenes.registry import MAKERS, SCENES, scene, scene_of_sweep
 
@@ -99,3 +99,17 @@ def test_the_tools_read_the_registry() -> None:
         assert fig == f"figures/{SCENES[name].figures[0]}"
     smk = (ROOT / "workflows" / "rules" / "common.smk").read_text()
     assert "REGISTRY" in smk and "SCENE_CODE = {name:" in smk
+
+
+def test_the_rules_of_every_scene_come_from_the_registry(tmp_path: Path) -> None:
+    """Snakemake's rules: a run, a collect and a figure rule for every scene (named as before
+    the registry), an input rule for each scene whose runs share one, and no other rule."""
+    out = snakemake(None, tmp_path, "--list-rules", configfile=ROOT / "workflows" / "config" / "default.yaml")
+    assert out.returncode == 0, out.stderr
+    rules = set(out.stdout.split())
+    expected = {"all", "pictures"}
+    for sc in SCENES.values():
+        expected |= {f"{sc.name}_run", f"{sc.name}_collect"}
+        expected.add(f"{sc.name}_master_curve" if sc.fit else f"{sc.name}_figures")
+    expected |= {"impact_agglomerate", "erosion_bed", "shear_fragmentation_agglomerate"}
+    assert rules == expected

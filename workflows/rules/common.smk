@@ -11,6 +11,9 @@ AGGLO_ANALYSIS = str(Path(workflow.basedir) / "analysis")
 # the order in which ready jobs start: the generators first (each unlocks a scene's runs),
 # then the longest runs, so that a job on 2 cores ends on short runs, not on one long one
 PRIORITY = {"generator": 50, "long": 20, "medium": 15, "short": 10}
+# the rules of the scenes' shared inputs (agglomerate, bed) as the run rules read them:
+# scene -> {"data": ..., "info": ...}, filled by the scenes' .smk files (runs.smk uses it)
+RUN_INPUTS = {}
 sys.path.insert(0, AGGLO_ANALYSIS)
 os.environ.update(PYTHONPATH=os.pathsep.join(p for p in (AGGLO_ANALYSIS, os.getenv("PYTHONPATH")) if p))
 from agglo.scenes.registry import SCENES as REGISTRY  # noqa: E402

@@ -2,7 +2,6 @@
 
 if scene_enabled("erosion"):
     EROSION = SCENES["erosion"]
-    EROSION_SPACE = paramspace("erosion")
 
     rule erosion_bed:
         priority: PRIORITY["generator"]
@@ -18,41 +17,5 @@ if scene_enabled("erosion"):
         script:
             "../scripts/erosion_bed.py"
 
-    rule erosion_run:
-        priority: PRIORITY["long"]
-        input:
-            code=SCENE_CODE["erosion"],
-            data=rules.erosion_bed.output.data,
-            info=rules.erosion_bed.output.info,
-        output:
-            **run_outputs("erosion", f"{RESULTS}/erosion/runs/{EROSION_SPACE.wildcard_pattern}"),
-        log:
-            f"{RESULTS}/logs/erosion_run/{EROSION_SPACE.wildcard_pattern}.log",
-        params:
-            scene="erosion",
-            point=lambda wildcards: EROSION_SPACE.instance(wildcards),
-            fixed=EROSION["fixed"],
-            engine=ENGINE,
-        threads: ENGINE.get("mpi_ranks", 1)
-        resources:
-            runtime=lambda wildcards: int(ENGINE.get("timeout_s", 1800) / 60) + 1,
-        conda:
-            "../envs/agglo.yaml"
-        script:
-            "../scripts/scene_run.py"
-
-
-    rule erosion_master_curve:
-        input:
-            summary=f"{RESULTS}/erosion/summary.csv",
-        output:
-            figure=figure_output("erosion"),
-            fit=f"{RESULTS}/erosion/fit.csv",
-        log:
-            f"{RESULTS}/logs/erosion_master_curve.log",
-        params:
-            scene="erosion",
-        conda:
-            "../envs/agglo.yaml"
-        script:
-            "../scripts/scene_figures.py"
+    # the shared input of the run rule (workflows/rules/runs.smk)
+    RUN_INPUTS["erosion"] = dict(data=rules.erosion_bed.output.data, info=rules.erosion_bed.output.info)

@@ -87,6 +87,8 @@ class Scene:
     """A run's files: key (as ``run_point`` and the rule name them) -> file name."""
     figures: tuple[str, ...] = ()
     """Its figures under ``results/figures/``."""
+    figure_runs: str | None = None
+    """The file of each run its figure reads besides the summary (a rule input), if any."""
     fit: bool = True
     """Whether its figure rule writes ``results/<scene>/fit.csv``."""
     master_curve: str | None = "master_curves"
@@ -96,6 +98,10 @@ class Scene:
     """The Snakemake report's category of its figures."""
     validation_tables: str | None = None
     """``module:function`` writing a validation sweep's own tables (see the module's doc)."""
+    priority: str = ""
+    """How long its runs are ("long", "medium", "short"): Snakemake starts the longest first."""
+    mpi: bool = True
+    """Whether a run takes ``engine.mpi_ranks`` cores (LIGGGHTS under MPI); else one."""
 
     @property
     def module(self) -> ModuleType:
@@ -179,6 +185,7 @@ SCENES: dict[str, Scene] = {
                 maker="generate_agglomerate",
             ),
             report_category="impact of wet agglomerates",
+            priority="long",
             validation_tables="agglo.validation:impact_tables",
         ),
         Scene(
@@ -201,6 +208,7 @@ SCENES: dict[str, Scene] = {
                 maker="build_bed",
             ),
             report_category="erosion of wet agglomerates",
+            priority="long",
         ),
         Scene(
             "shear_fragmentation",
@@ -217,6 +225,7 @@ SCENES: dict[str, Scene] = {
                 suffix=".csv",
             ),
             report_category="shear fragmentation",
+            priority="short",
             validation_tables="agglo.validation:shear_fragmentation_tables",
         ),
         Scene(
@@ -231,8 +240,11 @@ SCENES: dict[str, Scene] = {
                 "params": "params.json",
             },
             ("raft_cluster_statistics.png",),
+            figure_runs="clusters.csv",
             master_curve=None,
             report_category="2D wet rafts",
+            priority="medium",
+            mpi=False,
             validation_tables="agglo.validation:raft_tables",
         ),
         Scene(
@@ -242,6 +254,7 @@ SCENES: dict[str, Scene] = {
             ("workflows/decks/compression.in", "yade_scripts/compression.py"),
             {"summary": "summary.csv", "curve": "curve.csv", "params": "params.json"},
             ("compression_breakage.png",),
+            figure_runs="curve.csv",
             fit=False,
             master_curve=None,
             input=SceneInput(
@@ -252,6 +265,7 @@ SCENES: dict[str, Scene] = {
                 shared=False,
             ),
             report_category="compression (bonded agglomerates)",
+            mpi=False,
             validation_tables="agglo.validation:compression_validation_tables",
         ),
     )
