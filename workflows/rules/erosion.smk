@@ -11,11 +11,12 @@ if scene_enabled("erosion"):
         log:
             f"{RESULTS}/logs/erosion_bed.log",
         params:
-            bed=EROSION["bed"],
+            scene="erosion",
+            inputs=EROSION["bed"],
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/erosion_bed.py"
+            "../scripts/scene_input.py"
 
     # the shared input of the run rule (workflows/rules/runs.smk)
     RUN_INPUTS["erosion"] = dict(data=rules.erosion_bed.output.data, info=rules.erosion_bed.output.info)

@@ -11,12 +11,12 @@ if scene_enabled("impact"):
         log:
             f"{RESULTS}/logs/impact_agglomerate.log",
         params:
-            agglomerate=IMPACT["agglomerate"],
-            engine=ENGINE,
+            scene="impact",
+            inputs=IMPACT["agglomerate"],
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/impact_agglomerate.py"
+            "../scripts/scene_input.py"
 
     # the shared input of the run rule (workflows/rules/runs.smk)
     RUN_INPUTS["impact"] = dict(data=rules.impact_agglomerate.output.data, info=rules.impact_agglomerate.output.info)

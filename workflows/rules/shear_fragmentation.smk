@@ -15,14 +15,15 @@ if scene_enabled("shear_fragmentation"):
         log:
             realization_path(os.path.join(RESULTS, "logs"), SHEARFRAG_SEEDED, "shear_fragmentation_agglomerate.log"),
         params:
-            agglomerate=lambda wildcards: {
+            scene="shear_fragmentation",
+            inputs=lambda wildcards: {
                 **SHEARFRAG["agglomerate"],
                 **({"seed": int(float(wildcards.seed))} if SHEARFRAG_SEEDED else {}),
             },
         conda:
             "../envs/agglo.yaml"
         script:
-            "../scripts/shear_fragmentation_agglomerate.py"
+            "../scripts/scene_input.py"
 
     # the shared input of the run rule (workflows/rules/runs.smk): the run's realization
     RUN_INPUTS["shear_fragmentation"] = dict(

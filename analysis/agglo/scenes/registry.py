@@ -42,7 +42,8 @@ class SceneInput:
     """Made once and read by every run (``agglo run --data``); else each run builds its own
     from the section (with the point's values of its keys)."""
     maker: str | None = None
-    """Its module's generator of ``(cfg, data, info)``; None: the module's ``make_input``."""
+    """Its module's generator of ``(cfg, data, info)`` (the input rule calls it; ``agglo make``
+    too unless the module has a ``make_input(cfg, out)``)."""
 
 
 @dataclass(frozen=True)
@@ -155,12 +156,18 @@ class Scene:
         return [out]
 
     def make_input(self, cfg: Mapping[str, Any], out: str | Path) -> Any:
-        """Make its input into ``out`` (see :class:`SceneInput`)."""
+        """Make its input into ``out``, its report beside it (``agglo make``; see :class:`SceneInput`)."""
         if self.input is None:
             raise ValueError(f"{self.name} has no input to make")
-        if self.input.maker is None:
+        if hasattr(self.module, "make_input"):
             return self.module.make_input(dict(cfg), Path(out))
-        return getattr(self.module, self.input.maker)(dict(cfg), Path(out), Path(out).with_suffix(".json"))
+        return self.generate(cfg, out, Path(out).with_suffix(".json"))
+
+    def generate(self, cfg: Mapping[str, Any], data: str | Path, info: str | Path) -> Any:
+        """Make its input ``data`` and report ``info`` (the input rule's two files)."""
+        if self.input is None or self.input.maker is None:
+            raise ValueError(f"{self.name} has no input generator of (cfg, data, info)")
+        return getattr(self.module, self.input.maker)(dict(cfg), data, info)
 
 
 SCENES: dict[str, Scene] = {
@@ -223,6 +230,7 @@ SCENES: dict[str, Scene] = {
                 "CCA fractal agglomerate of the shear-fragmentation paper (OUT.csv: unit radius; "
                 "OUT.data: also the data file for the default radius)",
                 suffix=".csv",
+                maker="generate_agglomerate",
             ),
             report_category="shear fragmentation",
             priority="short",
