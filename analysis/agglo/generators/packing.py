@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -131,6 +131,35 @@ class PlacementCells:
         """Place particle ``idx`` at ``p``."""
         self.cells.setdefault(self._key(p), []).append(idx)
 
+    def place(
+        self, d: np.ndarray, draw: Callable[[int], np.ndarray], max_tries: int, failure: Callable[[int], str]
+    ) -> np.ndarray:
+        """Random sequential placement of spheres of diameters ``d``, the largest first: each takes
+        the first of up to ``max_tries`` trial centres ``draw(idx)`` that overlaps no placed one.
+
+        Returns
+        -------
+        numpy.ndarray
+            (N, 3) centres, in the order of ``d``.
+
+        Raises
+        ------
+        RuntimeError
+            ``failure(idx)`` for the first sphere that found no place.
+        """
+        pos = np.zeros((len(d), 3))
+        for idx in np.argsort(-d):
+            for _ in range(max_tries):
+                trial = draw(idx)
+                if self.overlaps(pos, d, trial, d[idx]):
+                    continue
+                pos[idx] = trial
+                self.add(idx, trial)
+                break
+            else:
+                raise RuntimeError(failure(idx))
+        return pos
+
 
 def loose_packing(
     diameters: np.ndarray, phi: float, seed: int = 1, max_tries: int = 2000
@@ -161,21 +190,16 @@ def loose_packing(
     d = np.asarray(diameters, dtype=float)
     box = (np.sum(np.pi / 6.0 * d**3) / phi) ** (1.0 / 3.0)
     rng = np.random.default_rng(seed)
-    pos = np.zeros((len(d), 3))
     # fewer than 3 cells an edge: the 27 around a trial would be the box's few twice over, so
     # one cell (every placed particle) holds them
     width = d.max() if len(d) and box // d.max() >= 3 else box
     cells = PlacementCells((0.0, 0.0, 0.0), (box, box, box), width, (True, True, True))
-    for idx in np.argsort(-d):
-        for _ in range(max_tries):
-            trial = rng.uniform(0.0, box, 3)
-            if cells.overlaps(pos, d, trial, d[idx]):
-                continue
-            pos[idx] = trial
-            cells.add(idx, trial)
-            break
-        else:
-            raise RuntimeError(f"could not place particle {idx} at phi = {phi}: lower phi")
+    pos = cells.place(
+        d,
+        lambda idx: rng.uniform(0.0, box, 3),
+        max_tries,
+        lambda idx: f"could not place particle {idx} at phi = {phi}: lower phi",
+    )
     return pos, box
 
 

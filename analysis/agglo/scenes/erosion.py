@@ -35,20 +35,14 @@ def _slab_packing(d: np.ndarray, lx: float, zlo: float, zhi: float, seed: int) -
     """Random sequential placement, periodic in x and y, between zlo and zhi
     (:class:`agglo.generators.packing.PlacementCells`)."""
     rng = np.random.default_rng(seed)
-    pos = np.zeros((len(d), 3))
     width = d.max() if len(d) else lx
     cells = gen.PlacementCells((0.0, 0.0, zlo), (lx, lx, zhi - zlo), width, (True, True, False))
-    for idx in np.argsort(-d):
+
+    def draw(idx: int) -> np.ndarray:
         r = 0.5 * d[idx]
-        for _ in range(5000):
-            trial = np.array([rng.uniform(0, lx), rng.uniform(0, lx), rng.uniform(zlo + r, zhi - r)])
-            if cells.overlaps(pos, d, trial, d[idx]):
-                continue
-            pos[idx] = trial
-            cells.add(idx, trial)
-            break
-        else:
-            raise RuntimeError("could not place the loose bed: increase height_over_dmin")
+        return np.array([rng.uniform(0, lx), rng.uniform(0, lx), rng.uniform(zlo + r, zhi - r)])
+
+    pos = cells.place(d, draw, 5000, lambda idx: "could not place the loose bed: increase height_over_dmin")
     return pos
 
 
