@@ -10,6 +10,9 @@ std::vector<LAMMPS_NS::ComputeContactForces *> &registry() {
   static std::vector<LAMMPS_NS::ComputeContactForces *> r;
   return r;
 }
+// the pair a bridge model marked last in this pass, and its bridge's own normal force
+int bridged_i = -1, bridged_j = -1;
+double bridged_fn = 0.;
 std::vector<const void *> &bridge_models() {
   static std::vector<const void *> m;
   return m;
@@ -18,8 +21,11 @@ std::vector<const void *> &bridge_models() {
 
 namespace agglo {
 namespace tally {
-int bridged_i = -1, bridged_j = -1;
-double bridged_fn = 0.;
+void mark_bridged(int i, int j, double fn) {
+  bridged_i = i;
+  bridged_j = j;
+  bridged_fn = fn;
+}
 void bridge_model_active(const void *model, bool active) {
   std::vector<const void *> &m = bridge_models();
   m.erase(std::remove(m.begin(), m.end(), model), m.end());

@@ -26,20 +26,14 @@ void pair(const void *pair, int i, int j, int nlocal, int newton_pair, double fx
  * clears the mark: `compute contact/forces ... contacts bridged` counts the
  * pairs that carry a capillary bridge (the impact paper Eq. 11, the capillary
  * bonds), `force liquid` sums the bridge's force alone.  Three stores per
- * bridged pair. */
-extern int bridged_i, bridged_j;
-extern double bridged_fn;
+ * bridged pair, kept in agglo_tally.cpp. */
+void mark_bridged(int i, int j, double fn);
 /* The bridge models that are active: a model enters at its init when it has
  * liquid to model and leaves when it has not or is destroyed (`clear`, a new
  * pair_style), so that `compute contact/forces ... contacts bridged` warns
  * when nothing it could count exists. */
 void bridge_model_active(const void *model, bool active);
 bool any_bridge_model();
-inline void mark_bridged(int i, int j, double fn) {
-  bridged_i = i;
-  bridged_j = j;
-  bridged_fn = fn;
-}
 }  // namespace tally
 }  // namespace agglo
 
