@@ -113,3 +113,25 @@ def test_the_rules_of_every_scene_come_from_the_registry(tmp_path: Path) -> None
         expected.add(f"{sc.name}_master_curve" if sc.fit else f"{sc.name}_figures")
     expected |= {"impact_agglomerate", "erosion_bed", "shear_fragmentation_agglomerate"}
     assert rules == expected
+
+
+def test_a_point_reaches_its_scene_s_run_function(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Scene.run hands a point to the scene's own function: a scene whose runs share an input
+    gets run_point(point, fixed, engine, data, info, outputs), its report beside the data when
+    no info is given; a scene with several engines gets sweep_run with the engine it names; one
+    that needs its input and is given none is told so."""
+    import agglo.scenes.impact as impact
+    import agglo.scenes.raft as raft
+
+    seen: dict[str, tuple] = {}
+    monkeypatch.setattr(impact, "run_point", lambda *a: seen.setdefault("impact", a))
+    monkeypatch.setattr(raft, "run_point", lambda *a: seen.setdefault("raft", a))
+    data = tmp_path / "agg.data"
+    SCENES["impact"].run({"v0": 1.0}, {"dt": 1e-7}, {}, {"summary": "s.csv"}, data=data)
+    point, fixed, engine, got_data, info, outputs = seen["impact"]
+    assert point == {"v0": 1.0} and fixed == {"dt": 1e-7} and outputs == {"summary": "s.csv"}
+    assert got_data == data and info == tmp_path / "agg.json"
+    SCENES["raft"].run({"gdot": 1.0}, {}, {}, {}, which="yade")
+    assert seen["raft"][3] == "yade"
+    with pytest.raises(ValueError, match="needs its input"):
+        SCENES["erosion"].run({}, {}, {}, {})

@@ -140,7 +140,10 @@ class Scene:
         req = RunRequest(
             dict(point), dict(fixed), dict(engine), dict(outputs), which, data, info, dict(inputs or {})
         )
-        return self.module.sweep_run(req)
+        if hasattr(self.module, "sweep_run"):
+            return self.module.sweep_run(req)
+        # the convention of a scene whose runs share an input
+        return self.module.run_point(req.point, req.fixed, req.engine, req.data, req.info_path, req.outputs)
 
     def draw(
         self, scene_dir: str | Path, figures_dir: str | Path, runs: Sequence[str | Path] | None = None
