@@ -353,3 +353,14 @@ def test_a_failed_run_crosses_a_process_pool_as_itself(tmp_path: Path) -> None:
     back = pickle.loads(pickle.dumps(err))
     assert isinstance(back, LiggghtsError)
     assert back.log == err.log and str(back) == str(err)
+
+
+def test_an_error_on_one_rank_reaches_the_output(tmp_path: Path, agglo_launcher: Path) -> None:
+    """LIGGGHTS' error->one prints its line and aborts at once: through a pipe (how the scenes
+    and agglo run read a run) the line used to be lost with the buffer, leaving only MPI's
+    abort banner.  The launcher's stdout is line-buffered: the message arrives, and the run's
+    error names it."""
+    result = run_deck(DECKS / "error_one.in", tmp_path / "run", {}, check=False, timeout=60)
+    assert result.returncode != 0
+    assert "ERROR on proc 0: Too many atom sorting bins" in result.output
+    assert "Too many atom sorting bins" in liggghts_error(result)

@@ -30,6 +30,9 @@ void print_agglo_styles_at_exit() {
 
 int main(int argc, char **argv) {
   MPI_Init(&argc, &argv);
+  // line-buffered even into a pipe: an error on one rank (error->one) prints its line and
+  // aborts at once, and a fully buffered stdout lost the line with the abort
+  std::setvbuf(stdout, 0, _IOLBF, BUFSIZ);
   agglo_register_contact_styles();
   for (int k = 1; k < argc; ++k)
     if (!std::strcmp(argv[k], "-h") || !std::strcmp(argv[k], "-help")) {
