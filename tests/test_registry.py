@@ -67,8 +67,10 @@ def test_every_scene_module_has_the_registry_interface() -> None:
             assert callable(getattr(module, sc.input.maker or "make_input")), sc.name
         assert sc.code and all((ROOT / f).is_file() for f in sc.code), sc.code
         assert "summary" in sc.outputs and "params" in sc.outputs, sc.name
-        assert sc.runs_glob().startswith(f"{sc.name}/") and sc.runs_glob().endswith("/summary.csv")
-        assert ("*/runs" in sc.runs_glob()) == (len(sc.engines) > 1)
+        run = sc.run_dir("results", "p~1", "yade")
+        assert run == (
+            f"results/{sc.name}/yade/runs/p~1" if len(sc.engines) > 1 else f"results/{sc.name}/runs/p~1"
+        )
     assert set(MAKERS) == {sc.input.kind for sc in SCENES.values() if sc.input}
 
 

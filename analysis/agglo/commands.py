@@ -126,10 +126,10 @@ def analyse(scene: str, results: Path) -> Path:
     from .workflow import collect_summaries
 
     sc = find_scene(scene)
-    summaries = sorted(glob.glob(str(results / sc.runs_glob())))
+    runs = sorted(glob.glob(sc.run_dir(results, "*", "*")))
+    summaries = sorted(f"{r}/summary.csv" for r in runs if Path(r, "summary.csv").exists())
     if not summaries:
         raise SystemExit(f"agglo analyse: no finished run of {scene} under {results / scene}")
-    runs = sorted(glob.glob(str(results / sc.runs_glob("").rstrip("/"))))
     missing = [r for r in runs if not (Path(r) / "summary.csv").exists()]
     for r in missing:
         print(f"agglo analyse: {r} has no summary (unfinished or failed): skipped")

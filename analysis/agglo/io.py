@@ -142,7 +142,6 @@ def write_data(
         lines.append(
             f"{k} {types[k - 1]} {row.d:.17g} {dens[k - 1]:.17g} {row.x:.17g} {row.y:.17g} {row.z:.17g}"
         )
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    tmp.replace(path)
+    from .workflow import atomic_write_text
+
+    atomic_write_text(path, "\n".join(lines) + "\n")

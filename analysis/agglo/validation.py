@@ -3,6 +3,7 @@ and writes its results under ``docs/validation/<scene>/`` next to the published 
 
 from __future__ import annotations
 
+import glob
 import shutil
 import subprocess
 from pathlib import Path
@@ -193,9 +194,14 @@ def compression_validation_tables(sweep: str, results: Path, dest: Path, figure:
     (``summary.csv`` rewritten), the sweep's tables (:func:`compression_tables`) and the figure
     from the same table."""
     from .scenes.compression import figures, resummarize
+    from .scenes.registry import SCENES
     from .workflow import atomic_write_csv
 
-    runs = sorted(p.parent for p in (results / "compression").glob("*/runs/*/curve.csv"))
+    runs = sorted(
+        Path(r)
+        for r in glob.glob(SCENES["compression"].run_dir(results, "*", "*"))
+        if Path(r, "curve.csv").exists()
+    )
     table = (
         pd.concat([resummarize(r) for r in runs], ignore_index=True)
         if runs

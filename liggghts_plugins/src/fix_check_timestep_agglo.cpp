@@ -32,8 +32,6 @@ using namespace LAMMPS_NS;
 namespace {
 const char *CALLER = "fix check/timestep/agglo";
 
-using agglo::limits::dampedLimit;
-
 // each contact model's limits, by the name its style gives it (the stock ones: agglo_limits_stock.h)
 typedef void (*LimitsOf)(const agglo::limits::Deck &, const agglo::limits::Pair &, const agglo::limits::Add &);
 struct ModelLimits {

@@ -54,10 +54,10 @@ def scene_engines(name):
 
 def run_files(name, file):
     """One file of every run of a scene's sweep: its points (and engines, where it has several)."""
-    points = paramspace(name).instance_patterns
-    if REGISTRY[name].per_engine:
-        return expand(f"{RESULTS}/{name}/{{engine}}/runs/{{params}}/{file}", engine=scene_engines(name), params=points)
-    return expand(f"{RESULTS}/{name}/runs/{{params}}/{file}", params=points)
+    sc = REGISTRY[name]
+    engines = {"engine": scene_engines(name)} if sc.per_engine else {}
+    # the engines vary slowest, as the rules have always listed the runs
+    return expand(os.path.join(sc.run_dir(RESULTS, "{params}"), file), **engines, params=paramspace(name).instance_patterns)
 
 
 def run_outputs(name, folder):

@@ -10,6 +10,7 @@ for _scene in [s for s in REGISTRY if scene_enabled(s)]:
     _space = paramspace(_scene)
     _engine = "{engine}/" if _sc.per_engine else ""
     _shared = _sc.input is not None and _sc.input.shared
+    _figures = f"{_scene}_master_curve" if _sc.fit else f"{_scene}_figures"
 
     rule:
         name:
@@ -19,7 +20,7 @@ for _scene in [s for s in REGISTRY if scene_enabled(s)]:
             code=SCENE_CODE[_scene],
             **RUN_INPUTS.get(_scene, {}),
         output:
-            **run_outputs(_scene, f"{RESULTS}/{_scene}/{_engine}runs/{_space.wildcard_pattern}"),
+            **run_outputs(_scene, _sc.run_dir(RESULTS, _space.wildcard_pattern)),
         log:
             f"{RESULTS}/logs/{_scene}_run/{_engine}{_space.wildcard_pattern}.log",
         wildcard_constraints:
@@ -55,7 +56,7 @@ for _scene in [s for s in REGISTRY if scene_enabled(s)]:
 
     rule:
         name:
-            f"{_scene}_master_curve" if _sc.fit else f"{_scene}_figures"
+            _figures
         input:
             summary=f"{RESULTS}/{_scene}/summary.csv",
             runs=run_files(_scene, _sc.figure_runs) if _sc.figure_runs else [],
@@ -63,7 +64,7 @@ for _scene in [s for s in REGISTRY if scene_enabled(s)]:
             figure=figure_output(_scene),
             **({"fit": f"{RESULTS}/{_scene}/fit.csv"} if _sc.fit else {}),
         log:
-            f"{RESULTS}/logs/{_scene}_{'master_curve' if _sc.fit else 'figures'}.log",
+            f"{RESULTS}/logs/{_figures}.log",
         params:
             scene=_scene,
         conda:

@@ -90,15 +90,15 @@ class PlacementCells:
     """
 
     def __init__(self, lo: Sequence[float], size: Sequence[float], width: float, periodic: Sequence[bool]):
-        self.lo = np.asarray(lo, dtype=float)
-        self.size = np.asarray(size, dtype=float)
-        self.periodic = np.asarray(periodic, dtype=bool)
-        self.m = np.maximum(1, (self.size // width).astype(int))
+        edges = np.asarray(size, dtype=float)
+        wrap = np.asarray(periodic, dtype=bool)
+        m = np.maximum(1, (edges // width).astype(int))
         self.cells: dict[tuple[int, ...], list[int]] = {}
-        self._lo, self._mi = self.lo.tolist(), self.m.tolist()
-        self._f, self._wrap = (self.m / self.size).tolist(), self.periodic.tolist()
-        self._period = np.where(self.periodic, self.size, 0.0)
-        self._period_div = np.where(self.periodic, self.size, np.inf)
+        # plain lists for the per-trial arithmetic, arrays for the overlap test
+        self._lo, self._mi = np.asarray(lo, dtype=float).tolist(), m.tolist()
+        self._f, self._wrap = (m / edges).tolist(), wrap.tolist()
+        self._period = np.where(wrap, edges, 0.0)
+        self._period_div = np.where(wrap, edges, np.inf)
 
     _SHIFTS = list(itertools.product((-1, 0, 1), repeat=3))
 
@@ -387,6 +387,7 @@ def compact(
     box : float
         The new cube edge [m].
     """
+    from ..io import write_data
     from ..liggghts import run_deck
     from ..paths import repo_root
 
@@ -394,8 +395,6 @@ def compact(
         raise ValueError(f"phi_target = {phi_target!r} is not allowed: it must be in (0, 0.66)")
     work = Path(workdir)
     work.mkdir(parents=True, exist_ok=True)
-    from ..io import write_data
-
     write_data(work / "loose.data", packing, (0.0, box, 0.0, box, 0.0, box), density)
     phi_loose = float(np.sum(np.pi / 6.0 * packing["d"] ** 3)) / box**3
     new_box = compaction_box(box, phi_loose, phi_target)

@@ -197,6 +197,24 @@ def shear_rate(
     return float(np.polyfit(mid["z"], mid["vx"], 1)[0])
 
 
+def plate_faces(
+    z_top: float | pd.Series, z_bottom: float, wall_diameter: float
+) -> tuple[float, float | pd.Series]:
+    """The inner faces of the bottom wall and of the top plate between which the bed flows.
+
+    Parameters
+    ----------
+    z_top : float or pandas.Series
+        The top plate's centre of mass (the series' ``z_top``): its two layers of wall spheres
+        lie 0.71 wall diameters apart, so its face is 0.355 + 0.5 diameters below it.
+    z_bottom : float
+        Centre of the bottom wall's spheres [m].
+    wall_diameter : float
+        Diameter of the wall spheres [m].
+    """
+    return z_bottom + 0.5 * wall_diameter, z_top - 0.355 * wall_diameter - 0.5 * wall_diameter
+
+
 def velocity_profile(
     snapshots: pd.DataFrame,
     z_bottom: float,
@@ -331,9 +349,7 @@ def summarize(
     ]
     row["K_e_steadiness"] = float(np.mean(steady_ratios)) if steady_ratios else float("nan")
     last = snapshots[snapshots["step"] == snapshots["step"].max()]
-    # z_top is the centre of mass of the plate's two layers (0.71 d_w apart)
-    z_top_face = float(series["z_top"].iloc[-1]) - 0.355 * wall_diameter - 0.5 * wall_diameter
-    z_bot_face = z_bottom + 0.5 * wall_diameter
+    z_bot_face, z_top_face = plate_faces(float(series["z_top"].iloc[-1]), z_bottom, wall_diameter)
     row["gdot_measured"] = shear_rate(last, z_bot_face, z_top_face)
     row["gdot_nominal"] = float(series["v_top"].iloc[-1]) / (z_top_face - z_bot_face)
     row["gdot"] = row["gdot_nominal"]
@@ -343,7 +359,7 @@ def summarize(
     if "W_zz_bed" in steady:
         # the bed's contact stress from the integrated forces over the volume between the
         # plates' faces (it breathes with the pressure-controlled plate)
-        volume = area * (steady["z_top"] - 0.855 * wall_diameter - z_bot_face)
+        volume = area * (plate_faces(steady["z_top"], z_bottom, wall_diameter)[1] - z_bot_face)
         row["sigma_zz_bed"] = float((steady["W_zz_bed"] / volume).mean())
         # sign of the wall's sigma_xz: the shear stress carried along the top plate's motion
         row["sigma_xz_bed"] = float(-(steady["W_xz_bed"] / volume).mean())

@@ -9,6 +9,7 @@ sweep rules and the figures of the seed-004 issue are still open.
 
 from __future__ import annotations
 
+import glob
 import json
 import math
 import shutil
@@ -749,10 +750,11 @@ def draw_figures(scene_dir: Path, figures_dir: Path, runs: Sequence[Path] | None
     every run under ``scene_dir``)."""
     from .registry import SCENES
 
+    sc = SCENES["compression"]
     if runs is None:
-        curves = sorted(str(p) for p in Path(scene_dir).glob("*/runs/*/curve.csv"))
+        curves = sorted(glob.glob(sc.run_dir(Path(scene_dir).parent, "*", "*") + "/curve.csv"))
     else:
         curves = [str(Path(r) / "curve.csv") for r in runs]
-    out = Path(figures_dir) / SCENES["compression"].figures[0]
+    out = Path(figures_dir) / sc.figures[0]
     figures(Path(scene_dir) / "summary.csv", curves, out)
     return [out]

@@ -337,13 +337,11 @@ def run_point(
     atomic_write_csv(outputs["erosion"], erosion)
     if "profile" in outputs:
         # the plate's inner face at each snapshot, as summarize reads it from the series
-        face = series.set_index(np.rint(series["t"] / params["dt"]).astype(int))["z_top"]
-        face = face - 0.855 * bed["wall_diameter"]
+        plate = series.set_index(np.rint(series["t"] / params["dt"]).astype(int))["z_top"]
+        bottom, face = obs.plate_faces(plate, bed["z_bottom"], bed["wall_diameter"])
         steps = np.unique(snaps["step"])
         z_top = pd.Series(np.interp(steps, face.index, face.to_numpy()), index=steps)
-        profile = obs.velocity_profile(
-            snaps, bed["z_bottom"] + 0.5 * bed["wall_diameter"], z_top, float(series["v_top"].iloc[-1])
-        )
+        profile = obs.velocity_profile(snaps, bottom, z_top, float(series["v_top"].iloc[-1]))
         profile.insert(1, "t", profile["step"] * params["dt"])
         atomic_write_csv(outputs["profile"], profile)
     atomic_write_csv(outputs["summary"], summary)

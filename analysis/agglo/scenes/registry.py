@@ -78,8 +78,6 @@ class Scene:
     """What the tools know of one scene."""
 
     name: str
-    paper: str
-    """The paper's short name (docs/references.md)."""
     engines: tuple[str, ...]
     """Engines its runs can use, the default first."""
     code: tuple[str, ...]
@@ -114,10 +112,11 @@ class Scene:
         """Whether its runs lie under ``<scene>/<engine>/runs`` (more than one engine)."""
         return len(self.engines) > 1
 
-    def runs_glob(self, file: str = "summary.csv") -> str:
-        """Glob of one file of every run, relative to the results folder."""
-        middle = "*/runs" if self.per_engine else "runs"
-        return f"{self.name}/{middle}/*/{file}"
+    def run_dir(self, results: str | Path, point: str, engine: str = "{engine}") -> str:
+        """The folder of one run: ``results/<scene>/runs/<point>``, with ``/<engine>`` before
+        ``runs`` for a scene of several engines (``point``, ``engine``: names or patterns)."""
+        middle = f"{engine}/runs" if self.per_engine else "runs"
+        return f"{results}/{self.name}/{middle}/{point}"
 
     def run(
         self,
@@ -178,7 +177,6 @@ SCENES: dict[str, Scene] = {
     for s in (
         Scene(
             "impact",
-            "impact paper",
             ("liggghts",),
             ("workflows/decks/impact.in",),
             {
@@ -200,7 +198,6 @@ SCENES: dict[str, Scene] = {
         ),
         Scene(
             "erosion",
-            "erosion paper",
             ("liggghts",),
             ("workflows/decks/erosion.in",),
             {
@@ -222,7 +219,6 @@ SCENES: dict[str, Scene] = {
         ),
         Scene(
             "shear_fragmentation",
-            "shear-fragmentation paper",
             ("liggghts",),
             ("workflows/decks/shear_fragmentation.in",),
             {"summary": "summary.csv", "series": "timeseries.csv", "params": "params.json"},
@@ -241,7 +237,6 @@ SCENES: dict[str, Scene] = {
         ),
         Scene(
             "raft",
-            "rafts paper",
             ("liggghts", "yade"),
             ("workflows/decks/raft2d.in", "yade_scripts/raft2d.py"),
             {
@@ -260,7 +255,6 @@ SCENES: dict[str, Scene] = {
         ),
         Scene(
             "compression",
-            "BPM paper",
             ("liggghts", "yade"),
             ("workflows/decks/compression.in", "yade_scripts/compression.py"),
             {"summary": "summary.csv", "curve": "curve.csv", "params": "params.json"},
