@@ -17,6 +17,10 @@ alone:
   piece cut from a periodic packing, rough ends, about 7550 spheres);
 - ``e=0.1``, ``e=0.9``: the particles' restitution (their Hertz-Tsuji
   damping, which the seed does not give) at 0.1 and 0.9 instead of 0.5.
+- ``criterion=separate``, ``criterion=difference``: bonds that break on each
+  stress alone, or on the difference of the bending and the axial (torsion
+  and shear) stresses, instead of the paper's sums (Eqs. 5-6): the two
+  other forms in which MUSEN's elastic bond has checked breakage.
 
 The base point itself is the sweep's run (Eb1 = 2e7, seed 1).  Each variant's
 summary goes to ``<out>/<variant>/summary.csv`` (a finished variant is not
@@ -45,7 +49,7 @@ from agglo.scenes import compression as sc  # noqa: E402
 CONFIG = "workflows/config/validate_compression_stiffness.yaml"
 
 # variant -> (agglomerate changes, fixed changes)
-VARIANTS: dict[str, tuple[dict[str, Any], dict[str, float]]] = {
+VARIANTS: dict[str, tuple[dict[str, Any], dict[str, Any]]] = {
     "speed=0.025": ({}, {"speed": 0.025}),
     "speed=0.1": ({}, {"speed": 0.1}),
     "beta=0.1": ({}, {"beta": 0.1}),
@@ -55,6 +59,8 @@ VARIANTS: dict[str, tuple[dict[str, Any], dict[str, float]]] = {
     "cut0.63": ({"packing": "cut", "eta": 0.63}, {}),
     "e=0.1": ({}, {"e": 0.1}),
     "e=0.9": ({}, {"e": 0.9}),
+    "criterion=separate": ({}, {"criterion": "separate"}),
+    "criterion=difference": ({}, {"criterion": "difference"}),
 }
 
 

@@ -58,12 +58,18 @@ thermo 1
 DUMP = 'write_dump all custom d.txt id x y z fx fy fz tqx tqy tqz modify format "%d' + " %.17g" * 9 + '"\n'
 
 
-def bond_run(tmp: Path, body: str, check: bool = True, bonds: str = f"1 2 {RB} 1\n", **kw: float):
+def bond_run(
+    tmp: Path, body: str, check: bool = True, bonds: str = f"1 2 {RB} 1\n", fix_args: str = "", **kw: float
+):
     params = {"E1": E1, "E2": E2, "NU1": NU1, "NU2": NU2, "smax": 1e6, "tmax": 1e6, "L0": L0, "DT": DT, **kw}
     tmp.mkdir(parents=True, exist_ok=True)
     (tmp / "bonds.txt").write_text(bonds)
     deck = tmp / "in.bond"
-    deck.write_text(BASE.format(**params) + body)
+    text = BASE.format(**params)
+    if fix_args:
+        text = text.replace("out bonds_out.txt\n", f"out bonds_out.txt {fix_args}\n")
+        assert fix_args in text
+    deck.write_text(text + body)
     res = run_deck(deck, tmp, {}, timeout=60, check=check)
     if not check:
         return res
@@ -158,6 +164,41 @@ def test_tensile_breakage_to_the_step_and_none_in_compression(tmp_path: Path) ->
     comp = "".join(f"set atom 2 x {L0 - k * step!r}\nrun 1\n" for k in range(1, 16))
     _, t3, _ = bond_run(tmp_path / "p", comp, smax=smax, bonds=with_l0)
     assert t3["broken_step"][0] == -1
+
+
+# tension at 0.4 of the strength, then bending growing by DS a step: the step that breaks the
+# bond under each criterion (sum: axial + bending > smax; separate: bending > smax alone;
+# difference: bending - axial > smax)
+@pytest.mark.parametrize("criterion, threshold", [("sum", 0.6), ("separate", 1.0), ("difference", 1.4)])
+def test_breakage_criterion_under_tension_and_bending(
+    tmp_path: Path, criterion: str, threshold: float
+) -> None:
+    smax = 5e4
+    dl = 0.4 * smax * L0 / E1  # F_n/A = 0.4 sigma_max
+    w = smax / 10.37 / (E1 * RB * DT / L0)  # bending stress M_t r_b / I grows by smax/10.37 a step
+    body = f"set atom 2 x {L0 + dl!r}\nset atom 2 omegay {w!r}\nrun 20\n"
+    _, t, _ = bond_run(
+        tmp_path, body, smax=smax, tmax=1e12, bonds=f"1 2 {RB} 1 {L0!r}\n", fix_args=f"criterion {criterion}"
+    )
+    assert t["broken_step"][0] == math.ceil(threshold * 10.37)
+
+
+# shear growing at a rate, torsion at half of it: sum at 1.5, separate at 1, difference at 0.5
+@pytest.mark.parametrize("criterion, rate", [("sum", 1.5), ("separate", 1.0), ("difference", 0.5)])
+def test_breakage_criterion_under_shear_and_torsion(tmp_path: Path, criterion: str, rate: float) -> None:
+    tmax = 5e4
+    step = tmax / 13.7  # the shear stress F_t / A of one step
+    vy = step / (G1 * DT / L0)
+    wx = 0.5 * step / (G1 * RB * DT / L0)  # torsion M_n r_b / J grows by step/2
+    body = f"set atom 2 vy {vy!r}\nset atom 2 omegax {wx!r}\nrun 40\n"
+    _, t, _ = bond_run(tmp_path, body, tmax=tmax, smax=1e12, fix_args=f"criterion {criterion}")
+    assert t["broken_step"][0] == math.ceil(13.7 / rate)
+
+
+def test_unknown_criterion_is_an_error(tmp_path: Path) -> None:
+    res = bond_run(tmp_path, "run 0\n", check=False, fix_args="criterion max")
+    msg = liggghts_error(res)
+    assert "criterion = max" in msg and "sum, separate or difference" in msg
 
 
 @pytest.mark.parametrize(
@@ -354,3 +395,15 @@ def test_initial_stiffness_of_both_engines_agrees(tmp_path: Path) -> None:
         sel = (c["displacement"] > 1.5e-5) & (c["displacement"] < 4.5e-5)
         slope[eng] = float(np.polyfit(c["displacement"][sel], c["force"][sel], 1)[0])
     assert slope["yade"] == pytest.approx(slope["liggghts"], rel=0.1)
+
+
+def test_compression_criterion_is_liggghts_only(tmp_path: Path) -> None:
+    """The YADE script breaks bonds on its own law: another criterion is refused before any
+    agglomerate is read, naming the parameter."""
+    from agglo.scenes import compression
+
+    out = {"summary": str(tmp_path / "summary.csv")}
+    with pytest.raises(ValueError, match="criterion = 'difference' is LIGGGHTS' only"):
+        compression.run_point({}, {"criterion": "difference"}, {}, tmp_path / "none", out, which="yade")
+    with pytest.raises(ValueError, match=r"criterion = 'max' is not allowed"):
+        compression.run_point({}, {"criterion": "max"}, {}, tmp_path / "none", out)

@@ -304,16 +304,16 @@ def shear_fragmentation_tables(sweep: str, results: Path, dest: Path, figure: st
 
 def compression_tables(name: str, summary: pd.DataFrame, dest: Path) -> list[Path]:
     """The compression sweeps' tables: ``reproduction.csv``/``.md`` (the BPM paper §3.3 against the runs,
-    :func:`agglo.scenes.compression.reproduction_table`) for the stiffness sweep; ``means.csv`` (mean
-    and SD over realizations per point) for both."""
+    :func:`agglo.scenes.compression.reproduction_table`) for the sweeps over E_D (all but
+    ``compression_bonds``); ``means.csv`` (mean and SD over realizations per point) for all."""
     from .scenes import compression
     from .workflow import atomic_write_csv, atomic_write_text
 
     written = []
-    axis = "Eb1" if name == "compression_stiffness" else "material_fraction"
+    axis = "material_fraction" if name == "compression_bonds" else "Eb1"
     atomic_write_csv(dest / "means.csv", compression.sweep_means(summary, axis))
     written.append(dest / "means.csv")
-    if name == "compression_stiffness":
+    if axis == "Eb1":
         table = compression.reproduction_table(summary)
         atomic_write_csv(dest / "reproduction.csv", table)
         head = (

@@ -65,7 +65,7 @@ inline void turn(double t, double &c, double &s, double &omc) {
 
 FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), nmat_(0), beta_(0.), nb_(0), partner_(0), state_(0), outs_(0), fb_(0), nmax_fb_(0),
-      every_(0), seconds_(0.), bond_steps_(0.) {
+      every_(0), criterion_(SUM), seconds_(0.), bond_steps_(0.) {
   char msg[640];
   if (!atom->sphere_flag || !atom->rmass || !atom->omega || !atom->torque)
     error->all(FLERR, "fix bond/bpm needs finite-size spheres with mass (atom_style granular or sphere)");
@@ -92,8 +92,21 @@ FixBondBPM::FixBondBPM(LAMMPS *lmp, int narg, char **arg)
         snprintf(msg, sizeof msg, "fix bond/bpm: every = %s is not allowed (a number of steps >= 1)", arg[iarg + 1]);
         error->all(FLERR, msg);
       }
+    } else if (!std::strcmp(arg[iarg], "criterion")) {
+      if (!std::strcmp(arg[iarg + 1], "sum"))
+        criterion_ = SUM;
+      else if (!std::strcmp(arg[iarg + 1], "separate"))
+        criterion_ = SEPARATE;
+      else if (!std::strcmp(arg[iarg + 1], "difference"))
+        criterion_ = DIFFERENCE;
+      else {
+        snprintf(msg, sizeof msg,
+                 "fix bond/bpm: criterion = %s is not allowed (sum, separate or difference)", arg[iarg + 1]);
+        error->all(FLERR, msg);
+      }
     } else {
-      snprintf(msg, sizeof msg, "fix bond/bpm: unknown keyword '%s' (known: file out every)", arg[iarg]);
+      snprintf(msg, sizeof msg, "fix bond/bpm: unknown keyword '%s' (known: file out every criterion)",
+               arg[iarg]);
       error->all(FLERR, msg);
     }
   }
@@ -511,8 +524,19 @@ void FixBondBPM::computeBonds(bool setup) {
       }
       const double Fn = (L - L0) / L0 * A * E;
       const double ft = norm(Ft), mt = norm(Mt);
-      const double sigma = Fn / A + mt * rb / I;
-      const double tau = ft / A + std::fabs(mn) * rb / J;
+      // the axial and the bending stress, the shear and the torsion stress at the rim
+      const double sa = Fn / A, sb = mt * rb / I, ts = ft / A, tt = std::fabs(mn) * rb / J;
+      double sigma, tau;
+      if (criterion_ == SUM) {  // Eqs. 5-6 of the BPM paper
+        sigma = sa + sb;
+        tau = ts + tt;
+      } else if (criterion_ == SEPARATE) {  // each stress against the strength on its own
+        sigma = std::max(sa, sb);
+        tau = std::max(ts, tt);
+      } else {  // the magnitudes' difference
+        sigma = std::fabs(sb - std::fabs(sa));
+        tau = std::fabs(tt - ts);
+      }
       const bool breaks = !setup && ((Fn > 0. && sigma > smax_[mat]) || tau > tmax_[mat]);
       if (record || breaks) {
         double *o = &outs_[i][k * NO];

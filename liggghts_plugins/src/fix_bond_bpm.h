@@ -110,6 +110,10 @@ class FixBondBPM : public Fix {
   double **fb_;      // bond forces, torques [6] and per-atom virial [6] of the step, local + ghost
   int nmax_fb_;
   int every_;
+  // breakage: SUM (the paper's Eqs. 5-6), SEPARATE (each of the four stresses alone),
+  // DIFFERENCE (|bending - axial|, |torsion - shear|); tension only for the normal criterion
+  enum Criterion { SUM, SEPARATE, DIFFERENCE };
+  Criterion criterion_;
   double seconds_;     // time in the bond forces during the run (post_force), this rank
   double bond_steps_;  // intact bonds summed over those steps, this rank
 

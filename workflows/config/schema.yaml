@@ -345,6 +345,7 @@ definitions:
           tmax1: {type: number, minimum: 0, default: 1.0e+6, description: "shear strength of bond material 1 [Pa]"}
           tmax2: {type: number, minimum: 0, default: 1.0e+6, description: "shear strength of bond material 2 [Pa]"}
           beta: {type: number, minimum: 0, default: 0.0, description: "bond damping ratio (default 0: ideally elastic bonds, the BPM paper's §1.2)"}
+          criterion: {type: string, enum: [sum, separate, difference], default: sum, description: "bond breakage: sum (the BPM paper's Eqs. 5-6: axial + bending, shear + torsion), separate (each stress alone), difference (|bending - axial|, |torsion - shear|); LIGGGHTS only"}
           Eb_ratio: {type: number, exclusiveMinimum: 0, description: "E_D/E_C: sets Eb2 = Eb_ratio Eb1"}
           speed: {type: number, exclusiveMinimum: 0, default: 0.02, description: "plate speed [m/s]"}
           strain: {type: number, exclusiveMinimum: 0, default: 0.12, description: "plate travel / height"}

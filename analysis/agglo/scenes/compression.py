@@ -217,6 +217,14 @@ def run_point(
         raise ValueError(f"compression run: engine {which!r} is not allowed (liggghts or yade)")
     p = {**FIXED_DEFAULTS, **dict(fixed), **{k: float(v) for k, v in point.items()}}
     require_positive("compression", p, ("speed", "strain", "Ep1", "Ep2", "Eb1", "Eb2", "skin_over_rmax"))
+    criteria = ("sum", "separate", "difference")
+    if p["criterion"] not in criteria:
+        raise ValueError(f"compression: criterion = {p['criterion']!r} is not allowed (one of {criteria})")
+    if which == "yade" and p["criterion"] != "sum":
+        raise ValueError(
+            f"compression: criterion = {p['criterion']!r} is LIGGGHTS' only (fix bond/bpm); "
+            "the YADE script breaks bonds on its own law: use criterion sum there"
+        )
     prefix = Path(prefix)
     agg = json.loads(Path(str(prefix) + ".json").read_text())
     agg["density"] = agg.get("density", 2500.0)
@@ -253,6 +261,7 @@ def run_point(
                 "tmax1",
                 "tmax2",
                 "beta",
+                "criterion",
                 "speed",
             )
         },
