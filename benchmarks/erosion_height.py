@@ -12,13 +12,21 @@ at the paper's ratio (Table 1: gamma_n = 0.8 N s/m at k_n = 1e6 N/m, 0.68 of cri
 d_min spheres: gamma_n = 0.0253 N s/m here), Delta t = 2.5e-6 s.  The agglomerates are carved at
 0.3 (A) and 0.7 (B) of the gap: the paper does not say where; it says A erodes more.
 
-Each run is kept under ``--out`` (default ``results-validate-erosion-height``) and skipped when
-its summary exists, so a killed ladder resumes.  Writes ``runs.csv`` (one row per run: the bed,
-K_e of A and B over the fitted window, C_e at the end), ``erosion.csv`` (C_e(t) of every
-run) and ``profile.csv`` (the bed's v_x(z) at every snapshot) into ``--dest`` (default ``docs/validation/erosion/height``).
+``--kns``, ``--etas`` and ``--xis`` add arms on the same beds: stiffer contacts (the damping
+ratio and the fraction of the contact limit kept), other liquid viscosities, other cohesion
+indices (gamma_s = xi sigma_p <d> / pi).
+
+Each run is kept under ``--out`` (default ``results-validate-erosion-height``; a folder per bed
+and seed, ``_kn``, ``_eta``, ``_xi`` suffixes for the arms) and skipped when its summary
+exists, so a killed ladder resumes.  Writes, from every finished run under ``--out`` (not only
+this call's; ``--collect --only-asked`` for those the options name), ``runs.csv`` (one row per
+run: the bed, K_e of A and B over the fitted window, C_e at the end), ``erosion.csv`` (C_e(t)
+of every run) and ``profile.csv`` (the bed's v_x(z) at every snapshot) into ``--dest``
+(default ``docs/validation/erosion/height``).
 
     .venv/bin/python benchmarks/erosion_height.py --jobs 2
     .venv/bin/python benchmarks/erosion_height.py --gaps 30 --seeds 1 --kns 1e3,1e4,1e5   # stiffness
+    .venv/bin/python benchmarks/erosion_height.py --gaps 30 --seeds 1 --etas 1e-3,0.03,0.3,3 --xis 2,8
     .venv/bin/python benchmarks/erosion_height.py --collect    # the finished runs only
 """
 
@@ -27,6 +35,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -41,7 +50,7 @@ ROOT = Path(__file__).resolve().parents[1]
 D_MIN = 8.0e-4
 SIGMA_P = 165.0  # Pa: pi gamma_s / (xi <d>) with the paper's gamma_s = 0.057 N/m at xi = 1
 XI, INERTIAL = 2.0, 0.15
-KN = 1000.0
+KN, ETA = 1000.0, 1.0e-3
 # the paper's damping ratio (0.8 N s/m at 1e6 N/m on two d_min spheres of 2600 kg/m^3)
 M_STAR = 0.5 * 2600.0 * math.pi / 6 * D_MIN**3
 ZETA_PAPER = 0.8 / (2 * math.sqrt(1.0e6 * M_STAR))
@@ -71,16 +80,42 @@ def bed_config(gap: float, seed: int) -> dict[str, float]:
     }
 
 
-def run_one(args: tuple[float, int, str, float, bool, float]) -> dict[str, float] | None:
-    """One bed (gap, seed) and its run at contact stiffness ``kn``, or the stored result of a
-    finished one (``None`` for an unfinished one when only collecting).
+def run_folder(out_root: str, gap: float, seed: int, kn: float, eta: float, xi: float) -> Path:
+    """The run's folder: the bed's own for the base settings, a suffix per changed one."""
+    name = f"gap{gap:.0f}_s{seed}"
+    if kn != KN:
+        name += f"_kn{kn:.0e}"
+    if eta != ETA:
+        name += f"_eta{eta:g}"
+    if xi != XI:
+        name += f"_xi{xi:g}"
+    return Path(out_root) / name
+
+
+def finished_runs(out_root: str) -> list[tuple[float, int, float, float, float]]:
+    """(gap, seed, k_n, eta, xi) of every run under ``out_root`` with a summary, read from the
+    folder names of :func:`run_folder` (gap to its nominal rung of 15 d_min)."""
+    pattern = re.compile(r"gap(\d+)_s(\d+)(?:_kn([^_]+))?(?:_eta([^_]+))?(?:_xi([^_]+))?$")
+    found = []
+    for summary in sorted(Path(out_root).glob("*/summary.csv")):
+        m = pattern.match(summary.parent.name)
+        if m:
+            gap, seed, kn, eta, xi = m.groups()
+            found.append((float(gap), int(seed), float(kn or KN), float(eta or ETA), float(xi or XI)))
+    return found
+
+
+def run_one(args: tuple[float, int, str, float, bool, float, float, float]) -> dict[str, float] | None:
+    """One bed (gap, seed) and its run at contact stiffness ``kn``, viscosity ``eta`` and
+    cohesion index ``xi``, or the stored result of a finished one (``None`` for an unfinished
+    one when only collecting).
 
     A stiffer contact keeps the damping ratio (gamma_n ~ sqrt(k_n)) and the fraction of the
     contact limit (Delta t ~ 1/sqrt(k_n)); the bed is the one made at 1e3 N/m (sigma_p d / k_n
     = 1.3e-4 there: the geometry hardly depends on k_n)."""
-    gap, seed, out_root, shear_time, collect_only, kn = args
+    gap, seed, out_root, shear_time, collect_only, kn, eta, xi = args
     bed_folder = Path(out_root) / f"gap{gap:.0f}_s{seed}"
-    folder = bed_folder if kn == KN else Path(out_root) / f"gap{gap:.0f}_s{seed}_kn{kn:.0e}"
+    folder = run_folder(out_root, gap, seed, kn, eta, xi)
     bed_data, bed_info = bed_folder / "bed" / "bed.data", bed_folder / "bed" / "bed.json"
     if collect_only and not (folder / "summary.csv").exists():
         return None
@@ -91,13 +126,13 @@ def run_one(args: tuple[float, int, str, float, bool, float]) -> dict[str, float
     if not Path(outputs["summary"]).exists():
         gdot = INERTIAL * math.sqrt(SIGMA_P / info["density"]) / info["d_mean"]
         point = {
-            "gamma": XI * SIGMA_P * info["d_mean"] / math.pi,
+            "gamma": xi * SIGMA_P * info["d_mean"] / math.pi,
             "shear_velocity": gdot * info["gap"],
         }
         stiff = math.sqrt(kn / KN)
         dt = DT / stiff
         fixed = {
-            "eta": 0.001,
+            "eta": eta,
             "drupt_over_dmin": 0.125,
             "kn": kn,
             "gn": GN * stiff,
@@ -114,6 +149,8 @@ def run_one(args: tuple[float, int, str, float, bool, float]) -> dict[str, float
         "gap_over_dmin": info["gap"] / D_MIN,
         "seed": seed,
         "kn": kn,
+        "eta": eta,
+        "xi_set": xi,
         "n_bed": info["n_bed"],
         "packing_fraction": info["packing_fraction"],
         "compaction_drift": info["compaction_drift"],
@@ -128,12 +165,20 @@ def profile_figure(
     profile: pd.DataFrame, path: Path, times: tuple[float, ...] = (0.1, 0.25, 0.5, 1.0)
 ) -> Path:
     """v_x(z)/v of the bed at a few times after the start of the shear, one panel per gap (seed 1,
-    or the first seed), with the linear profile of a uniform shear and the agglomerates' heights."""
+    or the first seed; base k_n, eta and xi), with the linear profile of a uniform shear and the
+    agglomerates' heights."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    base = pd.Series(True, index=profile.index)
+    for key, value in (("kn", KN), ("eta", ETA), ("xi_set", XI)):
+        if key in profile:  # runs of the stiffness, viscosity and cohesion arms are not drawn
+            base &= profile[key] == value
+    profile = profile[base]
+    if profile.empty:
+        raise ValueError("profile figure: no run at the base k_n, eta and xi has a profile")
     rung = (profile["gap_over_dmin"] / 15.0).round() * 15.0  # the ladder's nominal gaps
     gaps = sorted(rung.unique())
     fig, axes = plt.subplots(1, len(gaps), figsize=(3.2 * len(gaps), 3.4), squeeze=False, sharey=True)
@@ -169,28 +214,49 @@ def main() -> None:
     parser.add_argument("--dest", default=str(ROOT / "docs" / "validation" / "erosion" / "height"))
     parser.add_argument("--collect", action="store_true", help="only gather the finished runs")
     parser.add_argument(
+        "--only-asked",
+        action="store_true",
+        help="with --collect: only the runs that --gaps, --seeds, --kns, --etas, --xis name",
+    )
+    parser.add_argument(
         "--kns", default=f"{KN:g}", help="contact stiffnesses k_n [N/m] (the stiffness ladder)"
     )
+    parser.add_argument("--etas", default=f"{ETA:g}", help="liquid viscosities [Pa s]")
+    parser.add_argument("--xis", default=f"{XI:g}", help="cohesion indices xi")
     args = parser.parse_args()
     gaps = [float(g) for g in args.gaps.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]
     # the tallest beds first: they take longest
     kns = [float(k) for k in args.kns.split(",")]
+    etas = [float(e) for e in args.etas.split(",")]
+    xis = [float(x) for x in args.xis.split(",")]
+    for name, values in (("--kns", kns), ("--etas", etas), ("--xis", xis)):
+        if not values or min(values) <= 0:
+            parser.error(f"{name}: {values} must be positive numbers")
     tasks = [
-        (g, s, args.out, args.shear_time, args.collect, k)
+        (g, s, args.out, args.shear_time, args.collect, k, e, x)
         for k in sorted(kns, reverse=True)
         for g in sorted(gaps, reverse=True)
         for s in seeds
+        for e in sorted(etas, reverse=True)
+        for x in xis
     ]
-    if args.collect:
-        rows = [r for r in map(run_one, tasks) if r is not None]
-    else:
+    if not args.collect:
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-            rows = list(pool.map(run_one, tasks))
+            list(pool.map(run_one, tasks))
+    # the tables hold every finished run under --out, not only this call's (a call that adds
+    # one arm would otherwise overwrite the ladder's tables with that arm alone)
+    wanted = {(t[0], t[1], t[5], t[6], t[7]) for t in tasks}
+    done = [
+        (g, s, args.out, args.shear_time, True, k, e, x)
+        for g, s, k, e, x in finished_runs(args.out)
+        if not args.only_asked or (g, s, k, e, x) in wanted
+    ]
+    rows = [r for r in map(run_one, done) if r is not None]
     if not rows:
         raise SystemExit(f"no finished run under {args.out}")
     table = pd.DataFrame(rows)
-    table = table.sort_values(["kn", "gap_over_dmin", "seed"]).reset_index(drop=True)
+    table = table.sort_values(["kn", "eta", "xi_set", "gap_over_dmin", "seed"]).reset_index(drop=True)
     pub = fitting.PUBLISHED["erosion"]
     im = modified_inertial_number(table["I"], table["St"], table["xi"], pub["beta"])
     table["I_m"] = im
@@ -207,15 +273,18 @@ def main() -> None:
             path = Path(r["folder"]) / f"{name}.csv"
             if path.exists():
                 e = pd.read_csv(path)
-                for key in ("kn", "seed", "gap_over_dmin"):
+                for key in ("xi_set", "eta", "kn", "seed", "gap_over_dmin"):
                     e.insert(0, key, r[key])
                 per_run.append(e)
         if per_run:
             pd.concat(per_run, ignore_index=True).to_csv(dest / f"{name}.csv", index=False)
-    if (dest / "profile.csv").exists():
-        profile_figure(pd.read_csv(dest / "profile.csv"), dest / "profile.png")
+    profile = pd.read_csv(dest / "profile.csv") if (dest / "profile.csv").exists() else pd.DataFrame()
+    if "xi_set" in profile and (profile["xi_set"] == XI).any():
+        profile_figure(profile, dest / "profile.png")
     cols = [
         "kn",
+        "eta",
+        "xi",
         "gap_over_dmin",
         "seed",
         "n_bed",

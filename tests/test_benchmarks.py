@@ -59,3 +59,23 @@ def test_speedup_of_back_to_back_runs() -> None:
     table = wet_cost.speedup_table(loops, [1, 2], ["a"])
     # best 10/5 = 2.00; ratios 2.0, 1.5, 2.0: median 2.00, range 1.50-2.00
     assert "| a | 2.00 | 2.00 (1.50-2.00) |" in table
+
+
+def test_erosion_ladder_finds_every_arm_by_its_folder(tmp_path: Path) -> None:
+    """The erosion ladder's tables gather every finished run under its folder: each arm's
+    folder name gives back the settings it was made with, the base settings without suffix."""
+    import erosion_height as eh
+
+    settings = [
+        (30.0, 1, eh.KN, eh.ETA, eh.XI),
+        (30.0, 1, 1.0e4, eh.ETA, eh.XI),
+        (45.0, 2, eh.KN, 3.0, eh.XI),
+        (30.0, 1, eh.KN, 0.03, 8.0),
+    ]
+    for gap, seed, kn, eta, xi in settings:
+        folder = eh.run_folder(str(tmp_path), gap, seed, kn, eta, xi)
+        folder.mkdir()
+        (folder / "summary.csv").write_text("x\n1\n")
+    (tmp_path / "gap60_s1").mkdir()  # a bed whose run has not finished
+    assert eh.run_folder(str(tmp_path), 30.0, 1, eh.KN, eh.ETA, eh.XI).name == "gap30_s1"
+    assert sorted(eh.finished_runs(str(tmp_path))) == sorted(settings)
