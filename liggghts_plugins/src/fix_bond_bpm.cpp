@@ -37,12 +37,19 @@ inline void cross(const double *a, const double *b, double *c) {
 }
 inline double norm(const double *a) { return std::sqrt(dot(a, a)); }
 
-/* rotate v about the unit axis k by the angle with cosine c, sine s and 1 - c = omc (Rodrigues) */
-inline void rotate(double *v, const double *k, double c, double s, double omc) {
+/* turn v, perpendicular to the unit vector a, by the smallest rotation that takes a to the unit
+ * vector b: v - (v.b)/(1 + a.b) (a + b), Rodrigues' formula for a vector normal to a (exact;
+ * no axis, sine or cosine); inv = 1/(1 + a.b) */
+inline void align(double *v, const double *a, const double *b, double inv) {
+  const double f = dot(v, b) * inv;
+  for (int d = 0; d < 3; ++d) v[d] -= f * (a[d] + b[d]);
+}
+
+/* rotate v, perpendicular to the unit axis k, about k by the angle with cosine c and sine s */
+inline void spin(double *v, const double *k, double c, double s) {
   double kxv[3];
   cross(k, v, kxv);
-  const double kv = dot(k, v) * omc;
-  for (int d = 0; d < 3; ++d) v[d] = v[d] * c + kxv[d] * s + k[d] * kv;
+  for (int d = 0; d < 3; ++d) v[d] = v[d] * c + kxv[d] * s;
 }
 
 /* cosine, sine and 1 - cosine of an angle; a bond turns by far less than 0.01 rad in a step,
@@ -427,9 +434,21 @@ void FixBondBPM::computeBonds(bool setup) {
     // new stream the hardware prefetcher finds only after its first misses, so
     // fetch the row two atoms ahead now (docs/benchmarks.md, "BPM bonds")
     if (i + PREFETCH_AHEAD < nlocal) {
-      const char *row = reinterpret_cast<const char *>(state_[i + PREFETCH_AHEAD]);
-      const int bytes = nb_[i + PREFETCH_AHEAD] * NS * static_cast<int>(sizeof(double));
+      const int a = i + PREFETCH_AHEAD;
+      const char *row = reinterpret_cast<const char *>(state_[a]);
+      const int bytes = nb_[a] * NS * static_cast<int>(sizeof(double));
       for (int c = 0; c < bytes; c += 64) __builtin_prefetch(row + c, 1, 3);
+      // and its partners' atom data: bonds point in every direction, so a partner
+      // lies anywhere in the (spatially sorted) arrays, a miss the hardware cannot
+      // foresee (docs/benchmarks.md, "BPM bonds")
+      for (int k = 0; k < nb_[a]; ++k) {
+        const int j = atom->map(partner_[a][k]);
+        if (j < 0) continue;
+        __builtin_prefetch(x[j], 0, 3);
+        __builtin_prefetch(v[j], 0, 3);
+        __builtin_prefetch(omega[j], 0, 3);
+        __builtin_prefetch(fb_[j], 1, 3);
+      }
     }
     for (int k = 0; k < nb_[i]; ++k) {
       double *s = &state_[i][k * NS];
@@ -486,25 +505,20 @@ void FixBondBPM::computeBonds(bool setup) {
       }
       if (!setup) {
         // follow the bond: the smallest rotation that takes the last axis to the
-        // present one (axis np x n, sine |np x n|, cosine np.n), then the pair's
-        // mean spin about it; both turn F_t and M_t alike
-        double axis[3];
-        cross(np, n, axis);
-        const double sb = norm(axis);
-        if (sb >= 1e-300) {  // parallel: no turn (antiparallel cannot happen within one step)
-          const double inv = 1. / sb, cb = dot(np, n);
-          for (int q = 0; q < 3; ++q) axis[q] *= inv;
-          // 1 - cos from the sine where the turn is small (cb near 1 would lose its digits)
-          const double omc = cb > 0. ? sb * sb / (1. + cb) : 1. - cb;
-          rotate(Ft, axis, cb, sb, omc);
-          rotate(Mt, axis, cb, sb, omc);
+        // present one, then the pair's mean spin about it; both turn F_t and M_t
+        // alike (normal to the last axis: their axial parts are removed each step)
+        const double cb = dot(np, n);
+        if (cb < 1.) {  // parallel: no turn (antiparallel cannot happen within one step)
+          const double inv = 1. / (1. + cb);
+          align(Ft, np, n, inv);
+          align(Mt, np, n, inv);
         }
         const double twist = dt * 0.5 * (dot(omega[i], n) + dot(omega[j], n));
         if (twist != 0.) {
           double ct, st, omt;
           turn(twist, ct, st, omt);
-          rotate(Ft, n, ct, st, omt);
-          rotate(Mt, n, ct, st, omt);
+          spin(Ft, n, ct, st);
+          spin(Mt, n, ct, st);
         }
         const double ftn = dot(Ft, n), mtn = dot(Mt, n);
         for (int q = 0; q < 3; ++q) {
