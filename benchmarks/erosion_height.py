@@ -12,12 +12,13 @@ at the paper's ratio (Table 1: gamma_n = 0.8 N s/m at k_n = 1e6 N/m, 0.68 of cri
 d_min spheres: gamma_n = 0.0253 N s/m here), Delta t = 2.5e-6 s.  The agglomerates are carved at
 0.3 (A) and 0.7 (B) of the gap: the paper does not say where; it says A erodes more.
 
-``--kns``, ``--etas`` and ``--xis`` add arms on the same beds: stiffer contacts (the damping
-ratio and the fraction of the contact limit kept), other liquid viscosities, other cohesion
-indices (gamma_s = xi sigma_p <d> / pi).
+``--kns``, ``--etas``, ``--xis`` and ``--drupts`` add arms on the same beds: stiffer contacts
+(the damping ratio and the fraction of the contact limit kept), other liquid viscosities,
+other cohesion indices (gamma_s = xi sigma_p <d> / pi), other rupture distances (liquid
+volumes).
 
 Each run is kept under ``--out`` (default ``results-validate-erosion-height``; a folder per bed
-and seed, ``_kn``, ``_eta``, ``_xi`` suffixes for the arms) and skipped when its summary
+and seed, ``_kn``, ``_eta``, ``_xi``, ``_drupt`` suffixes for the arms) and skipped when its summary
 exists, so a killed ladder resumes.  Writes, from every finished run under ``--out`` (not only
 this call's; ``--collect --only-asked`` for those the options name), ``runs.csv`` (one row per
 run: the bed, K_e of A and B over the fitted window, C_e at the end), ``erosion.csv`` (C_e(t)
@@ -50,7 +51,7 @@ ROOT = Path(__file__).resolve().parents[1]
 D_MIN = 8.0e-4
 SIGMA_P = 165.0  # Pa: pi gamma_s / (xi <d>) with the paper's gamma_s = 0.057 N/m at xi = 1
 XI, INERTIAL = 2.0, 0.15
-KN, ETA = 1000.0, 1.0e-3
+KN, ETA, DRUPT = 1000.0, 1.0e-3, 0.125
 # the paper's damping ratio (0.8 N s/m at 1e6 N/m on two d_min spheres of 2600 kg/m^3)
 M_STAR = 0.5 * 2600.0 * math.pi / 6 * D_MIN**3
 ZETA_PAPER = 0.8 / (2 * math.sqrt(1.0e6 * M_STAR))
@@ -80,7 +81,9 @@ def bed_config(gap: float, seed: int) -> dict[str, float]:
     }
 
 
-def run_folder(out_root: str, gap: float, seed: int, kn: float, eta: float, xi: float) -> Path:
+def run_folder(
+    out_root: str, gap: float, seed: int, kn: float, eta: float, xi: float, drupt: float = DRUPT
+) -> Path:
     """The run's folder: the bed's own for the base settings, a suffix per changed one."""
     name = f"gap{gap:.0f}_s{seed}"
     if kn != KN:
@@ -89,23 +92,36 @@ def run_folder(out_root: str, gap: float, seed: int, kn: float, eta: float, xi: 
         name += f"_eta{eta:g}"
     if xi != XI:
         name += f"_xi{xi:g}"
+    if drupt != DRUPT:
+        name += f"_drupt{drupt:g}"
     return Path(out_root) / name
 
 
-def finished_runs(out_root: str) -> list[tuple[float, int, float, float, float]]:
-    """(gap, seed, k_n, eta, xi) of every run under ``out_root`` with a summary, read from the
+def finished_runs(out_root: str) -> list[tuple[float, int, float, float, float, float]]:
+    """(gap, seed, k_n, eta, xi, d_rupt/d_min) of every run under ``out_root`` with a summary, read from the
     folder names of :func:`run_folder` (gap to its nominal rung of 15 d_min)."""
-    pattern = re.compile(r"gap(\d+)_s(\d+)(?:_kn([^_]+))?(?:_eta([^_]+))?(?:_xi([^_]+))?$")
+    pattern = re.compile(r"gap(\d+)_s(\d+)(?:_kn([^_]+))?(?:_eta([^_]+))?(?:_xi([^_]+))?(?:_drupt([^_]+))?$")
     found = []
     for summary in sorted(Path(out_root).glob("*/summary.csv")):
         m = pattern.match(summary.parent.name)
         if m:
-            gap, seed, kn, eta, xi = m.groups()
-            found.append((float(gap), int(seed), float(kn or KN), float(eta or ETA), float(xi or XI)))
+            gap, seed, kn, eta, xi, drupt = m.groups()
+            found.append(
+                (
+                    float(gap),
+                    int(seed),
+                    float(kn or KN),
+                    float(eta or ETA),
+                    float(xi or XI),
+                    float(drupt or DRUPT),
+                )
+            )
     return found
 
 
-def run_one(args: tuple[float, int, str, float, bool, float, float, float]) -> dict[str, float] | None:
+def run_one(
+    args: tuple[float, int, str, float, bool, float, float, float, float],
+) -> dict[str, float] | None:
     """One bed (gap, seed) and its run at contact stiffness ``kn``, viscosity ``eta`` and
     cohesion index ``xi``, or the stored result of a finished one (``None`` for an unfinished
     one when only collecting).
@@ -113,9 +129,9 @@ def run_one(args: tuple[float, int, str, float, bool, float, float, float]) -> d
     A stiffer contact keeps the damping ratio (gamma_n ~ sqrt(k_n)) and the fraction of the
     contact limit (Delta t ~ 1/sqrt(k_n)); the bed is the one made at 1e3 N/m (sigma_p d / k_n
     = 1.3e-4 there: the geometry hardly depends on k_n)."""
-    gap, seed, out_root, shear_time, collect_only, kn, eta, xi = args
+    gap, seed, out_root, shear_time, collect_only, kn, eta, xi, drupt = args
     bed_folder = Path(out_root) / f"gap{gap:.0f}_s{seed}"
-    folder = run_folder(out_root, gap, seed, kn, eta, xi)
+    folder = run_folder(out_root, gap, seed, kn, eta, xi, drupt)
     bed_data, bed_info = bed_folder / "bed" / "bed.data", bed_folder / "bed" / "bed.json"
     if collect_only and not (folder / "summary.csv").exists():
         return None
@@ -133,7 +149,7 @@ def run_one(args: tuple[float, int, str, float, bool, float, float, float]) -> d
         dt = DT / stiff
         fixed = {
             "eta": eta,
-            "drupt_over_dmin": 0.125,
+            "drupt_over_dmin": drupt,
             "kn": kn,
             "gn": GN * stiff,
             "shear_time": shear_time,
@@ -151,6 +167,7 @@ def run_one(args: tuple[float, int, str, float, bool, float, float, float]) -> d
         "kn": kn,
         "eta": eta,
         "xi_set": xi,
+        "drupt_over_dmin": drupt,
         "n_bed": info["n_bed"],
         "packing_fraction": info["packing_fraction"],
         "compaction_drift": info["compaction_drift"],
@@ -173,7 +190,7 @@ def profile_figure(
     import matplotlib.pyplot as plt
 
     base = pd.Series(True, index=profile.index)
-    for key, value in (("kn", KN), ("eta", ETA), ("xi_set", XI)):
+    for key, value in (("kn", KN), ("eta", ETA), ("xi_set", XI), ("drupt_over_dmin", DRUPT)):
         if key in profile:  # runs of the stiffness, viscosity and cohesion arms are not drawn
             base &= profile[key] == value
     profile = profile[base]
@@ -223,6 +240,7 @@ def main() -> None:
     )
     parser.add_argument("--etas", default=f"{ETA:g}", help="liquid viscosities [Pa s]")
     parser.add_argument("--xis", default=f"{XI:g}", help="cohesion indices xi")
+    parser.add_argument("--drupts", default=f"{DRUPT:g}", help="rupture distances d_rupt / d_min")
     args = parser.parse_args()
     gaps = [float(g) for g in args.gaps.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -230,33 +248,36 @@ def main() -> None:
     kns = [float(k) for k in args.kns.split(",")]
     etas = [float(e) for e in args.etas.split(",")]
     xis = [float(x) for x in args.xis.split(",")]
-    for name, values in (("--kns", kns), ("--etas", etas), ("--xis", xis)):
+    drupts = [float(d) for d in args.drupts.split(",")]
+    for name, values in (("--kns", kns), ("--etas", etas), ("--xis", xis), ("--drupts", drupts)):
         if not values or min(values) <= 0:
             parser.error(f"{name}: {values} must be positive numbers")
     tasks = [
-        (g, s, args.out, args.shear_time, args.collect, k, e, x)
+        (g, s, args.out, args.shear_time, args.collect, k, e, x, d)
         for k in sorted(kns, reverse=True)
         for g in sorted(gaps, reverse=True)
         for s in seeds
         for e in sorted(etas, reverse=True)
         for x in xis
+        for d in drupts
     ]
     if not args.collect:
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
             list(pool.map(run_one, tasks))
     # the tables hold every finished run under --out, not only this call's (a call that adds
     # one arm would otherwise overwrite the ladder's tables with that arm alone)
-    wanted = {(t[0], t[1], t[5], t[6], t[7]) for t in tasks}
+    wanted = {(t[0], t[1], t[5], t[6], t[7], t[8]) for t in tasks}
     done = [
-        (g, s, args.out, args.shear_time, True, k, e, x)
-        for g, s, k, e, x in finished_runs(args.out)
-        if not args.only_asked or (g, s, k, e, x) in wanted
+        (g, s, args.out, args.shear_time, True, k, e, x, d)
+        for g, s, k, e, x, d in finished_runs(args.out)
+        if not args.only_asked or (g, s, k, e, x, d) in wanted
     ]
     rows = [r for r in map(run_one, done) if r is not None]
     if not rows:
         raise SystemExit(f"no finished run under {args.out}")
     table = pd.DataFrame(rows)
-    table = table.sort_values(["kn", "eta", "xi_set", "gap_over_dmin", "seed"]).reset_index(drop=True)
+    table = table.sort_values(["kn", "eta", "xi_set", "drupt_over_dmin", "gap_over_dmin", "seed"])
+    table = table.reset_index(drop=True)
     pub = fitting.PUBLISHED["erosion"]
     im = modified_inertial_number(table["I"], table["St"], table["xi"], pub["beta"])
     table["I_m"] = im
@@ -273,7 +294,7 @@ def main() -> None:
             path = Path(r["folder"]) / f"{name}.csv"
             if path.exists():
                 e = pd.read_csv(path)
-                for key in ("xi_set", "eta", "kn", "seed", "gap_over_dmin"):
+                for key in ("drupt_over_dmin", "xi_set", "eta", "kn", "seed", "gap_over_dmin"):
                     e.insert(0, key, r[key])
                 per_run.append(e)
         if per_run:

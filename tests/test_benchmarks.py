@@ -67,15 +67,17 @@ def test_erosion_ladder_finds_every_arm_by_its_folder(tmp_path: Path) -> None:
     import erosion_height as eh
 
     settings = [
-        (30.0, 1, eh.KN, eh.ETA, eh.XI),
-        (30.0, 1, 1.0e4, eh.ETA, eh.XI),
-        (45.0, 2, eh.KN, 3.0, eh.XI),
-        (30.0, 1, eh.KN, 0.03, 8.0),
+        (30.0, 1, eh.KN, eh.ETA, eh.XI, eh.DRUPT),
+        (30.0, 1, 1.0e4, eh.ETA, eh.XI, eh.DRUPT),
+        (45.0, 2, eh.KN, 3.0, eh.XI, eh.DRUPT),
+        (30.0, 1, eh.KN, 0.03, 8.0, eh.DRUPT),
+        (30.0, 2, eh.KN, eh.ETA, eh.XI, 0.075),
     ]
-    for gap, seed, kn, eta, xi in settings:
-        folder = eh.run_folder(str(tmp_path), gap, seed, kn, eta, xi)
+    for gap, seed, kn, eta, xi, drupt in settings:
+        folder = eh.run_folder(str(tmp_path), gap, seed, kn, eta, xi, drupt)
         folder.mkdir()
         (folder / "summary.csv").write_text("x\n1\n")
     (tmp_path / "gap60_s1").mkdir()  # a bed whose run has not finished
     assert eh.run_folder(str(tmp_path), 30.0, 1, eh.KN, eh.ETA, eh.XI).name == "gap30_s1"
+    assert eh.run_folder(str(tmp_path), 30.0, 2, eh.KN, eh.ETA, eh.XI, 0.075).name == "gap30_s2_drupt0.075"
     assert sorted(eh.finished_runs(str(tmp_path))) == sorted(settings)
