@@ -122,8 +122,8 @@ def finished_runs(out_root: str) -> list[tuple[float, int, float, float, float, 
 def run_one(
     args: tuple[float, int, str, float, bool, float, float, float, float],
 ) -> dict[str, float] | None:
-    """One bed (gap, seed) and its run at contact stiffness ``kn``, viscosity ``eta`` and
-    cohesion index ``xi``, or the stored result of a finished one (``None`` for an unfinished
+    """One bed (gap, seed) and its run at contact stiffness ``kn``, viscosity ``eta``, cohesion
+    index ``xi`` and rupture distance ``drupt`` (over d_min), or the stored result of a finished one (``None`` for an unfinished
     one when only collecting).
 
     A stiffer contact keeps the damping ratio (gamma_n ~ sqrt(k_n)) and the fraction of the
@@ -180,10 +180,10 @@ def run_one(
 
 def profile_figure(
     profile: pd.DataFrame, path: Path, times: tuple[float, ...] = (0.1, 0.25, 0.5, 1.0)
-) -> Path:
+) -> Path | None:
     """v_x(z)/v of the bed at a few times after the start of the shear, one panel per gap (seed 1,
-    or the first seed; base k_n, eta and xi), with the linear profile of a uniform shear and the
-    agglomerates' heights."""
+    or the first seed; the base settings only), with the linear profile of a uniform shear and
+    the agglomerates' heights; ``None`` (nothing drawn) if no base run has a profile."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -191,11 +191,11 @@ def profile_figure(
 
     base = pd.Series(True, index=profile.index)
     for key, value in (("kn", KN), ("eta", ETA), ("xi_set", XI), ("drupt_over_dmin", DRUPT)):
-        if key in profile:  # runs of the stiffness, viscosity and cohesion arms are not drawn
+        if key in profile:  # runs of the arms (stiffness, viscosity, cohesion, liquid) are not drawn
             base &= profile[key] == value
     profile = profile[base]
     if profile.empty:
-        raise ValueError("profile figure: no run at the base k_n, eta and xi has a profile")
+        return None
     rung = (profile["gap_over_dmin"] / 15.0).round() * 15.0  # the ladder's nominal gaps
     gaps = sorted(rung.unique())
     fig, axes = plt.subplots(1, len(gaps), figsize=(3.2 * len(gaps), 3.4), squeeze=False, sharey=True)
@@ -233,7 +233,7 @@ def main() -> None:
     parser.add_argument(
         "--only-asked",
         action="store_true",
-        help="with --collect: only the runs that --gaps, --seeds, --kns, --etas, --xis name",
+        help="with --collect: only the runs that --gaps, --seeds, --kns, --etas, --xis, --drupts name",
     )
     parser.add_argument(
         "--kns", default=f"{KN:g}", help="contact stiffnesses k_n [N/m] (the stiffness ladder)"
@@ -299,9 +299,8 @@ def main() -> None:
                 per_run.append(e)
         if per_run:
             pd.concat(per_run, ignore_index=True).to_csv(dest / f"{name}.csv", index=False)
-    profile = pd.read_csv(dest / "profile.csv") if (dest / "profile.csv").exists() else pd.DataFrame()
-    if "xi_set" in profile and (profile["xi_set"] == XI).any():
-        profile_figure(profile, dest / "profile.png")
+    if (dest / "profile.csv").exists():
+        profile_figure(pd.read_csv(dest / "profile.csv"), dest / "profile.png")
     cols = [
         "kn",
         "eta",

@@ -52,19 +52,16 @@ inline void spin(double *v, const double *k, double c, double s) {
   for (int d = 0; d < 3; ++d) v[d] = v[d] * c + kxv[d] * s;
 }
 
-/* cosine, sine and 1 - cosine of an angle; a bond turns by far less than 0.01 rad in a step,
- * where the series to t^7 is exact to double precision (its first left-out term is t^8/8!
- * < 3e-21) and 1 - c keeps its digits */
-inline void turn(double t, double &c, double &s, double &omc) {
+/* cosine and sine of an angle; a bond turns by far less than 0.01 rad in a step, where the
+ * series to t^7 is exact to double precision (its first left-out term is t^8/8! < 3e-21) */
+inline void turn(double t, double &c, double &s) {
   if (std::fabs(t) < 1e-2) {
     const double t2 = t * t;
     s = t * (1. - t2 / 6. * (1. - t2 / 20. * (1. - t2 / 42.)));
-    omc = 0.5 * t2 * (1. - t2 / 12. * (1. - t2 / 30. * (1. - t2 / 56.)));
-    c = 1. - omc;
+    c = 1. - 0.5 * t2 * (1. - t2 / 12. * (1. - t2 / 30. * (1. - t2 / 56.)));
   } else {
     c = std::cos(t);
     s = std::sin(t);
-    omc = 1. - c;
   }
 }
 
@@ -515,8 +512,8 @@ void FixBondBPM::computeBonds(bool setup) {
         }
         const double twist = dt * 0.5 * (dot(omega[i], n) + dot(omega[j], n));
         if (twist != 0.) {
-          double ct, st, omt;
-          turn(twist, ct, st, omt);
+          double ct, st;
+          turn(twist, ct, st);
           spin(Ft, n, ct, st);
           spin(Mt, n, ct, st);
         }
