@@ -473,6 +473,32 @@ def _bridge_series(output: str) -> list[tuple[int, ...]]:
     return rows
 
 
+@pytest.mark.parametrize("lubrication", ["explicit", "stable"])
+def test_bridge_counts_conserve_the_initial_bridges_and_do_not_depend_on_the_dump_steps(
+    tmp_path: Path, agglo_launcher: Path, lubrication: str
+) -> None:
+    """The expanding cluster under `initial`: its 4x4x4 lattice (spacing 1.02 d, d_rupt 0.11
+    d) starts with 3 x 4 x 4 x 3 = 144 bridges between nearest neighbours and forms none
+    after, so at every thermo step (active + ruptured) / 2 = 144 (each count is per atom).
+    `explicit` counts only at the steps its outputs announce: a run that dumps every step
+    (every step counted) and one that dumps every 500 give the same thermo lines."""
+    thermo = {}
+    for every in (1, 500):
+        out = run_deck(
+            DECKS / "wet_cluster.in",
+            tmp_path / f"every{every}",
+            {**CLUSTER, "lubrication": lubrication, "nsteps": 3000, "dumpevery": every, "out": "d.txt"},
+            timeout=120,
+        )
+        thermo[every] = _bridge_series(out.output)
+    series = thermo[500]
+    assert len(series) == 61 and series[-1][0] == 3000
+    for step, _atoms, active, lost in series:
+        assert (active + lost) / 2 == 144, step
+    assert series[0][3] == 0 and series[-1][3] > 0, "bridges rupture during the run"
+    assert thermo[1] == series
+
+
 def test_mpi_two_ranks_equal_serial(tmp_path: Path, agglo_launcher: Path, mpi: None) -> None:
     results = {}
     for n in (1, 2):

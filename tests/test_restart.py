@@ -54,6 +54,26 @@ def test_stock_style_continuation_equals_the_straight_run(
         assert float(b[k]) == pytest.approx(float(a[k]), rel=1e-12), k
 
 
+def test_restart_file_of_the_earlier_wet_history_layout_is_refused(
+    tmp_path: Path, agglo_launcher: Path
+) -> None:
+    """A file marked with history layout 1 (richefeu/capillary/viscous kept three values per
+    pair then; one now): reading it would misalign every pair's history, so the plugin refuses
+    it with an error that names the layout and the way on.  The file is this version's own,
+    its mark set back to layout 1 (the bytes "aglggPS2" -> "aglggPS1" after the hash code)."""
+    base = {"n1": 200, "n2": 100, "lubrication": "stable"}
+    run_deck(DECK, tmp_path, {**base, "phase": 1}, timeout=120)
+    restart = tmp_path / "restart.bin"
+    data = restart.read_bytes()
+    assert data.count(b"aglggPS2") == 1
+    restart.write_bytes(data.replace(b"aglggPS2", b"aglggPS1"))
+    with pytest.raises(LiggghtsError) as err:
+        run_deck(DECK, tmp_path, {**base, "phase": 2}, timeout=120)
+    message = str(err.value)
+    assert "history layout 1" in message and "richefeu/capillary/viscous" in message
+    assert "restart the run from a data file" in message
+
+
 def test_restart_file_of_a_stock_liggghts_needs_the_pair_style(tmp_path: Path, agglo_launcher: Path) -> None:
     """A restart file without the plugin's settings block: an error that says what to do; with
     pair_style given again the run continues."""

@@ -19,6 +19,13 @@
 #else
 #define AGGLO_ALWAYS_INLINE inline
 #endif
+// the rare branches of a per-pair function, kept out of the pair loop so that
+// its common path stays small enough to be inlined whole
+#if defined(__GNUC__)
+#define AGGLO_COLD __attribute__((noinline, cold))
+#else
+#define AGGLO_COLD
+#endif
 
 #include <mpi.h>
 #include <cmath>
@@ -202,6 +209,19 @@ inline LAMMPS_NS::FixPropertyAtom *bridgeCountsFix(LAMMPS_NS::LAMMPS *lmp, const
   }
   return fix;
 }
+
+/* When the per-atom bridge counts are made (compute_bridges_atom.cpp): a
+ * model that counts only where they are read asks whether a compute
+ * bridges/atom will be invoked at a step (the steps its outputs announce,
+ * LAMMPS' addstep/matchstep), and marks the steps it did not count, so that
+ * the compute refuses to report counts of another step. */
+namespace bridges {
+bool wanted_at(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::bigint step);
+void counted_at(LAMMPS_NS::bigint step);
+void skipped_at(LAMMPS_NS::bigint step);
+// the step of the last pass that skipped the counts, if no later pass of that step counted them (else -1)
+LAMMPS_NS::bigint stale_step();
+}  // namespace bridges
 
 /* one more count in column col for each local atom of the pair (newton off:
  * a pair with a ghost j is computed on both ranks, each counts its own atom) */

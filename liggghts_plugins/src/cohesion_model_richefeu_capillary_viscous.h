@@ -25,6 +25,7 @@ COHESION_MODEL(COHESION_RICHEFEU_CAPILLARY_VISCOUS,richefeu/capillary/viscous,48
 
 #include <mpi.h>
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -56,38 +57,39 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
  public:
   enum { FORM_INITIAL = 0, FORM_CONTACT = 1 };
   enum { LUB_EXPLICIT = 0, LUB_STABLE = 1 };
-  // bridge_state history value; STATE_BRIDGE_GAP: a bridge whose
-  // bridge_lub_force holds the lubrication force of the last updating pass
-  // and, under `lubrication stable`, bridge_gap_prev the potential phi of
-  // its gap
-  enum { STATE_UNSEEN = 0, STATE_BRIDGE = 1, STATE_NONE = 2, STATE_BRIDGE_GAP = 3 };
+  /* The pair's one history value `bridge` (restart layout 2; layout 1 had
+   * three: state, last potential, last lubrication force).  Its sign says
+   * whether the pair has a bridge (one comparison per pair and step):
+   *   0            unseen (a new neighbour pair),
+   *   +inf         no bridge (never had one under `initial`, or ruptured),
+   *   -inf         a bridge without a stored potential (explicit lubrication,
+   *                no lubrication, or a bridge not yet through an updating pass),
+   *   finite < 0   a bridge under `lubrication stable`: phi(gap) - phi_top of
+   *                its gap at the last updating pass (phi_top: see
+   *                connectToProperties; 0, the potential itself, unless a
+   *                rupture distance reaches a unit of length). */
+  static double noBridge() { return HUGE_VAL; }
+  static double bridgeNoPotential() { return -HUGE_VAL; }
 
   CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb)
       : CohesionModelBase(lmp, hsetup, cmb),
         is_wall_(cmb->is_wall()),
         formation_(FORM_INITIAL),
         lubrication_(LUB_EXPLICIT),
-        state_offset_(-1),
-        gap_offset_(-1),
-        lubforce_offset_(-1),
+        hist_offset_(-1),
         active_(false),
+        all_wet_(false),
         do_cap_(false),
         do_lub_(false),
         formed_(false),
         pass_updates_(false),
-        last_ri_(-1.), last_rj_(-1.), cap_R_(0.), inv_lambda_(0.),
+        count_(false),
+        tally_(false),
+        extras_(false),
+        last_ri_(-1.), last_rj_(-1.), inv_lambda_(0.),
         gamma_(0.), theta_(0.), vb_(0.), eta_(0.), delta0_(0.), cdecay_(0.9),
-        kappa_(0.), drupt_(0.), lam_pref_(0.), lub_pref_(0.), log_delta0_(0.), inv_dt_(0.), counts_(0), nlocal_(0),
-        fix_counts_(0) {
-    if (!is_wall_) {
-      // both are symmetric in i, j: newton flag "0"
-      state_offset_ = hsetup->add_history_value("bridge_state", "0");
-      gap_offset_ = hsetup->add_history_value("bridge_gap_prev", "0");
-      // the lubrication force of the last updating pass, reported by passes
-      // that do not update history (setup, compute pair/gran/local)
-      lubforce_offset_ = hsetup->add_history_value("bridge_lub_force", "0");
-    }
-  }
+        kappa_(0.), drupt_(0.), lam_pref_(0.), lub_pref_(0.), log_delta0_(0.), inv_dt_(0.), kR_(0.), cprime_(0.),
+        counts_(0), counts0_(0), dt_(0.), phi_top_(0.), nlocal_(0), nbridges_(0), fix_counts_(0) {}
   ~CohesionModel() { agglo::tally::bridge_model_active(this, false); }
 
   // fix check/timestep/agglo: explicit lubrication at contact and the capillary force's gradient
@@ -120,8 +122,13 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     agglo::registerEnum(settings, "lubrication", lubrication_, lub, "explicit");
   }
 
-  void postSettings(IContactHistorySetup *, ContactModelBase *) {
-    if (!is_wall_) ensureCountsFix();
+  void postSettings(IContactHistorySetup *hsetup, ContactModelBase *) {
+    if (is_wall_) return;
+    // one value, symmetric in i, j (newton flag "0"); registered here, after
+    // the tangential model's, so that its offset follows the settings (the
+    // restart reader rebuilds the pair style through settings() as well)
+    if (hist_offset_ < 0) hist_offset_ = hsetup->add_history_value("bridge", "0");
+    ensureCountsFix();
   }
 
   void connectToProperties(PropertyRegistry &) {
@@ -156,10 +163,18 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     last_ri_ = last_rj_ = -1.;  // the cached capillary law of pairForce
     lub_pref_ = 1.5 * M_PI * eta_;
     log_delta0_ = std::log(delta0_);
+    // every potential of a bridge (gap <= d_rupt) is below phi(d_rupt):
+    // kept as it is (negative) while d_rupt + delta0 is below half a unit of
+    // length, else shifted below 0
+    phi_top_ = drupt_ + delta0_ < 0.5 ? 0. : std::log(drupt_ + delta0_) + 1.;
     do_cap_ = kappa_ > 0.;
     do_lub_ = eta_ > 0.;
     bool any_wet = false;
-    for (size_t t = 1; t < wet_.size(); ++t) any_wet = any_wet || wet_[t];
+    all_wet_ = true;
+    for (size_t t = 1; t < wet_.size(); ++t) {
+      any_wet = any_wet || wet_[t];
+      all_wet_ = all_wet_ && wet_[t];
+    }
     active_ = any_wet && (do_cap_ || do_lub_);
     agglo::tally::bridge_model_active(this, active_);  // compute contact/forces ... contacts bridged
     if (active_) {
@@ -189,12 +204,35 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   void beginPass(SurfacesIntersectData &sidata, ForceData &, ForceData &) {
     if (is_wall_) return;
     pass_updates_ = sidata.computeflag && sidata.shearupdate;
+    count_ = false;
+    extras_ = false;
     if (!active_ || !fix_counts_) return;
+    // the bridge's own force for compute contact/forces, only while one exists
+    tally_ = agglo::tally::any();
+    extras_ = tally_;
     double **counts = fix_counts_->array_atom;
     const int nlocal = atom->nlocal;
     counts_ = counts;  // for countActive and inverseLubricationMass: fixed within a pass
+    counts0_ = counts ? counts[0] : 0;
     nlocal_ = nlocal;
-    if (do_lub_ && lubrication_ == LUB_STABLE) {
+    dt_ = update->dt;
+    const bool stable = do_lub_ && lubrication_ == LUB_STABLE;
+    // the bridges of each particle are counted where something reads them:
+    // the stable bound at every step, compute bridges/atom at the steps its
+    // outputs announce, and every pass that does not update history (the
+    // setup of a run, whose output comes before any announcement)
+    count_ = stable || !pass_updates_ || agglo::bridges::wanted_at(lmp, update->ntimestep);
+    if (!count_) {
+      agglo::bridges::skipped_at(update->ntimestep);
+      return;
+    }
+    agglo::bridges::counted_at(update->ntimestep);
+    extras_ = true;
+    // the pass counts into n_ (an integer increment per bridge and atom),
+    // endPass hands the counts to the per-atom array
+    n_.assign(nlocal, 0);
+    nbridges_ = n_.empty() ? 0 : &n_[0];
+    if (stable) {
       // column 2: the weight max(n, 1)/m of the bridges n a particle had at
       // the previous step, once per particle and pass instead of a mass
       // lookup and three divisions per bridge (see inverseLubricationMass)
@@ -204,58 +242,68 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       for (int k = 0; k < nlocal; ++k) {
         const double n = counts[k][0] > 1. ? counts[k][0] : 1.;
         counts[k][2] = n / (rmass ? rmass[k] : mass[type[k]]);
-        counts[k][0] = 0.;
       }
       fix_counts_->do_forward_comm();
       inv_dt_ = 1. / update->dt;
     } else {
-      for (int k = 0; k < nlocal; ++k) {
-        counts[k][2] = counts[k][0];
-        counts[k][0] = 0.;
-      }
+      for (int k = 0; k < nlocal; ++k) counts[k][2] = counts[k][0];
     }
   }
 
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {
-    if (!is_wall_ && pass_updates_) formed_ = true;
+    if (is_wall_) return;
+    if (pass_updates_) formed_ = true;
+    if (count_) {
+      double **counts = fix_counts_->array_atom;
+      const int n = std::min(nlocal_, static_cast<int>(n_.size()));
+      for (int k = 0; k < n; ++k) counts[k][0] = n_[k];
+    }
   }
 
   void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
-  void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
-    if (is_wall_ || !active_ || !wet_[sidata.itype] || !wet_[sidata.jtype]) return;
-    const bool store = sidata.computeflag && sidata.shearupdate;
+  // inlined into the pair loop (per touching and per close pair: a call's cost
+  // is a fair part of a bridge's); the touching pair's gap is negative
+  AGGLO_ALWAYS_INLINE void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
+    if (!active_ || (!all_wet_ && (!wet_[sidata.itype] || !wet_[sidata.jtype]))) return;  // active_: never a wall
     double *const hist = sidata.contact_history;
-    const double gap = -sidata.deltan;
-    if (!bridgeActive(hist, gap, true, store, sidata.i, sidata.j)) return;
+    if (!(hist[hist_offset_] < 0.) && !newBridge(hist, -sidata.deltan, true)) return;
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
-    countActive(sidata.i, sidata.j);
-    const double Fn = pairForce(gap, -sidata.vn, sidata.radi, sidata.radj, sidata.i, sidata.j, hist, store);
-    agglo::tally::mark_bridged(sidata.i, sidata.j, Fn);  // for compute contact/forces ... contacts bridged
+    const double Fn = pairForce<true>(-sidata.deltan, -sidata.vn, sidata.radi, sidata.radj, sidata.i, sidata.j, hist);
+    if (extras_) {
+      if (count_) countActive(sidata.i, sidata.j);
+      if (tally_) agglo::tally::mark_bridged(sidata.i, sidata.j, Fn);  // for compute contact/forces
+    }
     addForce(Fn, sidata.en, i_forces, j_forces);
   }
 
-  void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces) {
-    if (is_wall_ || !active_ || !wet_[scdata.itype] || !wet_[scdata.jtype]) return;
-    const bool store = scdata.computeflag && scdata.shearupdate;
+  AGGLO_ALWAYS_INLINE void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces) {
+    if (!active_ || (!all_wet_ && (!wet_[scdata.itype] || !wet_[scdata.jtype]))) return;
     double *const hist = scdata.contact_history;
-    const double r = std::sqrt(scdata.rsq);
-    const double gap = r - scdata.radsum;
-    const bool bridged = bridgeActive(hist, gap, false, store, scdata.i, scdata.j);
+    const double h = hist[hist_offset_];
     // keep the history of every wet pair that has a state: a bridge must
     // persist, and under `initial` a pair known to have no bridge must not
     // look new after a restart
-    if (scdata.contact_flags && stateOf(hist) != STATE_UNSEEN) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+    if (h > 0.) {  // most close pairs: no bridge, and none forms apart
+      if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+      return;
+    }
+    const double r = std::sqrt(scdata.rsq);
+    const double gap = r - scdata.radsum;
+    const bool bridged = h < 0. ? keptBridge(hist, gap, scdata.i, scdata.j) : newBridge(hist, gap, false);
+    if (scdata.contact_flags && hist[hist_offset_] != 0.) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
     if (!bridged) return;
-    countActive(scdata.i, scdata.j);
 
     const int i = scdata.i, j = scdata.j;
     const double rinv = 1. / r;
     const double en[3] = {scdata.delta[0] * rinv, scdata.delta[1] * rinv, scdata.delta[2] * rinv};
     double **v = atom->v;
     const double vn = (v[i][0] - v[j][0]) * en[0] + (v[i][1] - v[j][1]) * en[1] + (v[i][2] - v[j][2]) * en[2];
-    const double Fn = pairForce(gap, -vn, scdata.radi, scdata.radj, i, j, hist, store);
-    agglo::tally::mark_bridged(i, j, Fn);  // for compute contact/forces ... contacts bridged
+    const double Fn = pairForce<false>(gap, -vn, scdata.radi, scdata.radj, i, j, hist);
+    if (extras_) {
+      if (count_) countActive(i, j);
+      if (tally_) agglo::tally::mark_bridged(i, j, Fn);  // for compute contact/forces
+    }
     scdata.has_force_update = true;
     addForce(Fn, en, i_forces, j_forces);
   }
@@ -292,122 +340,124 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   // per-atom bridge counters, shared with compute bridges/atom
   void ensureCountsFix() { fix_counts_ = agglo::bridgeCountsFix(lmp, caller()); }
 
-  int stateOf(double *hist) const { return static_cast<int>(hist[state_offset_] + 0.5); }
-
-  /* Bridge bookkeeping of one wet pair; returns whether it carries a bridge
-   * in this pass.  State transitions are stored only on passes that update
-   * history (not in setup or in a compute pair/gran/local pass). */
-  inline bool bridgeActive(double *hist, double gap, bool touching, bool store, int i, int j) {
-    double &state = hist[state_offset_];
-    const int s = static_cast<int>(state + 0.5);
-    if (s == STATE_BRIDGE || s == STATE_BRIDGE_GAP) {
-      if (gap <= drupt_) return true;
-      if (store) {
-        state = STATE_NONE;
-        countLost(i, j);
-      }
-      return false;
+  /* Bridge bookkeeping of one wet pair, returning whether it carries a
+   * bridge in this pass; transitions are stored only by passes that update
+   * history (not by the setup pass or a compute pair/gran/local pass).  A
+   * bridge (history < 0) apart from its partner ruptures beyond d_rupt (a
+   * touching one is always kept: d_rupt >= 0 > gap). */
+  AGGLO_ALWAYS_INLINE bool keptBridge(double *hist, double gap, int i, int j) {
+    if (gap <= drupt_) return true;
+    if (pass_updates_) {
+      hist[hist_offset_] = noBridge();
+      countLost(i, j);
     }
-    bool form;
-    if (formation_ == FORM_CONTACT)
-      form = touching;
-    else  // initial: only on the first updating pass of this model
-      form = (s == STATE_UNSEEN) && !formed_ && gap <= drupt_;
-    if (form) {
-      if (store) state = STATE_BRIDGE;
-      return true;
-    }
-    if (store && s == STATE_UNSEEN) state = STATE_NONE;
     return false;
   }
+  /* A pair without a bridge (history 0 or +inf): contact: a bridge forms at
+   * every touch; initial: only on the first updating pass of this model,
+   * for a pair not seen before. */
+  AGGLO_COLD bool newBridge(double *hist, double gap, bool touching) {
+    double &h = hist[hist_offset_];
+    const bool form = formation_ == FORM_CONTACT ? touching : (h == 0. && !formed_ && gap <= drupt_);
+    if (form) {
+      if (pass_updates_) h = bridgeNoPotential();
+      return true;
+    }
+    if (pass_updates_ && h == 0.) h = noBridge();
+    return false;
+  }
+
 
   /* Potential of the lubrication law: phi' = 1/(max(d,0)+delta0). The impulse
    * of the force over a displacement d0 -> d1 is c' (phi(d0) - phi(d1)). */
   inline double phi(double gap) const { return gap > 0. ? std::log(gap + delta0_) : log_delta0_ + gap / delta0_; }
 
-  /* normal force of a bridge (capillary + lubrication), > 0 repulsive */
-  AGGLO_ALWAYS_INLINE double pairForce(double gap, double vclose, double ri, double rj, int i, int j, double *hist,
-                                       bool store) {
-    double F = 0.;
+  /* The radii's part of both laws, computed again only when the radii
+   * change from the last pair (mono- and bidisperse packings): kappa R,
+   * 1/lambda and c' = 1.5 pi eta R^2. */
+  AGGLO_COLD void radiiChanged(double ri, double rj) {
+    last_ri_ = ri;
+    last_rj_ = rj;
     const double R2 = ri * rj;
-    if (do_cap_) {
-      // R and 1/lambda depend on the radii only: computed again only when
-      // they change from the last pair (mono- and bidisperse packings)
-      if (ri != last_ri_ || rj != last_rj_) {
-        last_ri_ = ri;
-        last_rj_ = rj;
-        const double Rp = 2. * R2 / (ri + rj);
-        const double ratio = ri > rj ? ri / rj : rj / ri;
-        cap_R_ = std::sqrt(R2);
-        inv_lambda_ = std::sqrt(ratio * Rp) / lam_pref_;
-      }
-      F -= gap < 0. ? kappa_ * cap_R_ : kappa_ * cap_R_ * std::exp(-gap * inv_lambda_);
+    const double Rp = 2. * R2 / (ri + rj);
+    const double ratio = ri > rj ? ri / rj : rj / ri;
+    kR_ = kappa_ * std::sqrt(R2);
+    inv_lambda_ = std::sqrt(ratio * Rp) / lam_pref_;
+    cprime_ = lub_pref_ * R2;
+  }
+
+  /* Stable lubrication in a pass that does not update history (the setup of
+   * a run, compute pair/gran/local): a bridge with a stored potential gets
+   * the exact relaxation of the present speed at the present gap (bounded
+   * by m |v|, as the stepping pass is), a new one its first impulse. */
+  AGGLO_COLD double notUpdatingImpulse(bool has_last, double cprime, double gap, double vclose, double inv_m,
+                                       double dt) const {
+    if (has_last) return relaxImpulse(cprime, gap, vclose, inv_m, dt);
+    return firstImpulse(cprime, gap, phi(gap), vclose, inv_m, dt);
+  }
+
+  /* Stable lubrication, first pass of a bridge.  A pass that does not
+   * update history (the setup pass that meets an `initial` bridge) leaves
+   * the bridge to the first one that does: its force only drives the first
+   * half kick, and where the first step at the release speed would pass
+   * the law's rest gap, it leaves the speed that lands on it (the next pass
+   * stops the pair there); returned as an impulse over dt/2.  An `initial`
+   * bridge exists from the release: the first updating pass is at the end
+   * of the first step, whose displacement vclose dt (the half-step speed
+   * the drift used) it pays for, so that m v + c' phi(gap) keeps its value
+   * at the release.  A bridge formed at contact has no displacement inside
+   * it yet; this step's is paid for by the next pass. */
+  AGGLO_COLD double firstImpulse(double cprime, double gap, double phig, double vclose, double inv_m, double dt) const {
+    // (a pass that does not update history comes here from notUpdatingImpulse)
+    if (!pass_updates_)
+      return formation_ == FORM_INITIAL && !formed_ ? 2. * landingImpulse(0., cprime, gap, phig, vclose, inv_m, dt)
+                                                    : 0.;
+    if (formation_ != FORM_INITIAL) return 0.;
+    double J = cprime * (phi(gap + vclose * dt) - phig);
+    if (std::fabs(J) * inv_m > std::fabs(vclose)) J = vclose / inv_m;
+    return J;
+  }
+
+  /* normal force of a bridge (capillary + lubrication), > 0 repulsive;
+   * Touching: the pair overlaps (gap < 0) */
+  template <bool Touching>
+  AGGLO_ALWAYS_INLINE double pairForce(double gap, double vclose, double ri, double rj, int i, int j, double *hist) {
+    if (ri != last_ri_ || rj != last_rj_) radiiChanged(ri, rj);
+    double F = 0.;
+    if (do_cap_) F = (Touching || gap < 0.) ? -kR_ : -(kR_ * std::exp(-gap * inv_lambda_));
+    if (!do_lub_) return F;
+    const double cprime = cprime_;
+    // explicit: the law at the pass's speed (a pass that does not update
+    // history, the setup of a run or compute pair/gran/local, sees the
+    // full-step speed, as stock LIGGGHTS' contact damping does; the first
+    // step after read_restart takes the forces of the file instead)
+    if (lubrication_ == LUB_EXPLICIT) return F + cprime * vclose / ((!Touching && gap > 0. ? gap : 0.) + delta0_);
+    const double dt = dt_;
+    const double inv_m = inverseLubricationMass(i, j);
+    const double last = hist[hist_offset_];  // phi(last gap) - phi_top, or bridgeNoPotential()
+    // (0 too in a pass that does not update history: a bridge not yet stored)
+    if (!pass_updates_)
+      return F + notUpdatingImpulse(last < 0. && last != bridgeNoPotential(), cprime, gap, vclose, inv_m, dt) * inv_dt_;
+    const bool has_last = last != bridgeNoPotential();
+    double J;  // impulse over this step, > 0 repulsive
+    // the history keeps phi of the last gap: one logarithm per step apart,
+    // none touching
+    const double phig = Touching ? log_delta0_ + gap / delta0_ : phi(gap);
+    if (has_last) {
+      // exact impulse of the law along the displacement of the last step
+      J = cprime * ((last + phi_top_) - phig);
+      // a viscous force never drives the relative motion and never
+      // reverses it within one step (|J| <= m |v|)
+      if (J * vclose <= 0.)
+        J = relaxImpulse(cprime, gap, vclose, inv_m, dt);
+      else if (std::fabs(J) * inv_m > std::fabs(vclose))
+        J = vclose / inv_m;
+    } else {
+      J = firstImpulse(cprime, gap, phig, vclose, inv_m, dt);  // first pass of a bridge
     }
-    if (do_lub_) {
-      const double cprime = lub_pref_ * R2;
-      if (lubrication_ == LUB_EXPLICIT) {
-        // a pass that does not update history (the setup pass of a run, a
-        // compute pair/gran/local) reports the force the integrator used at
-        // this step: after a restart the setup pass would otherwise evaluate
-        // the law with full-step instead of half-step velocities
-        if (!store && stateOf(hist) == STATE_BRIDGE_GAP) return F + hist[lubforce_offset_];
-        const double Flub = cprime * vclose / ((gap > 0. ? gap : 0.) + delta0_);
-        F += Flub;
-        if (store) {
-          hist[lubforce_offset_] = Flub;
-          hist[state_offset_] = STATE_BRIDGE_GAP;
-        }
-      } else {
-        if (!store && stateOf(hist) == STATE_BRIDGE_GAP) return F + hist[lubforce_offset_];
-        const double dt = update->dt;
-        const double inv_m = inverseLubricationMass(i, j);
-        double J;  // impulse over this step, > 0 repulsive
-        // the history keeps phi of the last gap: one logarithm per step
-        const double phig = phi(gap);
-        if (stateOf(hist) == STATE_BRIDGE_GAP) {
-          // exact impulse of the law along the displacement of the last step
-          J = cprime * (hist[gap_offset_] - phig);
-          // a viscous force never drives the relative motion and never
-          // reverses it within one step (|J| <= m |v|)
-          if (J * vclose <= 0.)
-            J = relaxImpulse(cprime, gap, vclose, inv_m, dt);
-          else if (std::fabs(J) * inv_m > std::fabs(vclose))
-            J = vclose / inv_m;
-        } else {
-          // first pass of a bridge.  A pass that does not update history (the
-          // setup pass that meets an `initial` bridge) leaves the bridge to
-          // the first one that does.  An `initial` bridge exists from the
-          // release: that pass is at the end of the first step, whose
-          // displacement vclose dt (the half-step speed the drift used) it
-          // pays for, so that m v + c' phi(gap) keeps its value at the
-          // release.  A bridge formed at contact has no displacement inside
-          // it yet; this step's is paid for by the next pass.
-          if (!store) {
-            // the setup pass at the release of an `initial` bridge: its force
-            // only drives the first half kick; where the first step at the
-            // release speed would pass the law's rest gap, it leaves the speed
-            // that lands on it (the next pass stops the pair there)
-            if (formation_ == FORM_INITIAL && !formed_ && stateOf(hist) != STATE_BRIDGE_GAP)
-              F += 2. * landingImpulse(0., cprime, gap, phig, vclose, inverseLubricationMass(i, j), dt) * inv_dt_;
-            return F;
-          }
-          J = 0.;
-          if (formation_ == FORM_INITIAL) {
-            J = cprime * (phi(gap + vclose * dt) - phig);
-            if (std::fabs(J) * inv_m > std::fabs(vclose)) J = vclose / inv_m;
-          }
-        }
-        J = landingImpulse(J, cprime, gap, phig, vclose, inv_m, dt);
-        const double Flub = J * inv_dt_;
-        F += Flub;
-        if (store) {
-          hist[gap_offset_] = phig;
-          hist[lubforce_offset_] = Flub;
-          hist[state_offset_] = STATE_BRIDGE_GAP;
-        }
-      }
-    }
-    return F;
+    J = landingImpulse(J, cprime, gap, phig, vclose, inv_m, dt);
+    hist[hist_offset_] = phig - phi_top_;
+    return F + J * inv_dt_;
   }
 
   /* Inverse of the mass that bounds the stable lubrication impulse of a
@@ -416,7 +466,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
    * For an isolated pair mu is the reduced mass m*; with n bridges per
    * particle the impulses of all its bridges together cannot reverse its
    * motion (row sums of the damping matrix stay below 2/dt). */
-  inline double inverseLubricationMass(int i, int j) const { return counts_[i][2] + counts_[j][2]; }
+  inline double inverseLubricationMass(int i, int j) const { return counts0_[3 * i + 2] + counts0_[3 * j + 2]; }
 
   /* Keep the next step from carrying the pair past the gap at which the law
    * stops it: with the speed v - J/m the pair moves (v - J/m) dt; if that
@@ -426,8 +476,14 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
    * then exact at any dt.  The law's impulse over the next displacement is
    * at most c' |dd| / (max(d_min, 0) + delta0): below the momentum m |v| when
    * c' dt < m (max(d_min, 0) + delta0), so the usual case costs no exp/log. */
-  inline double landingImpulse(double J, double cprime, double gap, double phig, double vclose, double inv_m,
-                               double dt) const {
+  AGGLO_ALWAYS_INLINE double landingImpulse(double J, double cprime, double gap, double phig, double vclose,
+                                            double inv_m, double dt) const {
+    // the bound below with d_min <= 0: the usual case decided by one product
+    if (cprime * dt * inv_m < delta0_) return J;
+    return landingImpulseNear(J, cprime, gap, phig, vclose, inv_m, dt);
+  }
+  AGGLO_COLD double landingImpulseNear(double J, double cprime, double gap, double phig, double vclose, double inv_m,
+                            double dt) const {
     const double vnext = vclose - J * inv_m;
     if (vnext == 0.) return J;
     const double next = gap - vnext * dt;
@@ -451,8 +507,8 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   }
   inline void countActive(int i, int j) {
     // i is local in the pair loop; j may be a ghost (counted by its owner)
-    counts_[i][0] += 1.;
-    if (j < nlocal_) counts_[j][0] += 1.;
+    ++nbridges_[i];
+    if (j < nlocal_) ++nbridges_[j];
   }
   inline void countLost(int i, int j) { agglo::countPair(fix_counts_, 1, i, j, atom->nlocal); }
 
@@ -466,17 +522,28 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   const bool is_wall_;
   int formation_;
   int lubrication_;
-  int state_offset_, gap_offset_, lubforce_offset_;
-  bool active_, do_cap_, do_lub_;
+  int hist_offset_;  // the pair's `bridge` value (see noBridge)
+  bool active_;
+  bool all_wet_;  // every atom type is wet (no type test per pair)
+  bool do_cap_, do_lub_;
   bool formed_;        // the `initial` bridges have been created
   bool pass_updates_;  // the current pass stores history
-  // capillary law of the last pair's radii (see pairForce)
-  double last_ri_, last_rj_, cap_R_, inv_lambda_;
+  bool count_;         // the current pass counts each particle's bridges
+  bool tally_;         // a compute contact/forces wants each bridge's force
+  bool extras_;        // count_ || tally_
+  // the laws' part of the last pair's radii (see radiiChanged)
+  double last_ri_, last_rj_, inv_lambda_;
   double gamma_, theta_, vb_, eta_, delta0_, cdecay_;
   double kappa_, drupt_, lam_pref_, lub_pref_, log_delta0_;
   double inv_dt_;    // 1/dt of the pass (stable lubrication)
+  double kR_, cprime_;  // kappa R and c' of the last pair's radii
   double **counts_;  // the bridge counters and nlocal of the pass (beginPass)
+  double *counts0_;  // their first row: the rows of a LAMMPS per-atom array are contiguous, 3 columns
+  double dt_;        // the pass's time step
+  double phi_top_;   // subtracted from the stored potentials (see noBridge)
   int nlocal_;
+  std::vector<int> n_;  // bridges of each local atom, counted in the pass (count_)
+  int *nbridges_;       // n_'s data
   std::vector<char> wet_;
   FixPropertyAtom *fix_counts_;
 };

@@ -1,6 +1,8 @@
 // The pair style's arguments in restart files: the block after the models'
 // hash code is  int64 magic, int32 count, then per argument int32 length and
-// its bytes.  Files written by a stock LIGGGHTS have no block: the reader
+// its bytes.  The magic's last byte is the layout version of the contact
+// history: 1 until richefeu/capillary/viscous kept three values per pair
+// (state, last potential, last lubrication force), 2 since it keeps one.  Files written by a stock LIGGGHTS have no block: the reader
 // seeks back and marks the pair style (an error at init unless pair_style is
 // given again).
 #include <mpi.h>
@@ -22,7 +24,10 @@
 #include "agglo_restart_settings.h"
 
 namespace {
-const int64_t MAGIC = 0x31535067676c6761LL;  // "agglPS1" + version
+const int64_t MAGIC_V1 = 0x31535067676c6761LL;  // "agglPS1": history layout 1
+const int64_t MAGIC = 0x32535067676c6761LL;     // "agglPS2": history layout 2 (written)
+// the models whose history changed from layout 1 to 2
+const char *const CHANGED_IN_V2[] = {"richefeu/capillary/viscous"};
 
 struct State {
   std::vector<std::string> args;
@@ -71,11 +76,14 @@ bool read_settings(void *pair, FILE *fp) {
   std::string packed;  // NUL-separated arguments
   int32_t n = -1;
   int64_t hash = 0;
+  int version = 0;
   if (lmp->comm->me == 0) {
     long at = std::ftell(fp);
     int64_t magic = 0;
     if (std::fread(&hash, sizeof(int64_t), 1, fp) == 1 && std::fread(&magic, sizeof(int64_t), 1, fp) == 1 &&
-        magic == MAGIC && std::fread(&n, sizeof(int32_t), 1, fp) == 1 && n >= 0 && n < 100000) {
+        (magic == MAGIC || magic == MAGIC_V1) && std::fread(&n, sizeof(int32_t), 1, fp) == 1 && n >= 0 &&
+        n < 100000) {
+      version = magic == MAGIC ? 2 : 1;
       for (int32_t k = 0; k < n; ++k) {
         int32_t len = 0;
         if (std::fread(&len, sizeof(int32_t), 1, fp) != 1 || len < 0 || len > 1000000) {
@@ -96,6 +104,7 @@ bool read_settings(void *pair, FILE *fp) {
     }
   }
   MPI_Bcast(&n, 1, MPI_INT, 0, lmp->world);
+  MPI_Bcast(&version, 1, MPI_INT, 0, lmp->world);
   if (n == -2) lmp->error->all(FLERR, "agglo: the pair style settings in this restart file are corrupt");
   State &s = states()[pair];
   if (n < 0) {
@@ -118,6 +127,16 @@ bool read_settings(void *pair, FILE *fp) {
   for (size_t k = 0; k < args.size(); ++k) argv.push_back(&args[k][0]);
   std::string line;
   for (size_t k = 0; k < args.size(); ++k) line += " " + args[k];
+  if (version < 2)
+    for (size_t k = 0; k < args.size(); ++k)
+      for (size_t m = 0; m < sizeof CHANGED_IN_V2 / sizeof CHANGED_IN_V2[0]; ++m)
+        if (args[k] == CHANGED_IN_V2[m])
+          lmp->error->all(FLERR, ("agglo: this restart file (history layout 1) was written before cohesion " +
+                                  std::string(CHANGED_IN_V2[m]) +
+                                  " kept one history value per pair instead of three; its bridges cannot be "
+                                  "read by this version: continue it with the agglo version that wrote it, "
+                                  "or restart the run from a data file")
+                                     .c_str());
   // what `pair_style gran ...` does on a fresh pair style: models built from
   // the arguments, keywords parsed
   proxy(pair)->settings(static_cast<int>(argv.size()), argv.empty() ? 0 : &argv[0]);
