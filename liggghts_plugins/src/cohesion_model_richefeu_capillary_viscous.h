@@ -79,8 +79,10 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         hist_offset_(-1),
         active_(false),
         all_wet_(false),
+        active_all_wet_(false),
         do_cap_(false),
         do_lub_(false),
+        cap_explicit_(false),
         formed_(false),
         pass_updates_(false),
         count_(false),
@@ -169,6 +171,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     phi_top_ = drupt_ + delta0_ < 0.5 ? 0. : std::log(drupt_ + delta0_) + 1.;
     do_cap_ = kappa_ > 0.;
     do_lub_ = eta_ > 0.;
+    cap_explicit_ = do_cap_ && do_lub_ && lubrication_ == LUB_EXPLICIT;
     bool any_wet = false;
     all_wet_ = true;
     for (size_t t = 1; t < wet_.size(); ++t) {
@@ -176,6 +179,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
       all_wet_ = all_wet_ && wet_[t];
     }
     active_ = any_wet && (do_cap_ || do_lub_);
+    active_all_wet_ = active_ && all_wet_;
     agglo::tally::bridge_model_active(this, active_);  // compute contact/forces ... contacts bridged
     if (active_) {
       // a bridge outlives touching: surfacesClose must run out to d_rupt
@@ -265,11 +269,12 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   // inlined into the pair loop (per touching and per close pair: a call's cost
   // is a fair part of a bridge's); the touching pair's gap is negative
   AGGLO_ALWAYS_INLINE void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
-    if (!active_ || (!all_wet_ && (!wet_[sidata.itype] || !wet_[sidata.jtype]))) return;  // active_: never a wall
+    // one test where the model is active and every type is wet (active_: never on a wall)
+    if (!active_all_wet_ && (!active_ || !wet_[sidata.itype] || !wet_[sidata.jtype])) return;
     double *const hist = sidata.contact_history;
     if (!(hist[hist_offset_] < 0.) && !newBridge(hist, -sidata.deltan, true)) return;
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
-    const double Fn = pairForce<true>(-sidata.deltan, -sidata.vn, sidata.radi, sidata.radj, sidata.i, sidata.j, hist);
+    const double Fn = touchingForce(sidata.deltan, sidata.vn, sidata.radi, sidata.radj, sidata.i, sidata.j, hist);
     if (extras_) {
       if (count_) countActive(sidata.i, sidata.j);
       if (tally_) agglo::tally::mark_bridged(sidata.i, sidata.j, Fn);  // for compute contact/forces
@@ -278,7 +283,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   }
 
   AGGLO_ALWAYS_INLINE void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces) {
-    if (!active_ || (!all_wet_ && (!wet_[scdata.itype] || !wet_[scdata.jtype]))) return;
+    if (!active_all_wet_ && (!active_ || !wet_[scdata.itype] || !wet_[scdata.jtype])) return;
     double *const hist = scdata.contact_history;
     const double h = hist[hist_offset_];
     // keep the history of every wet pair that has a state: a bridge must
@@ -418,6 +423,16 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     return J;
   }
 
+  /* The force of a touching bridge (overlap deltan > 0, normal speed vn > 0
+   * apart).  Capillary and explicit lubrication, the common case, in one
+   * expression: -kappa R + c' (-vn)/delta0, the same operations as
+   * pairForce's (to the bit). */
+  AGGLO_ALWAYS_INLINE double touchingForce(double deltan, double vn, double ri, double rj, int i, int j, double *hist) {
+    if (ri != last_ri_ || rj != last_rj_) radiiChanged(ri, rj);
+    if (cap_explicit_) return -kR_ - cprime_ * vn / delta0_;
+    return pairForce<true>(-deltan, -vn, ri, rj, i, j, hist);
+  }
+
   /* normal force of a bridge (capillary + lubrication), > 0 repulsive;
    * Touching: the pair overlaps (gap < 0) */
   template <bool Touching>
@@ -524,8 +539,10 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   int lubrication_;
   int hist_offset_;  // the pair's `bridge` value (see noBridge)
   bool active_;
-  bool all_wet_;  // every atom type is wet (no type test per pair)
+  bool all_wet_;  // every atom type is wet
+  bool active_all_wet_;  // active_ && all_wet_: no type test per pair
   bool do_cap_, do_lub_;
+  bool cap_explicit_;  // do_cap_ && do_lub_ && lubrication explicit (touchingForce)
   bool formed_;        // the `initial` bridges have been created
   bool pass_updates_;  // the current pass stores history
   bool count_;         // the current pass counts each particle's bridges
