@@ -12,13 +12,13 @@ at the paper's ratio (Table 1: gamma_n = 0.8 N s/m at k_n = 1e6 N/m, 0.68 of cri
 d_min spheres: gamma_n = 0.0253 N s/m here), Delta t = 2.5e-6 s.  The agglomerates are carved at
 0.3 (A) and 0.7 (B) of the gap: the paper does not say where; it says A erodes more.
 
-``--kns``, ``--etas``, ``--xis`` and ``--drupts`` add arms on the same beds: stiffer contacts
-(the damping ratio and the fraction of the contact limit kept), other liquid viscosities,
-other cohesion indices (gamma_s = xi sigma_p <d> / pi), other rupture distances (liquid
-volumes).
+``--kns``, ``--etas``, ``--xis``, ``--drupts`` and ``--inertials`` add arms on the same beds:
+stiffer contacts (the damping ratio and the fraction of the contact limit kept), other liquid
+viscosities, other cohesion indices (gamma_s = xi sigma_p <d> / pi), other rupture distances
+(liquid volumes), other inertial numbers (the wall's speed v = I h sqrt(sigma_p/rho) / <d>).
 
 Each run is kept under ``--out`` (default ``results-validate-erosion-height``; a folder per bed
-and seed, ``_kn``, ``_eta``, ``_xi``, ``_drupt`` suffixes for the arms) and skipped when its summary
+and seed, ``_kn``, ``_eta``, ``_xi``, ``_drupt``, ``_I`` suffixes for the arms) and skipped when its summary
 exists, so a killed ladder resumes.  Writes, from every finished run under ``--out`` (not only
 this call's; ``--collect --only-asked`` for those the options name), ``runs.csv`` (one row per
 run: the bed, K_e of A and B over the fitted window, C_e at the end), ``erosion.csv`` (C_e(t)
@@ -28,6 +28,8 @@ of every run) and ``profile.csv`` (the bed's v_x(z) at every snapshot) into ``--
     .venv/bin/python benchmarks/erosion_height.py --jobs 2
     .venv/bin/python benchmarks/erosion_height.py --gaps 30 --seeds 1 --kns 1e3,1e4,1e5   # stiffness
     .venv/bin/python benchmarks/erosion_height.py --gaps 30 --seeds 1 --etas 1e-3,0.03,0.3,3 --xis 2,8
+    .venv/bin/python benchmarks/erosion_height.py --gaps 30 --seeds 1 --xis 1,4,8 --inertials 0.15,0.3 \
+        --shear-time 2 --out results-validate-erosion-sweep --dest docs/validation/erosion/sweep
     .venv/bin/python benchmarks/erosion_height.py --collect    # the finished runs only
 """
 
@@ -40,7 +42,9 @@ import re
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
+from scipy.optimize import curve_fit
 
 import convergence as cv
 from agglo.observables import fitting
@@ -82,7 +86,14 @@ def bed_config(gap: float, seed: int) -> dict[str, float]:
 
 
 def run_folder(
-    out_root: str, gap: float, seed: int, kn: float, eta: float, xi: float, drupt: float = DRUPT
+    out_root: str,
+    gap: float,
+    seed: int,
+    kn: float,
+    eta: float,
+    xi: float,
+    drupt: float = DRUPT,
+    inertial: float = INERTIAL,
 ) -> Path:
     """The run's folder: the bed's own for the base settings, a suffix per changed one."""
     name = f"gap{gap:.0f}_s{seed}"
@@ -94,18 +105,22 @@ def run_folder(
         name += f"_xi{xi:g}"
     if drupt != DRUPT:
         name += f"_drupt{drupt:g}"
+    if inertial != INERTIAL:
+        name += f"_I{inertial:g}"
     return Path(out_root) / name
 
 
-def finished_runs(out_root: str) -> list[tuple[float, int, float, float, float, float]]:
-    """(gap, seed, k_n, eta, xi, d_rupt/d_min) of every run under ``out_root`` with a summary, read from the
+def finished_runs(out_root: str) -> list[tuple[float, int, float, float, float, float, float]]:
+    """(gap, seed, k_n, eta, xi, d_rupt/d_min, I) of every run under ``out_root`` with a summary, read from the
     folder names of :func:`run_folder` (gap to its nominal rung of 15 d_min)."""
-    pattern = re.compile(r"gap(\d+)_s(\d+)(?:_kn([^_]+))?(?:_eta([^_]+))?(?:_xi([^_]+))?(?:_drupt([^_]+))?$")
+    pattern = re.compile(
+        r"gap(\d+)_s(\d+)(?:_kn([^_]+))?(?:_eta([^_]+))?(?:_xi([^_]+))?(?:_drupt([^_]+))?(?:_I([^_]+))?$"
+    )
     found = []
     for summary in sorted(Path(out_root).glob("*/summary.csv")):
         m = pattern.match(summary.parent.name)
         if m:
-            gap, seed, kn, eta, xi, drupt = m.groups()
+            gap, seed, kn, eta, xi, drupt, inertial = m.groups()
             found.append(
                 (
                     float(gap),
@@ -114,33 +129,42 @@ def finished_runs(out_root: str) -> list[tuple[float, int, float, float, float, 
                     float(eta or ETA),
                     float(xi or XI),
                     float(drupt or DRUPT),
+                    float(inertial or INERTIAL),
                 )
             )
     return found
 
 
+def ensure_bed(args: tuple[float, int, str]) -> None:
+    """Build the bed (gap, seed) under ``out_root`` unless it exists (before the runs, once per
+    bed: two runs on one bed started side by side would otherwise both build it)."""
+    gap, seed, out_root = args
+    bed_folder = Path(out_root) / f"gap{gap:.0f}_s{seed}" / "bed"
+    if not (bed_folder / "bed.json").exists():
+        sc.build_bed(bed_config(gap, seed), bed_folder / "bed.data", bed_folder / "bed.json")
+
+
 def run_one(
-    args: tuple[float, int, str, float, bool, float, float, float, float],
+    args: tuple[float, int, str, float, bool, float, float, float, float, float],
 ) -> dict[str, float] | None:
     """One bed (gap, seed) and its run at contact stiffness ``kn``, viscosity ``eta``, cohesion
-    index ``xi`` and rupture distance ``drupt`` (over d_min), or the stored result of a finished one (``None`` for an unfinished
+    index ``xi``, rupture distance ``drupt`` (over d_min) and inertial number ``inertial``, or the stored result of a finished one (``None`` for an unfinished
     one when only collecting).
 
     A stiffer contact keeps the damping ratio (gamma_n ~ sqrt(k_n)) and the fraction of the
     contact limit (Delta t ~ 1/sqrt(k_n)); the bed is the one made at 1e3 N/m (sigma_p d / k_n
     = 1.3e-4 there: the geometry hardly depends on k_n)."""
-    gap, seed, out_root, shear_time, collect_only, kn, eta, xi, drupt = args
+    gap, seed, out_root, shear_time, collect_only, kn, eta, xi, drupt, inertial = args
     bed_folder = Path(out_root) / f"gap{gap:.0f}_s{seed}"
-    folder = run_folder(out_root, gap, seed, kn, eta, xi, drupt)
+    folder = run_folder(out_root, gap, seed, kn, eta, xi, drupt, inertial)
     bed_data, bed_info = bed_folder / "bed" / "bed.data", bed_folder / "bed" / "bed.json"
     if collect_only and not (folder / "summary.csv").exists():
         return None
-    if not bed_info.exists():
-        sc.build_bed(bed_config(gap, seed), bed_data, bed_info)
+    ensure_bed((gap, seed, out_root))
     info = json.loads(bed_info.read_text())
     outputs = cv.run_outputs(folder, ("summary", "series", "erosion", "profile"))
     if not Path(outputs["summary"]).exists():
-        gdot = INERTIAL * math.sqrt(SIGMA_P / info["density"]) / info["d_mean"]
+        gdot = inertial * math.sqrt(SIGMA_P / info["density"]) / info["d_mean"]
         point = {
             "gamma": xi * SIGMA_P * info["d_mean"] / math.pi,
             "shear_velocity": gdot * info["gap"],
@@ -160,6 +184,7 @@ def run_one(
         }
         sc.run_point(point, fixed, {"timeout_s": 14400}, bed_data, bed_info, outputs)
     s = pd.read_csv(outputs["summary"]).iloc[0]
+    run_shear = float(json.loads((folder / "params.json").read_text())["parameters"]["shear_time"])
     keep = [c for c in s.index if c.startswith(("K_e", "C_e", "t_start", "t_end", "steady"))]
     return {
         "gap_over_dmin": info["gap"] / D_MIN,
@@ -168,14 +193,70 @@ def run_one(
         "eta": eta,
         "xi_set": xi,
         "drupt_over_dmin": drupt,
+        "I_set": inertial,
         "n_bed": info["n_bed"],
         "packing_fraction": info["packing_fraction"],
         "compaction_drift": info["compaction_drift"],
         **{k: float(s[k]) for k in ("gamma", "shear_velocity", "gdot", "gdot_measured", "I", "xi", "St")},
         **{k: s[k] for k in keep},
+        "shear_time": run_shear,
+        # the rate of A read in the steady flow (after 0.3 of the run), not from an agglomerate
+        # eroded beyond C_e = 0.6 before it (summarize's fallback window)
+        "A_read_in_steady_flow": bool(float(s["K_e_t_start_A"]) >= 0.3 * run_shear - 1e-9),
         "wall_seconds": float(s["wall_seconds"]),
         "folder": str(folder),
     }
+
+
+def reproduction_table(table: pd.DataFrame) -> pd.DataFrame | None:
+    """The published law refitted to the runs at the base stiffness, viscosity and liquid volume
+    (``K_e/gdot = A (I_m^alpha_e - I_0^alpha_e)``, beta kept at the published value: every run
+    has St >> beta): rows ``a``, ``x0``, ``alpha`` with the fitted value, its standard error,
+    the published value and their ratio; ``None`` where fewer than four runs with positive
+    rates at two or more cohesion indices exist.  Runs whose agglomerate A was eroded beyond
+    C_e = 0.6 before the steady flow (``A_read_in_steady_flow`` False: its rate is read from the
+    start-up) are left out."""
+    base = table[(table["kn"] == KN) & (table["eta"] == ETA) & (table["drupt_over_dmin"] == DRUPT)]
+    base = base[base["K_e_over_gdot"] > 0]
+    if "A_read_in_steady_flow" in base:
+        base = base[base["A_read_in_steady_flow"].fillna(True).astype(bool)]
+    if len(base) < 4 or base["xi"].round(6).nunique() < 2:
+        return None
+    pub = fitting.PUBLISHED["erosion"]
+    fit = fitting.fit_im_collapse(
+        base["I"],
+        base["St"],
+        base["xi"],
+        base["K_e_over_gdot"],
+        beta=pub["beta"],
+        p0=(pub["beta"], 0.05, 0.05, 1.5),
+    )
+    fit = fit[fit["parameter"] != "beta"].reset_index(drop=True)
+    fit.insert(0, "fit", "A, I_0, alpha_e free")
+    # the amplitude and threshold with the published exponent (what A means next to 0.045)
+    i_m = np.asarray(modified_inertial_number(base["I"], base["St"], base["xi"], pub["beta"]), float)
+    (a, x0), cov = curve_fit(
+        lambda x, a, x0: a * (x ** pub["alpha"] - x0 ** pub["alpha"]),
+        i_m,
+        base["K_e_over_gdot"].to_numpy(float),
+        p0=(pub["a"], pub["x0"]),
+        bounds=([0, 0], [np.inf, np.inf]),
+        maxfev=20000,
+    )
+    err = np.sqrt(np.diag(cov))
+    fixed = pd.DataFrame(
+        {
+            "fit": "alpha_e fixed at the published 1.45",
+            "parameter": ["a", "x0", "alpha"],
+            "value": [a, x0, pub["alpha"]],
+            "stderr": [err[0], err[1], np.nan],
+        }
+    )
+    fit = pd.concat([fit, fixed], ignore_index=True)
+    fit["published"] = [pub[k] for k in fit["parameter"]]
+    fit["ratio"] = fit["value"] / fit["published"]
+    fit.insert(2, "runs", len(base))
+    return fit
 
 
 def profile_figure(
@@ -190,8 +271,9 @@ def profile_figure(
     import matplotlib.pyplot as plt
 
     base = pd.Series(True, index=profile.index)
-    for key, value in (("kn", KN), ("eta", ETA), ("xi_set", XI), ("drupt_over_dmin", DRUPT)):
-        if key in profile:  # runs of the arms (stiffness, viscosity, cohesion, liquid) are not drawn
+    base_values = (("kn", KN), ("eta", ETA), ("xi_set", XI), ("drupt_over_dmin", DRUPT), ("I_set", INERTIAL))
+    for key, value in base_values:
+        if key in profile:  # runs of the arms (stiffness, viscosity, cohesion, liquid, I) are not drawn
             base &= profile[key] == value
     profile = profile[base]
     if profile.empty:
@@ -233,7 +315,7 @@ def main() -> None:
     parser.add_argument(
         "--only-asked",
         action="store_true",
-        help="with --collect: only the runs that --gaps, --seeds, --kns, --etas, --xis, --drupts name",
+        help="with --collect: only the runs that --gaps, --seeds, --kns, --etas, --xis, --drupts, --inertials name",
     )
     parser.add_argument(
         "--kns", default=f"{KN:g}", help="contact stiffnesses k_n [N/m] (the stiffness ladder)"
@@ -241,6 +323,13 @@ def main() -> None:
     parser.add_argument("--etas", default=f"{ETA:g}", help="liquid viscosities [Pa s]")
     parser.add_argument("--xis", default=f"{XI:g}", help="cohesion indices xi")
     parser.add_argument("--drupts", default=f"{DRUPT:g}", help="rupture distances d_rupt / d_min")
+    parser.add_argument(
+        "--fit-also",
+        default="",
+        help="runs.csv tables of earlier calls (comma separated) whose base runs join the fit "
+        "(fit.csv only; columns the older tables lack take the base values)",
+    )
+    parser.add_argument("--inertials", default=f"{INERTIAL:g}", help="inertial numbers I (gdot = v/h)")
     args = parser.parse_args()
     gaps = [float(g) for g in args.gaps.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -249,34 +338,44 @@ def main() -> None:
     etas = [float(e) for e in args.etas.split(",")]
     xis = [float(x) for x in args.xis.split(",")]
     drupts = [float(d) for d in args.drupts.split(",")]
-    for name, values in (("--kns", kns), ("--etas", etas), ("--xis", xis), ("--drupts", drupts)):
+    inertials = [float(i) for i in args.inertials.split(",")]
+    arms = (
+        ("--kns", kns),
+        ("--etas", etas),
+        ("--xis", xis),
+        ("--drupts", drupts),
+        ("--inertials", inertials),
+    )
+    for name, values in arms:
         if not values or min(values) <= 0:
             parser.error(f"{name}: {values} must be positive numbers")
     tasks = [
-        (g, s, args.out, args.shear_time, args.collect, k, e, x, d)
+        (g, s, args.out, args.shear_time, args.collect, k, e, x, d, i)
         for k in sorted(kns, reverse=True)
         for g in sorted(gaps, reverse=True)
         for s in seeds
         for e in sorted(etas, reverse=True)
         for x in xis
         for d in drupts
+        for i in inertials
     ]
     if not args.collect:
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            list(pool.map(ensure_bed, sorted({(t[0], t[1], t[2]) for t in tasks}, reverse=True)))
             list(pool.map(run_one, tasks))
     # the tables hold every finished run under --out, not only this call's (a call that adds
     # one arm would otherwise overwrite the ladder's tables with that arm alone)
-    wanted = {(t[0], t[1], t[5], t[6], t[7], t[8]) for t in tasks}
+    wanted = {(t[0], t[1], t[5], t[6], t[7], t[8], t[9]) for t in tasks}
     done = [
-        (g, s, args.out, args.shear_time, True, k, e, x, d)
-        for g, s, k, e, x, d in finished_runs(args.out)
-        if not args.only_asked or (g, s, k, e, x, d) in wanted
+        (g, s, args.out, args.shear_time, True, k, e, x, d, i)
+        for g, s, k, e, x, d, i in finished_runs(args.out)
+        if not args.only_asked or (g, s, k, e, x, d, i) in wanted
     ]
     rows = [r for r in map(run_one, done) if r is not None]
     if not rows:
         raise SystemExit(f"no finished run under {args.out}")
     table = pd.DataFrame(rows)
-    table = table.sort_values(["kn", "eta", "xi_set", "drupt_over_dmin", "gap_over_dmin", "seed"])
+    table = table.sort_values(["kn", "eta", "xi_set", "drupt_over_dmin", "I_set", "gap_over_dmin", "seed"])
     table = table.reset_index(drop=True)
     pub = fitting.PUBLISHED["erosion"]
     im = modified_inertial_number(table["I"], table["St"], table["xi"], pub["beta"])
@@ -294,13 +393,24 @@ def main() -> None:
             path = Path(r["folder"]) / f"{name}.csv"
             if path.exists():
                 e = pd.read_csv(path)
-                for key in ("drupt_over_dmin", "xi_set", "eta", "kn", "seed", "gap_over_dmin"):
+                for key in ("I_set", "drupt_over_dmin", "xi_set", "eta", "kn", "seed", "gap_over_dmin"):
                     e.insert(0, key, r[key])
                 per_run.append(e)
         if per_run:
             pd.concat(per_run, ignore_index=True).to_csv(dest / f"{name}.csv", index=False)
     if (dest / "profile.csv").exists():
         profile_figure(pd.read_csv(dest / "profile.csv"), dest / "profile.png")
+    fitted = table
+    for extra in [e for e in args.fit_also.split(",") if e]:
+        more = pd.read_csv(extra)
+        for key, value in (("eta", ETA), ("drupt_over_dmin", DRUPT), ("kn", KN)):
+            if key not in more:
+                more[key] = value
+        fitted = pd.concat([fitted, more], ignore_index=True)
+    fit = reproduction_table(fitted)
+    if fit is not None:
+        fit.to_csv(dest / "fit.csv", index=False)
+        print(fit.to_string(index=False, float_format="%.4g"))
     cols = [
         "kn",
         "eta",

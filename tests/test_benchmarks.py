@@ -5,6 +5,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+import numpy as np
+import pandas as pd
 import pytest
 
 BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
@@ -67,17 +69,45 @@ def test_erosion_ladder_finds_every_arm_by_its_folder(tmp_path: Path) -> None:
     import erosion_height as eh
 
     settings = [
-        (30.0, 1, eh.KN, eh.ETA, eh.XI, eh.DRUPT),
-        (30.0, 1, 1.0e4, eh.ETA, eh.XI, eh.DRUPT),
-        (45.0, 2, eh.KN, 3.0, eh.XI, eh.DRUPT),
-        (30.0, 1, eh.KN, 0.03, 8.0, eh.DRUPT),
-        (30.0, 2, eh.KN, eh.ETA, eh.XI, 0.075),
+        (30.0, 1, eh.KN, eh.ETA, eh.XI, eh.DRUPT, eh.INERTIAL),
+        (30.0, 1, 1.0e4, eh.ETA, eh.XI, eh.DRUPT, eh.INERTIAL),
+        (45.0, 2, eh.KN, 3.0, eh.XI, eh.DRUPT, eh.INERTIAL),
+        (30.0, 1, eh.KN, 0.03, 8.0, eh.DRUPT, eh.INERTIAL),
+        (30.0, 2, eh.KN, eh.ETA, eh.XI, 0.075, eh.INERTIAL),
+        (30.0, 1, eh.KN, eh.ETA, 4.0, eh.DRUPT, 0.3),
+        (60.0, 2, 1.0e5, 0.3, 1.0, 0.175, 0.03),
     ]
-    for gap, seed, kn, eta, xi, drupt in settings:
-        folder = eh.run_folder(str(tmp_path), gap, seed, kn, eta, xi, drupt)
+    for gap, seed, kn, eta, xi, drupt, inertial in settings:
+        folder = eh.run_folder(str(tmp_path), gap, seed, kn, eta, xi, drupt, inertial)
         folder.mkdir()
         (folder / "summary.csv").write_text("x\n1\n")
     (tmp_path / "gap60_s1").mkdir()  # a bed whose run has not finished
     assert eh.run_folder(str(tmp_path), 30.0, 1, eh.KN, eh.ETA, eh.XI).name == "gap30_s1"
     assert eh.run_folder(str(tmp_path), 30.0, 2, eh.KN, eh.ETA, eh.XI, 0.075).name == "gap30_s2_drupt0.075"
+    assert eh.run_folder(str(tmp_path), 30.0, 1, eh.KN, eh.ETA, 4.0, inertial=0.3).name == "gap30_s1_xi4_I0.3"
     assert sorted(eh.finished_runs(str(tmp_path))) == sorted(settings)
+
+
+def test_erosion_reproduction_table_recovers_the_published_law() -> None:
+    """Rates made from the published Eq. 17 (A 0.045, I_0 0.05, alpha_e 1.45, beta 0.0026) at
+    four cohesion indices and two inertial numbers give back its parameters (ratio 1); runs
+    of an arm (another k_n) are left out of the fit."""
+    import erosion_height as eh
+    from agglo.observables import fitting
+
+    pub = fitting.PUBLISHED["erosion"]
+    rows = []
+    for xi in (1.0, 2.0, 4.0, 8.0):
+        for inertial in (0.13, 0.26):
+            st = 100.0
+            im = inertial**0.25 / ((1 + pub["beta"] / st) * xi)
+            rate = pub["a"] * (im ** pub["alpha"] - pub["x0"] ** pub["alpha"])
+            rows.append({"kn": eh.KN, "eta": eh.ETA, "drupt_over_dmin": eh.DRUPT, "xi": xi, "I": inertial})
+            rows[-1].update({"St": st, "K_e_over_gdot": rate})
+    rows.append({**rows[0], "kn": 1.0e4, "K_e_over_gdot": 10 * rows[0]["K_e_over_gdot"]})
+    fit = eh.reproduction_table(pd.DataFrame(rows))
+    assert (fit["runs"] == 8).all() and fit["fit"].nunique() == 2
+    for _, one in fit.groupby("fit"):
+        assert list(one["parameter"]) == ["a", "x0", "alpha"]
+        assert np.allclose(one["ratio"], 1.0, rtol=1e-4)  # the fit's tolerance
+    assert eh.reproduction_table(pd.DataFrame(rows[:3])) is None  # too few runs
