@@ -78,7 +78,6 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
         lubrication_(LUB_EXPLICIT),
         hist_offset_(-1),
         active_(false),
-        all_wet_(false),
         active_all_wet_(false),
         do_cap_(false),
         do_lub_(false),
@@ -173,13 +172,13 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
     do_lub_ = eta_ > 0.;
     cap_explicit_ = do_cap_ && do_lub_ && lubrication_ == LUB_EXPLICIT;
     bool any_wet = false;
-    all_wet_ = true;
+    bool all_wet = true;
     for (size_t t = 1; t < wet_.size(); ++t) {
       any_wet = any_wet || wet_[t];
-      all_wet_ = all_wet_ && wet_[t];
+      all_wet = all_wet && wet_[t];
     }
     active_ = any_wet && (do_cap_ || do_lub_);
-    active_all_wet_ = active_ && all_wet_;
+    active_all_wet_ = active_ && all_wet;
     agglo::tally::bridge_model_active(this, active_);  // compute contact/forces ... contacts bridged
     if (active_) {
       // a bridge outlives touching: surfacesClose must run out to d_rupt
@@ -539,8 +538,7 @@ class CohesionModel<COHESION_RICHEFEU_CAPILLARY_VISCOUS> : public CohesionModelB
   int lubrication_;
   int hist_offset_;  // the pair's `bridge` value (see noBridge)
   bool active_;
-  bool all_wet_;  // every atom type is wet
-  bool active_all_wet_;  // active_ && all_wet_: no type test per pair
+  bool active_all_wet_;  // active_ and every atom type wet: no type test per pair
   bool do_cap_, do_lub_;
   bool cap_explicit_;  // do_cap_ && do_lub_ && lubrication explicit (touchingForce)
   bool formed_;        // the `initial` bridges have been created
